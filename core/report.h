@@ -1,0 +1,44 @@
+#pragma once
+// Diagnostics collected while reading or validating user data.
+//
+// Every message names where the problem is (file and line when there is one) and what was
+// expected, e.g. "body.basemesh:1042: vertex 1039, influence 2: joint index 75 outside 0..61".
+// Readers return an empty optional whenever the report holds an error: an object is either
+// complete and valid, or not produced at all.
+
+#include <string>
+#include <vector>
+
+namespace core {
+
+enum class Severity { Warning, Error };
+
+struct Diagnostic {
+    Severity severity = Severity::Error;
+    std::string file;  // file name as given to the reader (may be empty)
+    int line = 0;      // 1-based line number, 0 when the problem has no single line
+    std::string message;
+
+    // "file:line: message" (parts that are absent are left out).
+    std::string text() const;
+};
+
+class Report {
+public:
+    void warning(std::string file, int line, std::string message);
+    void error(std::string file, int line, std::string message);
+    void append(const Report& other);
+
+    bool hasErrors() const;
+    bool hasWarnings() const;
+    const std::vector<Diagnostic>& items() const { return m_items; }
+    // First error's text, or an empty string when there is none.
+    std::string firstError() const;
+    // All diagnostics, one text() per line.
+    std::string text() const;
+
+private:
+    std::vector<Diagnostic> m_items;
+};
+
+}  // namespace core

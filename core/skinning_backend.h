@@ -1,0 +1,81 @@
+#pragma once
+// One interface for every way of deforming a character: method (rigid, linear blend, dual
+// quaternion) x device (CPU, GPU). Backends are created by name from a BackendRegistry;
+// the core registers its CPU backends, render/ adds the GPU ones to the same registry.
+//
+// Lifecycle: prepare() once per character (load-time conversion; may allocate), then
+// skin() per frame (no allocation). Every backend, GPU ones included, can write deformed
+// positions and normals to CPU memory through skin(): that is what export, picking and the
+// CPU-vs-GPU tests use. GPU backends additionally draw from their own buffers (render/).
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/character.h"
+#include "core/pose.h"
+#include "core/report.h"
+
+namespace core {
+
+enum class SkinningMethod { Rigid, LinearBlend, DualQuaternion };
+enum class SkinningDevice { Cpu, Gpu };
+
+const char* toString(SkinningMethod method);
+const char* toString(SkinningDevice device);
+
+struct BackendInfo {
+    std::string name;         // stable identifier used on command lines, e.g. "cpu-lbs-seed"
+    std::string label;        // for menus, e.g. "CPU linear blend (seed formula)"
+    SkinningMethod method = SkinningMethod::LinearBlend;
+    SkinningDevice device = SkinningDevice::Cpu;
+    std::string description;  // one sentence for tooltips and `skinspect-cli backends`
+};
+
+class SkinningBackend {
+public:
+    virtual ~SkinningBackend() = default;
+    virtual const BackendInfo& info() const = 0;
+
+    // Converts `character` into this backend's form. The backend keeps no reference to it:
+    // whatever it needs is copied. False with a message in `report` when it cannot.
+    virtual bool prepare(const Character& character, Report& report) = 0;
+
+    // Deforms the prepared character for `pose` (the character's joint count).
+    // positions: vertexCount entries. normals: vertexCount entries (unit length), or empty
+    // to skip them. Returns false, writing nothing, when not prepared or a size is wrong.
+    // Allocates nothing.
+    virtual bool skin(const Pose& pose, std::span<glm::vec3> positions,
+                      std::span<glm::vec3> normals) = 0;
+};
+
+class BackendRegistry {
+public:
+    using Factory = std::function<std::unique_ptr<SkinningBackend>()>;
+
+    // Adds a backend; a name already present is a programmer error.
+    void add(BackendInfo info, Factory factory);
+    // In registration order.
+    std::vector<BackendInfo> list() const;
+    // Info for `name`, or nullptr.
+    const BackendInfo* find(std::string_view name) const;
+    // A new unprepared backend, or nullptr for an unknown name.
+    std::unique_ptr<SkinningBackend> create(std::string_view name) const;
+
+private:
+    struct Entry {
+        BackendInfo info;
+        Factory factory;
+    };
+    std::vector<Entry> m_entries;
+};
+
+// Registers cpu-rigid and cpu-lbs-seed.
+void registerCpuBackends(BackendRegistry& registry);
+
+}  // namespace core
