@@ -45,3 +45,14 @@ std::filesystem::path skeletonPathFor(const std::filesystem::path& meshPath);
 float bindResidual(const Character& character);
 
 }  // namespace core
+
+namespace core {
+
+class Animation;
+
+// Whether `animation` can drive `character`: same joint count. False with an error naming
+// `file` and both counts otherwise (animations are never remapped silently).
+bool checkAnimationFits(const Character& character, const Animation& animation,
+                        const std::string& file, Report& report);
+
+}  // namespace core

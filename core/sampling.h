@@ -30,32 +30,61 @@ struct KeyInterval {
 };
 
 // The key interval for time t (seconds) in a clip of frameCount keys (>= 1) at keyRate.
-// Non-finite t is treated as 0.
+// Non-finite t is treated as 0; frameCount <= 1 or a non-positive / non-finite keyRate give
+// {0, 0, 0}. Negative t wraps when looping (floor-mod) and clamps to key 0 when not.
+// A ratio within 2^-24 of 1 (t * keyRate a rounding error below an integer k) is returned
+// as key k with ratio 0 instead, and one within 2^-24 of 0 as ratio 0: the same pose to
+// float precision, the ratio stays < 1, and a time computed as k / keyRate lands on key k
+// exactly (so sample() returns that key bit for bit). current and next are in
+// [0, frameCount).
 KeyInterval keyIntervalAt(int frameCount, float keyRate, double t, bool looping);
 
-// Blends two poses of equal joint count into `out` (resized as needed): positions lerp,
-// orientations slerpShortest. ratio in [0, 1].
+// Blends two poses of equal joint count (asserted) into `out` (resized as needed; no
+// allocation when it already has that size): positions (1 - ratio) a + ratio b, orientations
+// slerpShortest. ratio in [0, 1]. `out` may be a or b (joints are blended one by one).
 void interpolatePoses(const Pose& a, const Pose& b, float ratio, Pose& out);
 
 // The pose of `animation` at time t into `out` (resized to the animation's joint count;
-// no allocation when `out` already has that size). animation must have >= 1 key.
+// no allocation when `out` already has that size). animation must have >= 1 key (asserted).
+// With ratio 0 or Interpolation::Nearest, `out` is a bit-exact copy of key `current`.
 void sample(const Animation& animation, double t, const SampleOptions& options, Pose& out);
 
 // Play/pause, speed (negative plays backwards), loop or once, seek.
 //
 // Frame-rate independent by construction: the clip time is computed from the wall time as
-// anchorClipTime + (wall - anchorWall) * speed, and the anchor only moves when the state
-// changes (play, pause, speed, seek). So the time at wall time W is the same however often
-// update() was called before W. When not looping the time stops at either end and playing
-// becomes false.
+// anchorClipTime + (wall - anchorWall) * speed, wrapped into [0, loopDuration) when looping
+// or clamped to [0, onceDuration] when not, and the anchor only moves when the state changes
+// (setClip, setLooping, setSpeed, play, pause, seek, and stopping at an end). So the time at
+// wall time W is the same, bit for bit, however often update() was called before W: every
+// method that takes a wall time first advances the clock to it exactly as update() would.
+// When not looping the time stops at the end it runs into (onceDuration going forwards, 0
+// going backwards) and playing becomes false; speed 0 never runs into an end.
+//
+// setLooping() and setSpeed() take no wall time: they re-anchor at the last wall time seen
+// by update(), play(), pause() or seek() (0 before any). Call update(now) first for the
+// change to take effect at `now`. Wall times are seconds and should not decrease; a
+// non-finite wall time is ignored (nothing advances), setSpeed() ignores a non-finite speed
+// and seek() to a non-finite clip time goes to 0. A default Playback has no clip (both
+// durations 0): time stays 0. Nothing allocates.
 class Playback {
 public:
-    // duration: the clip's duration(looping) in seconds (>= 0).
+    // The clip's Animation::duration(true) and duration(false), seconds (negative or
+    // non-finite count as 0). Resets the time to 0, anchored at the last wall time seen;
+    // keeps the playing state, speed and looping mode.
     void setClip(double loopDuration, double onceDuration);
+    // Switching loop -> once clamps a time past the last key (the last -> first blend) to
+    // onceDuration. Continuous otherwise. No-op when unchanged.
     void setLooping(bool looping);
+    // Any finite value; negative plays backwards, 0 holds the time. Continuous.
     void setSpeed(double speed);
+    // Starts from the current time. Once mode resting at the end the speed heads into
+    // (onceDuration for speed > 0, 0 for speed < 0) restarts from the other end instead.
+    // No-op (apart from advancing) when already playing.
     void play(double wallTime);
+    // Freezes the time reached at wallTime.
     void pause(double wallTime);
+    // Jumps to clipTime (wrapped or clamped like the running time) at wallTime; keeps the
+    // playing state.
     void seek(double clipTime, double wallTime);
     // Advances the clock to wallTime (seconds, monotonic) and returns the clip time.
     double update(double wallTime);
@@ -68,6 +97,8 @@ public:
 
 private:
     double clipTimeAt(double wallTime) const;
+    double placeInClip(double clipTime) const;  // wrap (loop) or clamp (once)
+    void advance(double wallTime);              // update() without the return value
     void reanchor(double wallTime);
 
     double m_loopDuration = 0.0;
@@ -78,6 +109,7 @@ private:
     double m_anchorWall = 0.0;
     double m_anchorClip = 0.0;
     double m_time = 0.0;
+    double m_lastWall = 0.0;  // last wall time seen; where setSpeed/setLooping re-anchor
 };
 
 }  // namespace core

@@ -16,3 +16,8 @@ file(GLOB SKIN_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/tst
 foreach(test ${SKIN_CORE_TESTS})
     skin_add_test(core ${test} skinspect_core)
 endforeach()
+
+# skinspect-cli end to end (runs the real executable on the fixtures).
+skin_add_test(app ${CMAKE_CURRENT_SOURCE_DIR}/app/tst_cli.cpp Qt6::Core)
+target_compile_definitions(tst_cli PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>")
+add_dependencies(tst_cli skinspect-cli)

@@ -1,0 +1,76 @@
+// skinspect-cli check FILE… [--json]: the validation report. Exit code 0 when clean,
+// 1 with warnings only, 2 with any error.
+
+#include <cstdio>
+
+#include "app/cli/commands.h"
+#include "app/cli/json.h"
+#include "app/cli/loaded_files.h"
+#include "app/cli/options.h"
+
+namespace cli {
+namespace {
+
+// A residual above this means the local coordinates and the bind pose disagree.
+constexpr float kResidualWarning = 1e-4f;
+
+void addCharacterChecks(LoadedFile& f) {
+    if (!f.character) return;
+    const float residual = core::bindResidual(*f.character);
+    if (residual > kResidualWarning)
+        f.report.warning(f.path, 0,
+                         "bind residual " + std::to_string(residual) +
+                             " m: the local coordinates disagree with the bind pose");
+}
+
+void writeJson(const std::vector<LoadedFile>& files, int errors, int warnings, int exitCode) {
+    JsonWriter j;
+    j.beginObject().beginArray("files");
+    for (const LoadedFile& f : files) {
+        j.beginObject().value("file", f.path).value("kind", toString(f.kind)).value("loaded", f.ok());
+        if (f.character) j.value("bindResidual", static_cast<double>(core::bindResidual(*f.character)));
+        j.beginArray("diagnostics");
+        for (const core::Diagnostic& d : f.report.items()) {
+            j.beginObject()
+                .value("severity", d.severity == core::Severity::Error ? "error" : "warning")
+                .value("line", d.line)
+                .value("message", d.message)
+                .value("text", d.text())
+                .endObject();
+        }
+        j.endArray().endObject();
+    }
+    j.endArray().value("errors", errors).value("warnings", warnings).value("exitCode", exitCode);
+    j.endObject();
+    std::printf("%s\n", j.text().c_str());
+}
+
+}  // namespace
+
+int runCheck(const std::vector<std::string>& args) {
+    const Options o = parseOptions(args, {}, {"json"});
+    if (!o.error.empty() || o.positional.empty()) {
+        std::fprintf(stderr, "usage: skinspect-cli check [--json] FILE...\n%s\n", o.error.c_str());
+        return 2;
+    }
+    std::vector<LoadedFile> files = loadFiles(o.positional);
+    int errors = 0, warnings = 0;
+    for (LoadedFile& f : files) {
+        addCharacterChecks(f);
+        for (const core::Diagnostic& d : f.report.items())
+            ++(d.severity == core::Severity::Error ? errors : warnings);
+    }
+    const int exitCode = errors > 0 ? 2 : warnings > 0 ? 1 : 0;
+    if (o.has("json")) {
+        writeJson(files, errors, warnings, exitCode);
+        return exitCode;
+    }
+    for (const LoadedFile& f : files) {
+        std::printf("%s: %s\n", f.path.c_str(), f.ok() ? "loaded" : "not loaded");
+        for (const core::Diagnostic& d : f.report.items()) std::printf("  %s\n", d.text().c_str());
+    }
+    std::printf("%d errors, %d warnings\n", errors, warnings);
+    return exitCode;
+}
+
+}  // namespace cli

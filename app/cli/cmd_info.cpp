@@ -1,0 +1,103 @@
+// skinspect-cli info FILE…: counts, joint tree, frames and duration, weight statistics,
+// bind residual.
+
+#include <cstdio>
+#include <functional>
+
+#include "app/cli/commands.h"
+#include "app/cli/loaded_files.h"
+#include "app/cli/options.h"
+#include "core/mesh_stats.h"
+
+namespace cli {
+namespace {
+
+const char* bindSourceText(core::BindPoseSource s) {
+    switch (s) {
+        case core::BindPoseSource::SkeletonFile: return "from the .skeleton file";
+        case core::BindPoseSource::FittedFromMesh: return "fitted from the mesh's local coordinates";
+        case core::BindPoseSource::Imported: return "imported";
+    }
+    return "";
+}
+
+void printJointTree(const core::Skeleton& skeleton, const std::vector<core::JointWeightStats>* stats) {
+    std::function<void(int, int)> print = [&](int joint, int depth) {
+        std::printf("    %*s%d %s", depth * 2, "", joint, skeleton.name(joint).c_str());
+        if (stats) {
+            const core::JointWeightStats& s = (*stats)[static_cast<size_t>(joint)];
+            if (s.vertexCount > 0)
+                std::printf("  (%d vertices, max weight %.3g)", s.vertexCount, s.maxWeight);
+            else
+                std::printf("  (no vertex)");
+        }
+        std::printf("\n");
+        for (int child : skeleton.children(joint)) print(child, depth + 1);
+    };
+    for (int root : skeleton.roots()) print(root, 0);
+}
+
+void printCharacter(const LoadedFile& f) {
+    const core::Character& c = *f.character;
+    const core::SkinnedMesh& m = c.mesh;
+    std::printf("%s: character '%s'\n", f.path.c_str(), c.name.c_str());
+    std::printf("  vertices %d, polygons %d, triangles %d\n", m.vertexCount(), m.faceCount(),
+                m.triangleCount());
+    const glm::vec3 lo = m.boundsMin(), hi = m.boundsMax();
+    std::printf("  bounds (%.4g, %.4g, %.4g) .. (%.4g, %.4g, %.4g), size %.4g\n", lo.x, lo.y,
+                lo.z, hi.x, hi.y, hi.z, m.size());
+    std::printf("  joints %d (%s)\n", c.skeleton.jointCount(),
+                c.skeleton.isFlat() ? "no .skeleton file: flat, named by index"
+                                    : core::skeletonPathFor(f.path).filename().string().c_str());
+    std::printf("  bind pose %s\n", bindSourceText(c.bindPoseSource));
+    std::printf("  bind residual %.3g m\n", core::bindResidual(c));
+    const core::InfluenceStats s = core::influenceStats(m);
+    std::printf("  influences per vertex %d; vertices by non-zero influences:", m.influencesPerVertex());
+    for (size_t k = 0; k < s.nonZeroHistogram.size(); ++k)
+        if (s.nonZeroHistogram[k] > 0) std::printf(" %zu:%d", k, s.nonZeroHistogram[k]);
+    std::printf("\n  weight sums %.7g .. %.7g, smallest non-zero weight %.3g\n", s.minWeightSum,
+                s.maxWeightSum, s.minNonZeroWeight);
+    const auto stats = core::jointWeightStats(m, c.skeleton.jointCount());
+    std::printf("  joint tree:\n");
+    printJointTree(c.skeleton, &stats);
+}
+
+void printAnimation(const LoadedFile& f) {
+    const core::Animation& a = *f.animation;
+    std::printf("%s: animation '%s'\n", f.path.c_str(), a.name().c_str());
+    std::printf("  frames %d, joints %d, key rate %g per second\n", a.frameCount(), a.jointCount(),
+                a.keyRate());
+    std::printf("  duration %.4g s looping, %.4g s played once\n", a.duration(true), a.duration(false));
+}
+
+void printSkeleton(const LoadedFile& f) {
+    const core::Skeleton& s = f.skeleton->skeleton;
+    std::printf("%s: skeleton, %d joints, %zu roots, bind pose %s\n", f.path.c_str(),
+                s.jointCount(), s.roots().size(), f.skeleton->bindPose ? "included" : "not included");
+    printJointTree(s, nullptr);
+}
+
+}  // namespace
+
+int runInfo(const std::vector<std::string>& args) {
+    const Options o = parseOptions(args, {}, {});
+    if (!o.error.empty() || o.positional.empty()) {
+        std::fprintf(stderr, "usage: skinspect-cli info FILE...\n%s\n", o.error.c_str());
+        return 2;
+    }
+    int exitCode = 0;
+    for (const LoadedFile& f : loadFiles(o.positional)) {
+        if (!f.ok()) {
+            std::fprintf(stderr, "%s", f.report.text().c_str());
+            exitCode = 2;
+            continue;
+        }
+        if (f.character) printCharacter(f);
+        if (f.animation) printAnimation(f);
+        if (f.skeleton) printSkeleton(f);
+        for (const core::Diagnostic& d : f.report.items()) std::printf("  %s\n", d.text().c_str());
+    }
+    return exitCode;
+}
+
+}  // namespace cli

@@ -1,0 +1,16 @@
+#pragma once
+// skinspect-cli subcommands. Each takes the arguments after its name and returns the
+// process exit code; output goes to stdout, errors to stderr.
+
+#include <string>
+#include <vector>
+
+namespace cli {
+
+int runInfo(const std::vector<std::string>& args);
+int runCheck(const std::vector<std::string>& args);
+int runSkin(const std::vector<std::string>& args);
+int runConvert(const std::vector<std::string>& args);
+int runBackends(const std::vector<std::string>& args);
+
+}  // namespace cli

@@ -1,0 +1,57 @@
+#include "app/cli/loaded_files.h"
+
+#include "core/io/animation_io.h"
+
+namespace cli {
+
+FileKind kindOf(const std::filesystem::path& path) {
+    const std::string ext = path.extension().string();
+    if (ext == ".basemesh") return FileKind::Mesh;
+    if (ext == ".skeleton") return FileKind::Skeleton;
+    if (ext == ".animation") return FileKind::Animation;
+    return FileKind::Unknown;
+}
+
+const char* toString(FileKind kind) {
+    switch (kind) {
+        case FileKind::Mesh: return "mesh";
+        case FileKind::Skeleton: return "skeleton";
+        case FileKind::Animation: return "animation";
+        case FileKind::Unknown: break;
+    }
+    return "unknown";
+}
+
+const core::Character* firstCharacter(const std::vector<LoadedFile>& files) {
+    for (const LoadedFile& f : files)
+        if (f.character) return &*f.character;
+    return nullptr;
+}
+
+std::vector<LoadedFile> loadFiles(const std::vector<std::string>& paths) {
+    std::vector<LoadedFile> files(paths.size());
+    for (size_t i = 0; i < paths.size(); ++i) {
+        files[i].path = paths[i];
+        files[i].kind = kindOf(paths[i]);
+    }
+    for (LoadedFile& f : files) {
+        if (f.kind == FileKind::Mesh) f.character = core::loadCharacter(f.path, f.report);
+        if (f.kind == FileKind::Skeleton) f.skeleton = core::io::readSkeletonFile(f.path, f.report);
+        if (f.kind == FileKind::Unknown)
+            f.report.error(f.path, 0,
+                           "unknown file type '" + std::filesystem::path(f.path).extension().string() +
+                               "' (expected .basemesh, .skeleton or .animation)");
+    }
+    const core::Character* character = firstCharacter(files);
+    const int jointCount = character ? character->skeleton.jointCount() : 0;
+    for (LoadedFile& f : files) {
+        if (f.kind != FileKind::Animation) continue;
+        f.animation = core::io::readAnimationFile(f.path, jointCount, f.report);
+        if (f.animation && character &&
+            !core::checkAnimationFits(*character, *f.animation, f.path, f.report))
+            f.animation.reset();
+    }
+    return files;
+}
+
+}  // namespace cli

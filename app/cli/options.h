@@ -1,0 +1,30 @@
+#pragma once
+// Minimal command-line parsing for skinspect-cli: `--name value` options, `--flag`
+// switches and positional arguments, with errors reported instead of thrown.
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace cli {
+
+struct Options {
+    std::vector<std::string> positional;
+    std::map<std::string, std::string> values;  // --name value
+    std::set<std::string> flags;                // --flag
+    std::string error;                          // non-empty when parsing failed
+
+    bool has(const std::string& flag) const { return flags.count(flag) != 0; }
+    std::optional<std::string> value(const std::string& name) const;
+    // The value of --name parsed as a finite double; error set when malformed.
+    std::optional<double> number(const std::string& name, std::string& error) const;
+};
+
+// Parses args; `valued` lists the options that take a value, `switches` the flags.
+// Unknown options and missing values set Options::error.
+Options parseOptions(const std::vector<std::string>& args, const std::set<std::string>& valued,
+                     const std::set<std::string>& switches);
+
+}  // namespace cli

@@ -1,0 +1,42 @@
+// skinspect-cli: inspect, validate, deform and convert skinned characters from a shell.
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "app/cli/commands.h"
+
+namespace {
+
+constexpr const char* kHelp =
+    "skinspect-cli: inspect skinned characters and their animations.\n"
+    "\n"
+    "usage: skinspect-cli COMMAND [ARGS]\n"
+    "  info FILE...              counts, joint tree, frames and duration, weights, bind residual\n"
+    "  check [--json] FILE...    validation report; exit 0 clean, 1 warnings, 2 errors\n"
+    "  skin --mesh M [--anim A] [--time T] [--backend NAME] [--once] [--nearest] --out OUT.obj\n"
+    "                            the mesh deformed at clip time T, as OBJ with normals\n"
+    "  convert IN OUT            rewrite a seed file normalised (.basemesh, .skeleton, .animation)\n"
+    "  backends                  list the skinning backends\n"
+    "\n"
+    "FILE: .basemesh (its .skeleton beside it is read too), .skeleton, .animation.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") ||
+        !std::strcmp(argv[1], "-h")) {
+        std::fputs(kHelp, argc < 2 ? stderr : stdout);
+        return argc < 2 ? 2 : 0;
+    }
+    const std::string command = argv[1];
+    const std::vector<std::string> args(argv + 2, argv + argc);
+    if (command == "info") return cli::runInfo(args);
+    if (command == "check") return cli::runCheck(args);
+    if (command == "skin") return cli::runSkin(args);
+    if (command == "convert") return cli::runConvert(args);
+    if (command == "backends") return cli::runBackends(args);
+    std::fprintf(stderr, "skinspect-cli: unknown command '%s'\n\n%s", command.c_str(), kHelp);
+    return 2;
+}

@@ -1,0 +1,53 @@
+#include "core/reference_skinning.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "core/assert.h"
+
+namespace core {
+namespace {
+
+glm::dquat toDouble(const glm::quat& q) { return glm::dquat(q.w, q.x, q.y, q.z); }
+
+glm::dvec3 rotate(const glm::dquat& q, const glm::dvec3& p) {
+    // q p q*, written out with the quaternion product so it is independent of GLM's operator.
+    const glm::dvec3 v(q.x, q.y, q.z);
+    const glm::dvec3 t = 2.0 * glm::cross(v, p);
+    return p + q.w * t + glm::cross(v, t);
+}
+
+}  // namespace
+
+void referenceSkinLbs(const SkinnedMesh& mesh, const Pose& pose, std::vector<glm::dvec3>& positions,
+                      const Pose* bindPose, std::vector<glm::dvec3>* normals) {
+    SKIN_ASSERT(pose.jointCount() >= mesh.jointCountUsed(),
+                "core::referenceSkinLbs(): pose has fewer joints than the mesh uses");
+    const bool withNormals = bindPose && normals;
+    if (withNormals)
+        SKIN_ASSERT(bindPose->jointCount() >= mesh.jointCountUsed(),
+                    "core::referenceSkinLbs(): bind pose has fewer joints than the mesh uses");
+    const size_t count = static_cast<size_t>(mesh.vertexCount());
+    positions.assign(count, glm::dvec3(0.0));
+    if (withNormals) normals->assign(count, glm::dvec3(0.0));
+    for (size_t v = 0; v < count; ++v) {
+        const glm::dvec3 bindNormal(mesh.normals()[v]);
+        glm::dvec3 n(0.0);
+        for (const Influence& in : mesh.influences(static_cast<int>(v))) {
+            if (in.weight == 0.0f) continue;
+            const glm::dquat q = glm::normalize(toDouble(pose.orientations[in.joint]));
+            const double w = in.weight;
+            positions[v] += w * (glm::dvec3(pose.positions[in.joint]) + rotate(q, glm::dvec3(in.local)));
+            if (withNormals) {
+                const glm::dquat b = glm::normalize(toDouble(bindPose->orientations[in.joint]));
+                n += w * rotate(q * glm::conjugate(b), bindNormal);
+            }
+        }
+        if (withNormals) {
+            const double len = glm::length(n);
+            (*normals)[v] = len > 1e-300 ? n / len : bindNormal;
+        }
+    }
+}
+
+}  // namespace core

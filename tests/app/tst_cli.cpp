@@ -1,0 +1,169 @@
+// skinspect-cli end to end: info, check (exit codes, --json), skin, convert, errors.
+
+#include <QtTest>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include "test_config.h"
+
+namespace {
+
+struct Result {
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+Result runCli(const QStringList& args) {
+    QProcess p;
+    p.start(SKIN_CLI_PATH, args);
+    if (!p.waitForFinished(60000)) qFatal("skinspect-cli did not finish");
+    Result r;
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;  // -2: crashed
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+QString data(const char* name) { return QString(SKIN_TEST_DATA_DIR) + "/" + name; }
+
+}  // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+private slots:
+    void infoShowsCountsTreeAndResidual();
+    void infoOnAnimation();
+    void checkExitCodes_data();
+    void checkExitCodes();
+    void checkJson();
+    void skinWritesObjAtTime();
+    void skinErrors_data();
+    void skinErrors();
+    void convertRoundTrips();
+    void unknownCommand();
+};
+
+void TestCli::infoShowsCountsTreeAndResidual() {
+    const Result r = runCli({"info", data("arm.basemesh")});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("vertices 106, polygons 112, triangles 208"), qPrintable(r.out));
+    QVERIFY(r.out.contains("joints 3 (arm.skeleton)"));
+    QVERIFY(r.out.contains("bind residual"));
+    QVERIFY(r.out.contains("0 shoulder"));
+    QVERIFY(r.out.contains("    2 wrist"));  // nested two levels under shoulder
+}
+
+void TestCli::infoOnAnimation() {
+    const Result r = runCli({"info", data("arm_bend.animation")});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("frames 10, joints 3, key rate 25 per second"), qPrintable(r.out));
+    QVERIFY(r.out.contains("duration 0.4 s looping, 0.36 s played once"));
+}
+
+void TestCli::checkExitCodes_data() {
+    QTest::addColumn<QStringList>("files");
+    QTest::addColumn<int>("exitCode");
+    QTest::newRow("clean") << QStringList{data("arm.basemesh"), data("arm_bend.animation")} << 0;
+    QTest::newRow("missing-file") << QStringList{data("does_not_exist.basemesh")} << 2;
+    QTest::newRow("unknown-extension") << QStringList{data("make_fixtures.py")} << 2;
+}
+
+void TestCli::checkExitCodes() {
+    QFETCH(QStringList, files);
+    QFETCH(int, exitCode);
+    const Result r = runCli(QStringList{"check"} + files);
+    QCOMPARE(r.exitCode, exitCode);
+}
+
+void TestCli::checkJson() {
+    const Result r = runCli({"check", "--json", data("arm.basemesh"), data("nope.animation")});
+    QCOMPARE(r.exitCode, 2);
+    QJsonParseError error;
+    const QJsonDocument doc = QJsonDocument::fromJson(r.out.toUtf8(), &error);
+    QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(r.out));
+    const QJsonObject root = doc.object();
+    QCOMPARE(root["exitCode"].toInt(), 2);
+    const QJsonArray files = root["files"].toArray();
+    QCOMPARE(files.size(), 2);
+    QCOMPARE(files[0].toObject()["loaded"].toBool(), true);
+    QVERIFY(files[0].toObject()["bindResidual"].toDouble() < 1e-6);
+    QCOMPARE(files[1].toObject()["loaded"].toBool(), false);
+    QVERIFY(files[1].toObject()["diagnostics"].toArray().size() >= 1);
+}
+
+void TestCli::skinWritesObjAtTime() {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("bent.obj");
+    const Result r = runCli({"skin", "--mesh", data("arm.basemesh"), "--anim", data("arm_bend.animation"),
+                             "--time", "0.2", "--out", out});
+    QCOMPARE(r.exitCode, 0);
+    QFile f(out);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(f.readAll()).split('\n');
+    QCOMPARE(lines.filter(QRegularExpression("^v ")).size(), 106);
+    QCOMPARE(lines.filter(QRegularExpression("^vn ")).size(), 106);
+    QCOMPARE(lines.filter(QRegularExpression("^f ")).size(), 112);
+    // At t = 0.2 s (key 5) the shoulder is turned 15 deg about Y and the elbow bent 50 deg
+    // about Z, so the wrist-end cap centre (last vertex, bind (3,0,0)) leaves the X axis.
+    const QStringList cap = lines.filter(QRegularExpression("^v "))[105].split(' ');
+    const double x = cap[1].toDouble(), y = cap[2].toDouble(), z = cap[3].toDouble();
+    // Hand-computed: elbow at R_y(15)(1,0,0); forearm direction R_y(15) R_z(50) (1,0,0).
+    const double a = qDegreesToRadians(15.0), b = qDegreesToRadians(50.0);
+    const double ex = std::cos(a), ez = -std::sin(a);
+    const double dx = std::cos(a) * std::cos(b), dy = std::sin(b), dz = -std::sin(a) * std::cos(b);
+    QVERIFY2(std::abs(x - (ex + 2 * dx)) < 1e-4 && std::abs(y - 2 * dy) < 1e-4 &&
+                 std::abs(z - (ez + 2 * dz)) < 1e-4,
+             qPrintable(cap.join(' ')));
+}
+
+void TestCli::skinErrors_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("no-out") << QStringList{"--mesh", data("arm.basemesh")} << "--mesh and --out are required";
+    QTest::newRow("bad-time") << QStringList{"--mesh", data("arm.basemesh"), "--time", "abc", "--out", "x.obj"}
+                              << "--time: expected a number, got 'abc'";
+    QTest::newRow("bad-backend") << QStringList{"--mesh", data("arm.basemesh"), "--backend", "warp", "--out", "x.obj"}
+                                 << "unknown backend 'warp'";
+    QTest::newRow("missing-mesh") << QStringList{"--mesh", data("none.basemesh"), "--out", "x.obj"}
+                                  << "none.basemesh";
+}
+
+void TestCli::skinErrors() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, message);
+    const Result r = runCli(QStringList{"skin"} + args);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains(message), qPrintable(r.err));
+}
+
+void TestCli::convertRoundTrips() {
+    QTemporaryDir dir;
+    const QString mesh = dir.filePath("copy.basemesh");
+    QCOMPARE(runCli({"convert", data("arm.basemesh"), mesh}).exitCode, 0);
+    QVERIFY(QFile::exists(dir.filePath("copy.skeleton")));
+    const QString anim = dir.filePath("copy.animation");
+    QCOMPARE(runCli({"convert", data("arm_bend.animation"), anim}).exitCode, 0);
+    // Converting the converted file again gives the same bytes (writers are canonical).
+    const QString again = dir.filePath("again.basemesh");
+    QCOMPARE(runCli({"convert", mesh, again}).exitCode, 0);
+    QFile a(mesh), b(again);
+    QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+    QCOMPARE(a.readAll(), b.readAll());
+    const Result wrong = runCli({"convert", data("arm.basemesh"), dir.filePath("x.animation")});
+    QCOMPARE(wrong.exitCode, 2);
+    QVERIFY(wrong.err.contains("same seed format"));
+}
+
+void TestCli::unknownCommand() {
+    const Result r = runCli({"frobnicate"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.err.contains("unknown command 'frobnicate'"));
+}
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "tst_cli.moc"
