@@ -1,0 +1,196 @@
+// Sampling an animation at a time, and the frame-rate independent playback clock.
+//
+// The seed lab (NOTES.md, questions 2-4) keeps frame_current / frame_next and a ratio between
+// them; here they come from the time alone (keyIntervalAt), so nothing accumulates per frame.
+// Orientations use slerpShortest (Shoemake 1985, see quaternion.cpp).
+
+#include "core/sampling.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/assert.h"
+#include "core/quaternion.h"
+
+namespace core {
+
+namespace {
+
+// Proper floor-mod of x into [0, period) for period > 0. std::fmod is exact; adding the
+// period to a tiny negative remainder can round up to the period itself, which maps to 0.
+double wrap(double x, double period) {
+    double r = std::fmod(x, period);
+    if (r < 0.0) r += period;
+    if (!(r < period) || !(r >= 0.0)) r = 0.0;
+    return r;
+}
+
+// Ratios within this of 0 or 1 are rounding noise of t * keyRate (double) and of the float
+// ratio itself: 2^-24, half the spacing of floats just below 1.
+constexpr double kRatioSnap = 1.0 / 16777216.0;
+
+// Key position u (in keys, already wrapped / clamped) split into current key and ratio.
+// A ratio within kRatioSnap of 1 is the next key with ratio 0 (same pose, keeps ratio < 1
+// and current in range); one within kRatioSnap of 0 is 0. So t = k / keyRate lands on key k
+// exactly even when t * keyRate comes out one ulp above or below k.
+KeyInterval split(double u, int frameCount, bool looping) {
+    const int last = frameCount - 1;
+    KeyInterval k;
+    k.current = std::clamp(static_cast<int>(std::floor(u)), 0, last);
+    const double ratio = u - k.current;
+    if (ratio > 1.0 - kRatioSnap) {
+        k.current = k.current == last ? (looping ? 0 : last) : k.current + 1;
+    } else if (ratio >= kRatioSnap) {
+        k.ratio = static_cast<float>(ratio);  // < 1 - 2^-24, so the float stays < 1
+    }
+    if (looping) {
+        k.next = k.current == last ? 0 : k.current + 1;
+    } else {
+        k.next = std::min(k.current + 1, last);
+        if (k.current == last) k.ratio = 0.0f;
+    }
+    return k;
+}
+
+void copyPose(const Pose& from, Pose& out) {
+    // Vector copy-assignment reuses the existing storage when the sizes already match.
+    out.positions = from.positions;
+    out.orientations = from.orientations;
+}
+
+}  // namespace
+
+KeyInterval keyIntervalAt(int frameCount, float keyRate, double t, bool looping) {
+    if (frameCount <= 1 || !(keyRate > 0.0f) || !std::isfinite(keyRate)) return {};
+    if (!std::isfinite(t)) t = 0.0;
+    double u = t * static_cast<double>(keyRate);
+    if (looping) {
+        u = std::isfinite(u) ? wrap(u, frameCount) : 0.0;
+    } else {
+        u = std::clamp(u, 0.0, static_cast<double>(frameCount - 1));
+    }
+    return split(u, frameCount, looping);
+}
+
+void interpolatePoses(const Pose& a, const Pose& b, float ratio, Pose& out) {
+    SKIN_ASSERT(a.jointCount() == b.jointCount(),
+                "core::interpolatePoses(): poses have different joint counts");
+    const int n = a.jointCount();
+    out.resize(n);
+    const float s = ratio;
+    const float r = 1.0f - ratio;
+    for (int j = 0; j < n; ++j) {
+        const auto i = static_cast<size_t>(j);
+        // (1 - s) a + s b rather than a + s (b - a): exact at both ends.
+        out.positions[i] = r * a.positions[i] + s * b.positions[i];
+        out.orientations[i] = slerpShortest(a.orientations[i], b.orientations[i], s);
+    }
+}
+
+void sample(const Animation& animation, double t, const SampleOptions& options, Pose& out) {
+    SKIN_ASSERT(animation.frameCount() >= 1, "core::sample(): animation has no key");
+    const KeyInterval k =
+        keyIntervalAt(animation.frameCount(), animation.keyRate(), t, options.looping);
+    const Pose& current = animation.key(k.current);
+    if (options.interpolation == Interpolation::Nearest || k.ratio == 0.0f) {
+        copyPose(current, out);  // exactly the key, bit for bit
+        return;
+    }
+    interpolatePoses(current, animation.key(k.next), k.ratio, out);
+}
+
+// ---------------------------------------------------------------------------------------
+// Playback
+
+namespace {
+
+double sanitizeDuration(double d) { return std::isfinite(d) && d > 0.0 ? d : 0.0; }
+
+}  // namespace
+
+double Playback::placeInClip(double clipTime) const {
+    if (!std::isfinite(clipTime)) return 0.0;
+    if (m_looping) return m_loopDuration > 0.0 ? wrap(clipTime, m_loopDuration) : 0.0;
+    return std::clamp(clipTime, 0.0, m_onceDuration);
+}
+
+double Playback::clipTimeAt(double wallTime) const {
+    if (!m_playing) return m_anchorClip;
+    return placeInClip(m_anchorClip + (wallTime - m_anchorWall) * m_speed);
+}
+
+void Playback::advance(double wallTime) {
+    if (!std::isfinite(wallTime)) return;
+    m_lastWall = wallTime;
+    m_time = clipTimeAt(wallTime);
+    if (!m_playing || m_looping) return;
+    const bool atEnd = (m_speed > 0.0 && m_time >= m_onceDuration) ||
+                       (m_speed < 0.0 && m_time <= 0.0);
+    if (atEnd) {
+        // Stopping is a state change: anchor on the end itself, which every caller reaches
+        // identically however often update() ran, so later results stay deterministic.
+        m_playing = false;
+        m_anchorClip = m_time;
+        m_anchorWall = wallTime;
+    }
+}
+
+void Playback::reanchor(double wallTime) {
+    advance(wallTime);
+    m_anchorClip = m_time;
+    m_anchorWall = m_lastWall;
+}
+
+void Playback::setClip(double loopDuration, double onceDuration) {
+    m_loopDuration = sanitizeDuration(loopDuration);
+    m_onceDuration = sanitizeDuration(onceDuration);
+    m_anchorClip = 0.0;
+    m_anchorWall = m_lastWall;
+    m_time = 0.0;
+}
+
+void Playback::setLooping(bool looping) {
+    if (looping == m_looping) return;
+    reanchor(m_lastWall);
+    m_looping = looping;
+    // Loop -> once: a time between the last key and the period (the last -> first blend)
+    // clamps to the last key. Once -> loop: [0, onceDuration] already lies in the period.
+    m_anchorClip = placeInClip(m_anchorClip);
+    m_time = m_anchorClip;
+}
+
+void Playback::setSpeed(double speed) {
+    if (!std::isfinite(speed) || speed == m_speed) return;
+    reanchor(m_lastWall);
+    m_speed = speed;
+}
+
+void Playback::play(double wallTime) {
+    advance(wallTime);
+    if (m_playing) return;
+    reanchor(wallTime);
+    // Once mode, resting at the end we would play towards: start over from the other end.
+    if (!m_looping && m_speed > 0.0 && m_anchorClip >= m_onceDuration) m_anchorClip = 0.0;
+    if (!m_looping && m_speed < 0.0 && m_anchorClip <= 0.0) m_anchorClip = m_onceDuration;
+    m_time = m_anchorClip;
+    m_playing = true;
+}
+
+void Playback::pause(double wallTime) {
+    reanchor(wallTime);
+    m_playing = false;
+}
+
+void Playback::seek(double clipTime, double wallTime) {
+    advance(wallTime);
+    m_anchorClip = placeInClip(clipTime);
+    m_anchorWall = m_lastWall;
+    m_time = m_anchorClip;
+}
+
+double Playback::update(double wallTime) {
+    advance(wallTime);
+    return m_time;
+}
+
+}  // namespace core
