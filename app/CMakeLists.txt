@@ -3,7 +3,23 @@ add_library(skinspect_cli_commands STATIC
     cli/cmd_info.cpp cli/cmd_check.cpp cli/cmd_skin.cpp cli/cmd_convert.cpp)
 target_link_libraries(skinspect_cli_commands PUBLIC skinspect_core)
 set_target_properties(skinspect_cli_commands PROPERTIES AUTOMOC OFF)
+# With render/ (not SKIN_CORE_ONLY): `render`, and the GPU backends in `skin`/`backends`.
+if(TARGET skinspect_render)
+  target_sources(skinspect_cli_commands PRIVATE cli/cmd_render.cpp cli/gl_session.cpp)
+  target_link_libraries(skinspect_cli_commands PUBLIC skinspect_render)
+  target_compile_definitions(skinspect_cli_commands PUBLIC SKIN_HAVE_RENDER=1)
+else()
+  target_compile_definitions(skinspect_cli_commands PUBLIC SKIN_HAVE_RENDER=0)
+endif()
 
 add_executable(skinspect-cli cli_main.cpp)
 target_link_libraries(skinspect-cli PRIVATE skinspect_cli_commands)
 set_target_properties(skinspect-cli PROPERTIES AUTOMOC OFF)
+
+# The inspector application (ui/). Not built with SKIN_CORE_ONLY.
+if(TARGET skinspect_ui)
+  add_executable(skinspect main.cpp)
+  target_link_libraries(skinspect PRIVATE skinspect_ui)
+  target_compile_definitions(skinspect PRIVATE SKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               SKIN_VERSION="${PROJECT_VERSION}")
+endif()

@@ -19,6 +19,13 @@ constexpr const char* kHelp =
     "                            the mesh deformed at clip time T, as OBJ with normals\n"
     "  convert IN OUT            rewrite a seed file normalised (.basemesh, .skeleton, .animation)\n"
     "  backends                  list the skinning backends\n"
+#if SKIN_HAVE_RENDER
+    "  render --mesh M [--anim A] [--time T] [--backend NAME] [--mode MODE] [--skeleton]\n"
+    "         [--select JOINT] [--size WxH] [--texture PNG] [--timings] --out FRAME.png\n"
+    "                            offscreen OpenGL image; MODE shaded | wireframe |\n"
+    "                            weights:JOINT | dominant | influences | weight-error\n"
+    "                            (JOINT: name or index). Needs a display: xvfb-run -a\n"
+#endif
     "\n"
     "FILE: .basemesh (its .skeleton beside it is read too), .skeleton, .animation.\n";
 
@@ -37,6 +44,9 @@ int main(int argc, char** argv) {
     if (command == "skin") return cli::runSkin(args);
     if (command == "convert") return cli::runConvert(args);
     if (command == "backends") return cli::runBackends(args);
+#if SKIN_HAVE_RENDER
+    if (command == "render") return cli::runRender(args);
+#endif
     std::fprintf(stderr, "skinspect-cli: unknown command '%s'\n\n%s", command.c_str(), kHelp);
     return 2;
 }

@@ -12,6 +12,11 @@
 #include "core/io/obj_writer.h"
 #include "core/sampling.h"
 #include "core/skinning_backend.h"
+#if SKIN_HAVE_RENDER
+#include "app/cli/gl_session.h"
+#include "render/gpu_backends.h"
+#include "render/offscreen.h"
+#endif
 
 namespace cli {
 namespace {
@@ -23,6 +28,16 @@ constexpr const char* kUsage =
 int fail(const std::string& message) {
     std::fprintf(stderr, "skinspect-cli skin: %s\n", message.c_str());
     return 2;
+}
+
+// The CPU backends, plus the GPU ones when the CLI is built with render/.
+core::BackendRegistry backendRegistry() {
+    core::BackendRegistry registry;
+    core::registerCpuBackends(registry);
+#if SKIN_HAVE_RENDER
+    render::registerGpuBackends(registry);
+#endif
+    return registry;
 }
 
 }  // namespace
@@ -53,9 +68,18 @@ int runSkin(const std::vector<std::string>& args) {
         what = "'" + anim->name() + "' at " + std::to_string(time) + " s";
     }
 
-    core::BackendRegistry registry;
-    core::registerCpuBackends(registry);
+    const core::BackendRegistry registry = backendRegistry();
     const std::string backendName = o.value("backend").value_or("cpu-lbs-seed");
+#if SKIN_HAVE_RENDER
+    // GPU backends skin in the current OpenGL context: make one first (it must outlive the
+    // backend, hence declared before it).
+    std::unique_ptr<render::OffscreenContext> context;
+    if (const core::BackendInfo* info = registry.find(backendName);
+        info && info->device == core::SkinningDevice::Gpu) {
+        context = makeOffscreenContext(error);
+        if (!context) return fail(error);
+    }
+#endif
     std::unique_ptr<core::SkinningBackend> backend = registry.create(backendName);
     if (!backend) {
         std::string names;
@@ -75,8 +99,7 @@ int runSkin(const std::vector<std::string>& args) {
 }
 
 int runBackends(const std::vector<std::string>&) {
-    core::BackendRegistry registry;
-    core::registerCpuBackends(registry);
+    const core::BackendRegistry registry = backendRegistry();
     for (const core::BackendInfo& info : registry.list())
         std::printf("%-16s %-4s %-16s %s\n", info.name.c_str(), core::toString(info.device),
                     core::toString(info.method), info.description.c_str());

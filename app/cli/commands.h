@@ -12,5 +12,7 @@ int runCheck(const std::vector<std::string>& args);
 int runSkin(const std::vector<std::string>& args);
 int runConvert(const std::vector<std::string>& args);
 int runBackends(const std::vector<std::string>& args);
+// Built only with render/ (SKIN_HAVE_RENDER): offscreen OpenGL render to an image.
+int runRender(const std::vector<std::string>& args);
 
 }  // namespace cli

@@ -1,0 +1,178 @@
+// skinspect-cli render --mesh M [--anim A] [--time T] [--backend B] [--mode MODE]
+//                      [--skeleton] [--select JOINT] [--size WxH] [--texture PNG]
+//                      [--yaw DEG] [--pitch DEG] [--samples N] [--repeat N] [--timings]
+//                      [--unlit] [--once] [--nearest] --out frame.png
+// Renders the character offscreen (OpenGL 3.3 core; under Xvfb on headless machines) and
+// writes the image. MODE: shaded | wireframe | weights:JOINT | dominant | influences |
+// weight-error; JOINT is a joint name or index.
+
+#include <QImage>
+#include <QString>
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/cli/commands.h"
+#include "app/cli/gl_session.h"
+#include "app/cli/options.h"
+#include "core/io/animation_io.h"
+#include "core/sampling.h"
+#include "render/gpu_backends.h"
+#include "render/offscreen.h"
+
+namespace cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: skinspect-cli render --mesh M [--anim A] [--time T] [--backend NAME]\n"
+    "       [--mode shaded|wireframe|weights:JOINT|dominant|influences|weight-error]\n"
+    "       [--skeleton] [--select JOINT] [--size WxH] [--texture PNG] [--yaw DEG] [--pitch DEG]\n"
+    "       [--samples N] [--repeat N] [--timings] [--unlit] [--once] [--nearest] --out frame.png\n";
+
+int fail(const std::string& message) {
+    std::fprintf(stderr, "skinspect-cli render: %s\n", message.c_str());
+    return 2;
+}
+
+bool parseInt(const std::string& text, int& out) {
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, out);
+    return ec == std::errc() && ptr == end;
+}
+
+// A joint name, or an index in range; -1 when neither.
+int resolveJoint(const core::Skeleton& skeleton, const std::string& text) {
+    if (const int byName = skeleton.findJoint(text); byName >= 0) return byName;
+    int index = -1;
+    return parseInt(text, index) && index >= 0 && index < skeleton.jointCount() ? index : -1;
+}
+
+bool parseSize(const std::string& text, QSize& out) {
+    const size_t x = text.find('x');
+    int w = 0, h = 0;
+    if (x == std::string::npos || !parseInt(text.substr(0, x), w) || !parseInt(text.substr(x + 1), h)) return false;
+    out = QSize(w, h);
+    return w > 0 && h > 0 && w <= 8192 && h <= 8192;
+}
+
+// --mode, with weights:JOINT resolved against the skeleton. Empty string on success.
+std::string parseMode(const std::string& text, const core::Skeleton& skeleton, render::DrawOptions& draw) {
+    const size_t colon = text.find(':');
+    const auto mode = render::displayModeFromString(text.substr(0, colon));
+    if (!mode) return "--mode: unknown mode '" + text + "'";
+    draw.mode = *mode;
+    if (*mode != render::DisplayMode::Weights) return colon == std::string::npos ? "" : "--mode: only weights takes a joint";
+    if (colon == std::string::npos) return "--mode weights needs a joint: weights:JOINT (name or index)";
+    draw.weightJoint = resolveJoint(skeleton, text.substr(colon + 1));
+    return draw.weightJoint < 0 ? "--mode: no joint '" + text.substr(colon + 1) + "'" : "";
+}
+
+// --texture, else data_skinning's layout (mesh/X.basemesh beside texture/texture.png), else
+// a texture.png next to the mesh; a null image means the generated checker.
+QImage findTexture(const Options& o, const std::string& meshPath, std::string& used) {
+    namespace fs = std::filesystem;
+    std::vector<fs::path> candidates;
+    if (const auto t = o.value("texture")) candidates.push_back(*t);
+    const fs::path dir = fs::path(meshPath).parent_path();
+    candidates.push_back(dir / ".." / "texture" / "texture.png");
+    candidates.push_back(dir / "texture.png");
+    for (const fs::path& p : candidates) {
+        if (!fs::exists(p)) continue;
+        QImage image(QString::fromStdString(p.string()));
+        if (!image.isNull()) {
+            used = p.lexically_normal().string();
+            return image;
+        }
+    }
+    used = "generated checker";
+    return {};
+}
+
+// Everything of RenderOptions that comes straight from the flags. Empty string on success.
+std::string readRenderOptions(const Options& o, const core::Skeleton& skeleton, render::RenderOptions& r) {
+    std::string error;
+    r.backend = o.value("backend").value_or(render::kGpuLbsSeed);
+    if (const auto m = o.value("mode")) error = parseMode(*m, skeleton, r.draw);
+    if (!error.empty()) return error;
+    r.draw.skeleton = o.has("skeleton");
+    r.draw.lit = !o.has("unlit");
+    if (const auto s = o.value("select")) {
+        r.draw.selectedJoint = resolveJoint(skeleton, *s);
+        if (r.draw.selectedJoint < 0) return "--select: no joint '" + *s + "'";
+        r.draw.skeleton = true;  // a selection is only visible on the skeleton
+    }
+    if (const auto s = o.value("size"); s && !parseSize(*s, r.size)) return "--size: expected WxH, got '" + *s + "'";
+    r.yawDeg = static_cast<float>(o.number("yaw", error).value_or(r.yawDeg));
+    r.pitchDeg = static_cast<float>(o.number("pitch", error).value_or(r.pitchDeg));
+    r.samples = static_cast<int>(o.number("samples", error).value_or(r.samples));
+    r.repeat = static_cast<int>(o.number("repeat", error).value_or(1));
+    return error;
+}
+
+// The pose: bind pose without --anim, else the clip sampled at --time.
+bool readPose(const Options& o, const core::Character& character, core::Pose& pose,
+              std::string& what, std::string& error) {
+    pose = character.bindPose;
+    what = "bind pose";
+    const auto animPath = o.value("anim");
+    if (!animPath) return true;
+    const double time = o.number("time", error).value_or(0.0);
+    if (!error.empty()) return false;
+    core::Report report;
+    std::optional<core::Animation> anim =
+        core::io::readAnimationFile(*animPath, character.skeleton.jointCount(), report);
+    if (!anim || !core::checkAnimationFits(character, *anim, *animPath, report)) {
+        error = report.text();
+        return false;
+    }
+    core::SampleOptions options;
+    options.looping = !o.has("once");
+    options.interpolation = o.has("nearest") ? core::Interpolation::Nearest : core::Interpolation::Slerp;
+    core::sample(*anim, time, options, pose);
+    what = "'" + anim->name() + "' at " + std::to_string(time) + " s";
+    return true;
+}
+
+void printTimings(const render::FrameStats& s, const render::OffscreenContext& context) {
+    std::printf("timings (%d frames, %s): skin %.3f ms, upload %.3f ms, draw %.3f ms, gpu %s, frame %.3f ms\n",
+                s.frames, qPrintable(context.description()), s.skinMs, s.uploadMs, s.drawMs,
+                s.gpuMs < 0 ? "n/a" : (std::to_string(s.gpuMs) + " ms").c_str(), s.frameMs);
+}
+
+}  // namespace
+
+int runRender(const std::vector<std::string>& args) {
+    const Options o = parseOptions(args,
+                                   {"mesh", "anim", "time", "backend", "mode", "select", "size", "out",
+                                    "texture", "yaw", "pitch", "samples", "repeat"},
+                                   {"skeleton", "timings", "unlit", "once", "nearest"});
+    if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
+    if (!o.value("mesh") || !o.value("out")) return fail(std::string("--mesh and --out are required\n") + kUsage);
+    core::Report report;
+    std::optional<core::Character> character = core::loadCharacter(*o.value("mesh"), report);
+    if (!character) return fail(report.text());
+    render::RenderOptions options;
+    std::string error = readRenderOptions(o, character->skeleton, options);
+    if (!error.empty()) return fail(error);
+    if (!render::allBackends().find(options.backend)) return fail("unknown backend '" + options.backend + "'");
+    core::Pose pose;
+    std::string what, textureUsed;
+    if (!readPose(o, *character, pose, what, error)) return fail(error);
+    options.texture = findTexture(o, *o.value("mesh"), textureUsed);
+    render::FrameStats stats;
+    options.stats = &stats;
+
+    std::unique_ptr<render::OffscreenContext> context = makeOffscreenContext(error);
+    if (!context) return fail(error);
+    QImage image;
+    QString why;
+    if (!render::renderToImage(*character, pose, options, image, &why)) return fail(why.toStdString());
+    if (!image.save(QString::fromStdString(*o.value("out")))) return fail("cannot write " + *o.value("out"));
+    std::printf("wrote %s: %dx%d, %s, %s, backend %s, mode %s, texture %s\n", o.value("out")->c_str(),
+                image.width(), image.height(), character->name.c_str(), what.c_str(), options.backend.c_str(),
+                render::toString(options.draw.mode), textureUsed.c_str());
+    if (o.has("timings")) printTimings(stats, *context);
+    return 0;
+}
+
+}  // namespace cli

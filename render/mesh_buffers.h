@@ -1,0 +1,68 @@
+#pragma once
+// render::MeshBuffers: a skinned mesh on the GPU. One static interleaved vertex buffer with
+// the seed's per-vertex skinning data (4 x (joint, weight, local xyz), uv, bind normal),
+// index buffers for the triangles and for the polygon edges (wireframe shows the file's
+// quads, not the triangulation), and one streaming buffer for CPU-deformed positions and
+// normals, all in one vertex array. Move-only; empty state without a context.
+//
+// Attribute locations are fixed here and in shaders/skinner.vert (keep both in sync).
+
+#include <QString>
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <span>
+
+#include "core/skinned_mesh.h"
+#include "render/gl_buffer.h"
+#include "render/vertex_array.h"
+
+namespace render {
+
+// Slots per vertex the GPU path carries (the seed format's count).
+inline constexpr int kGpuInfluences = 4;
+
+namespace attrib {
+inline constexpr unsigned kJoints = 0;      // uvec4
+inline constexpr unsigned kWeights = 1;     // vec4
+inline constexpr unsigned kLocal0 = 2;      // vec3 x 4: locations 2..5
+inline constexpr unsigned kUv = 6;          // vec2
+inline constexpr unsigned kBindNormal = 7;  // vec3
+inline constexpr unsigned kPosition = 8;    // vec3, streamed (CPU backends)
+inline constexpr unsigned kNormal = 9;      // vec3, streamed (CPU backends)
+}  // namespace attrib
+
+class MeshBuffers {
+public:
+    // Uploads `mesh` (context current). Meshes with more than kGpuInfluences slots keep
+    // their kGpuInfluences largest weights for the overlays (not renormalised). False with
+    // *error when no context is current or the mesh is empty.
+    bool create(const core::SkinnedMesh& mesh, QString* error);
+    void release();
+    bool isCreated() const { return m_vao.isCreated(); }
+
+    int vertexCount() const { return m_vertexCount; }
+    // Streams CPU-deformed data (vertexCount() entries each) into the stream buffer:
+    // orphan + write, same buffer every frame.
+    void uploadDeformed(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals);
+
+    void bind() const { m_vao.bind(); }
+    // Draw calls; the vertex array must be bound.
+    void drawTriangles() const;
+    void drawEdges() const;
+    void drawPoints() const;  // every vertex once (transform feedback capture)
+
+private:
+    bool uploadStatic(const core::SkinnedMesh& mesh);
+    void setupAttributes();
+
+    VertexArray m_vao;
+    Buffer m_static;
+    Buffer m_stream;
+    Buffer m_triangles;
+    Buffer m_edges;
+    int m_vertexCount = 0;
+    int m_triangleIndices = 0;
+    int m_edgeIndices = 0;
+};
+
+}  // namespace render

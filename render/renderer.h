@@ -1,0 +1,132 @@
+#pragma once
+// render::Renderer: draws a skinned character for a pose into the bound framebuffer, and
+// owns every GL resource that takes (conventions item 8). It is what the viewport widget
+// (ui/) and the offscreen renderer drive:
+//
+//   initializeGL():  renderer.initialize(&error); renderer.setCharacter(character, &error);
+//                    connect(context(), &QOpenGLContext::aboutToBeDestroyed, ...cleanup...)
+//   resizeGL(w, h):  renderer.resize(w * dpr, h * dpr);
+//   paintGL():       renderer.draw(pose, drawOptions, camera);
+//   cleanup():       makeCurrent(); renderer.cleanup(); doneCurrent();  (also from ~Widget)
+//
+// Constructing and destroying a Renderer needs no context; every other method except the
+// pure helpers (project...) requires the context it was initialised in to be current.
+// Backends come from render::allBackends() (CPU ones skin on the CPU and stream the result;
+// gpu-lbs-seed deforms in the vertex shader from the same static buffer).
+
+#include <QImage>
+#include <QMetaObject>
+#include <QString>
+#include <glm/vec2.hpp>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/character.h"
+#include "core/pose.h"
+#include "core/skinning_backend.h"
+#include "render/camera.h"
+#include "render/gpu_timer.h"
+#include "render/joint_block.h"
+#include "render/mesh_buffers.h"
+#include "render/render_options.h"
+#include "render/skeleton_overlay.h"
+#include "render/skinner_program.h"
+#include "render/texture.h"
+
+class QOpenGLContext;
+class QSurface;
+
+namespace render {
+
+class Renderer {
+public:
+    Renderer();
+    ~Renderer();  // calls cleanup() when a context is current
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Creates the texture (checker until setTexture()), timer and base programs. False with
+    // *error when the context is missing or below 3.3, or a shader does not build.
+    bool initialize(QString* error);
+    // Releases every GL resource; the renderer is back to its constructed state.
+    void cleanup();
+    // Calls cleanup() when `context` is about to be destroyed, making it current on
+    // `surface` first (the signal may come while another context is current). For owners
+    // without their own cleanup slot (QOpenGLWindow, offscreen); replaces an earlier
+    // connection, and the destructor disconnects.
+    void cleanupOnDestroy(QOpenGLContext* context, QSurface* surface);
+    bool isInitialized() const { return m_initialized; }
+
+    // Uploads `character` and prepares the current backend for it. The renderer copies what
+    // it needs; `character` need not outlive it.
+    bool setCharacter(const core::Character& character, QString* error);
+    void clearCharacter();
+    bool hasCharacter() const { return m_mesh.isCreated(); }
+    // Selects a backend by name (render::allBackends()) and prepares it for `character`
+    // (the one given to setCharacter()).
+    bool setBackend(const std::string& name, const core::Character& character, QString* error);
+    const std::string& backendName() const { return m_backendName; }
+    bool backendIsGpu() const { return !m_cpuBackend; }
+
+    // The colour texture (null image: the generated checker). False without a context.
+    bool setTexture(const QImage& image);
+    // Rebuilds all programs from the shader files (hot reload); on failure the old
+    // programs stay in use and *error says why.
+    bool reloadShaders(QString* error);
+
+    // Size of the target in device pixels (glViewport and aspect).
+    void resize(int width, int height);
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+
+    // Clears and draws the character in `pose` (its joint count); with no character only
+    // the background (true). False when the pose does not fit or a shader failed, with
+    // errorString() saying why (cleared by the next successful draw).
+    bool draw(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera);
+    const FrameStats& lastFrameStats() const { return m_stats; }
+    // Waits for this frame's GPU timer result (offscreen use; the viewport need not).
+    double waitGpuTime() { return m_stats.gpuMs = m_timer.collect(true); }
+    QString errorString() const { return m_error; }
+
+    // Picking helpers (pure, no GL): joint `joint` of `pose` in pixels (x right, y down,
+    // z depth), and the joint nearest to `pixel` within `radiusPx` (-1 when none; the
+    // front-most wins among those within the radius).
+    glm::vec3 projectJoint(const core::Pose& pose, int joint, const OrbitCamera& camera) const;
+    int pickJoint(const core::Pose& pose, const OrbitCamera& camera, const glm::vec2& pixel,
+                  float radiusPx) const;
+
+private:
+    ShaderProgram* program(const SkinnerVariant& variant);
+    bool skinFrame(const core::Pose& pose);
+    bool drawMesh(const DrawOptions& options, const OrbitCamera& camera);
+    void setFrameUniforms(const ShaderProgram& p, const DrawOptions& o, const OrbitCamera& c) const;
+
+    bool m_initialized = false;
+    QMetaObject::Connection m_destroyConnection;
+    QString m_error;
+    int m_width = 1, m_height = 1;
+
+    std::string m_backendName = "gpu-lbs-seed";
+    std::unique_ptr<core::SkinningBackend> m_cpuBackend;  // null for a GPU backend
+    std::vector<glm::vec3> m_positions;  // CPU backend output, vertexCount
+    std::vector<glm::vec3> m_normals;
+    std::vector<glm::quat> m_bindOrientations;
+    std::vector<glm::quat> m_normalRotations;
+    int m_jointCount = 0;
+
+    MeshBuffers m_mesh;
+    JointBlock m_joints;
+    Texture m_texture;
+    SkeletonOverlay m_skeleton;
+    GpuTimer m_timer;
+    struct CachedProgram {
+        SkinnerVariant variant;
+        ShaderProgram program;
+    };
+    std::vector<CachedProgram> m_programs;
+    FrameStats m_stats;
+};
+
+}  // namespace render

@@ -1,0 +1,81 @@
+#pragma once
+// render::ShaderProgram: a linked GLSL program built from shaders/ files plus #define
+// variants (conventions item 9), move-only RAII around QOpenGLShaderProgram.
+//
+// Sources carry no #version line: build() prepends "#version 330 core", one "#define" line
+// per entry of ProgramDesc::defines and "#line 1", so compiler messages keep the file's own
+// line numbers. Failure returns false with an error naming the file, the variant and the
+// driver's log; the previously linked program (if any) is kept, so a hot reload that does
+// not compile leaves the last good shader running.
+
+#include <QByteArray>
+#include <QList>
+#include <QString>
+#include <QStringList>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <memory>
+#include <optional>
+
+class QOpenGLShaderProgram;
+
+namespace render {
+
+struct ShaderSource {
+    QString name;     // for messages, e.g. "shaders/skinner.vert"
+    QByteArray text;  // GLSL without #version
+};
+
+struct ProgramDesc {
+    ShaderSource vertex;
+    ShaderSource fragment;
+    std::optional<ShaderSource> geometry;
+    QStringList defines;                  // "MODE_WEIGHTS", "MAX_JOINTS 64", ...
+    QList<QByteArray> feedbackVaryings;   // captured interleaved when non-empty
+};
+
+// Reads shader `file` ("skinner.vert") from the resources compiled into the binary
+// (":/shaders/skinner.vert"). Debug builds read $SKINSPECT_SHADER_DIR/<file> instead when
+// that variable is set (hot reload from the source tree). False with an error naming the
+// file when it does not exist.
+bool loadShaderFile(const QString& file, ShaderSource& out, QString* error);
+
+// The text actually compiled for `source` with `defines` (exposed for tests and logs).
+QByteArray composeShaderText(const ShaderSource& source, const QStringList& defines);
+
+class ShaderProgram {
+public:
+    ShaderProgram();
+    ~ShaderProgram();
+    ShaderProgram(const ShaderProgram&) = delete;
+    ShaderProgram& operator=(const ShaderProgram&) = delete;
+    ShaderProgram(ShaderProgram&&) noexcept;
+    ShaderProgram& operator=(ShaderProgram&&) noexcept;
+
+    // Compiles and links (context current). On failure returns false, sets *error (when
+    // non-null) to "<file> [defines]: compile failed:\n<log>" or "...: link failed:\n<log>",
+    // and keeps the program linked before, if any.
+    bool build(const ProgramDesc& desc, QString* error);
+    void release();
+    bool isLinked() const { return m_program != nullptr; }
+    unsigned programId() const;
+
+    void bind() const;
+    // Uniform setters by name (a missing uniform, optimised out, is silently ignored).
+    void setUniform(const char* name, int value) const;
+    void setUniform(const char* name, float value) const;
+    void setUniform(const char* name, const glm::vec2& value) const;
+    void setUniform(const char* name, const glm::vec3& value) const;
+    void setUniform(const char* name, const glm::vec4& value) const;
+    void setUniform(const char* name, const glm::mat4& value) const;
+    // Binds uniform block `block` to binding point `binding` (GLSL 330 has no
+    // layout(binding)). Returns false when the program has no such block.
+    bool bindUniformBlock(const char* block, unsigned binding) const;
+
+private:
+    std::unique_ptr<QOpenGLShaderProgram> m_program;
+};
+
+}  // namespace render

@@ -1,0 +1,78 @@
+// Shading of the skinned mesh. Variants (#defines prepended by render::ShaderProgram):
+//   (none)             textured, directional + ambient light
+//   MODE_WEIGHTS       heatmap of u_joint's weight: viridis, zero weight neutral grey
+//   MODE_DOMINANT      colour of the largest-weight joint
+//   MODE_INFLUENCES    number of non-zero weights (1 blue .. 4 red)
+//   MODE_WEIGHT_ERROR  |sum of weights - 1|, grey (exact) to red (>= 1e-2)
+//   WIREFRAME_PASS     the polygon edges drawn over the shaded mesh, flat u_lineColor
+// Overlay colours are lit more softly than the texture (u_lit = 0 turns light off, for
+// pixel-exact tests) so the ramp stays readable in shadow.
+
+in vec3 tf_position;
+in vec3 tf_normal;
+in vec2 v_uv;
+in float v_weight;
+in vec3 v_color;
+in float v_error;
+
+uniform sampler2D u_texture;
+uniform vec3 u_eye;         // world eye position
+uniform vec3 u_lightDir;    // world, unit, from the surface towards the light
+uniform int u_lit;          // 0: unlit overlays (tests)
+uniform vec4 u_lineColor;   // WIREFRAME_PASS
+
+out vec4 fragColor;
+
+// matplotlib viridis at t = 0, 0.1, ..., 1; render/color_ramps.cpp holds the same table.
+vec3 viridis(float t) {
+    const vec3 stops[11] = vec3[11](
+        vec3(0.267004, 0.004874, 0.329415), vec3(0.282623, 0.140926, 0.457517),
+        vec3(0.253935, 0.265254, 0.529983), vec3(0.206756, 0.371758, 0.553117),
+        vec3(0.163625, 0.471133, 0.558148), vec3(0.127568, 0.566949, 0.550556),
+        vec3(0.134692, 0.658636, 0.517649), vec3(0.266941, 0.748751, 0.440573),
+        vec3(0.477504, 0.821444, 0.318195), vec3(0.741388, 0.873449, 0.149561),
+        vec3(0.993248, 0.906157, 0.143936));
+    float s = clamp(t, 0.0, 1.0) * 10.0;
+    int i = min(int(s), 9);
+    return mix(stops[i], stops[i + 1], s - float(i));
+}
+
+vec3 baseColor() {
+#if defined(MODE_WEIGHTS)
+    // Interpolated weights are exactly 0 only inside all-zero triangles.
+    return v_weight <= 0.0 ? vec3(0.42, 0.42, 0.44) : viridis(v_weight);
+#elif defined(MODE_DOMINANT) || defined(MODE_INFLUENCES)
+    return v_color;
+#elif defined(MODE_WEIGHT_ERROR)
+    float t = clamp((log(max(v_error, 1e-12)) / log(10.0) + 6.0) / 4.0, 0.0, 1.0);
+    return mix(vec3(0.78, 0.78, 0.76), vec3(0.90, 0.10, 0.08), t);
+#else
+    return texture(u_texture, v_uv).rgb;
+#endif
+}
+
+// Blinn-Phong key light + a dim fill from below-behind + ambient. Two-sided: faces seen
+// from behind (open meshes, inverted windings) are lit with the flipped normal.
+vec3 lighting(vec3 base, float ambient, float diffuse) {
+    vec3 n = normalize(tf_normal);
+    if (!gl_FrontFacing) n = -n;
+    vec3 v = normalize(u_eye - tf_position);
+    float key = max(dot(n, u_lightDir), 0.0);
+    float fill = max(dot(n, -u_lightDir * vec3(1.0, -1.0, 1.0)), 0.0) * 0.25;
+    float spec = pow(max(dot(n, normalize(u_lightDir + v)), 0.0), 48.0) * 0.18;
+    return base * (ambient + diffuse * (key + fill)) + vec3(spec) * step(0.0, key);
+}
+
+void main() {
+#ifdef WIREFRAME_PASS
+    fragColor = u_lineColor;
+#else
+    vec3 base = baseColor();
+#if defined(MODE_WEIGHTS) || defined(MODE_DOMINANT) || defined(MODE_INFLUENCES) || defined(MODE_WEIGHT_ERROR)
+    vec3 color = u_lit != 0 ? lighting(base, 0.55, 0.5) : base;
+#else
+    vec3 color = lighting(base, 0.22, 0.8);
+#endif
+    fragColor = vec4(clamp(color, 0.0, 1.0), 1.0);
+#endif
+}

@@ -1,0 +1,54 @@
+#pragma once
+// Shared by the OpenGL tests in tests/render/ (label gl).
+//
+// They must run, never skip, where a display exists (CI runs them under xvfb-run with
+// Mesa llvmpipe): there a context that cannot be made is a failure. Only without any
+// display (a bare local shell) do they QSKIP, with the reason. Qt's xcb plugin aborts when
+// it cannot connect, so without a display the main() below picks the "offscreen" platform
+// first (it builds QGuiApplication but offers no OpenGL here), and the skip happens in
+// initTestCase().
+
+#include <QGuiApplication>
+#include <QtTest>
+#include <cstdlib>
+
+#include "render/offscreen.h"
+
+namespace gltest {
+
+inline bool hasEnv(const char* name) {
+    const char* v = std::getenv(name);
+    return v && *v;
+}
+
+// True when the environment promises a display: GL must then work.
+inline bool& displayPromised() {
+    static bool promised = false;
+    return promised;
+}
+
+inline void preparePlatform() {
+    displayPromised() = hasEnv("DISPLAY") || hasEnv("WAYLAND_DISPLAY") || hasEnv("QT_QPA_PLATFORM");
+    if (!displayPromised()) qputenv("QT_QPA_PLATFORM", "offscreen");
+}
+
+}  // namespace gltest
+
+// Creates `context` (a render::OffscreenContext) or fails / skips as described above.
+#define SKIN_REQUIRE_GL(context)                                                              \
+    do {                                                                                      \
+        QString glError_;                                                                     \
+        if (!(context).create(&glError_)) {                                                   \
+            if (gltest::displayPromised()) QFAIL(qPrintable(glError_));                       \
+            QSKIP(qPrintable("no display (DISPLAY unset; run under xvfb-run -a): " + glError_)); \
+        }                                                                                     \
+    } while (0)
+
+#define SKIN_GL_TEST_MAIN(TestClass)                  \
+    int main(int argc, char** argv) {                 \
+        gltest::preparePlatform();                    \
+        QGuiApplication app(argc, argv);              \
+        TestClass test;                               \
+        QTEST_SET_MAIN_SOURCE_PATH                    \
+        return QTest::qExec(&test, argc, argv);       \
+    }

@@ -1,0 +1,138 @@
+// skinspect-cli with OpenGL, end to end: `render` writes the image for every mode, `skin
+// --backend gpu-lbs-seed` matches the CPU's OBJ, `backends` lists the GPU backend, and
+// bad arguments or a missing display give a sentence and exit code 2 (never a crash).
+
+#include <QImage>
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "test_config.h"
+
+namespace {
+
+struct Result {
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+Result runCli(const QStringList& args, const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment()) {
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.start(SKIN_CLI_PATH, args);
+    if (!p.waitForFinished(120000)) qFatal("skinspect-cli did not finish");
+    Result r;
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;  // -2: crashed
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+QString data(const char* name) { return QString(SKIN_TEST_DATA_DIR) + "/" + name; }
+
+bool displayPromised() {
+    return qEnvironmentVariableIsSet("DISPLAY") || qEnvironmentVariableIsSet("WAYLAND_DISPLAY");
+}
+
+}  // namespace
+
+class TstCliRender : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() {
+        if (!displayPromised()) QSKIP("no display (DISPLAY unset): run under xvfb-run -a");
+        QVERIFY(m_dir.isValid());
+    }
+
+    void backendsListsGpu() {
+        const Result r = runCli({"backends"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.out.contains("gpu-lbs-seed") && r.out.contains("cpu-lbs-seed"), qPrintable(r.out));
+    }
+
+    void renderModes_data() {
+        QTest::addColumn<QStringList>("extra");
+        QTest::newRow("shaded") << QStringList{};
+        QTest::newRow("wireframe-cpu") << QStringList{"--mode", "wireframe", "--backend", "cpu-lbs-seed"};
+        QTest::newRow("weights-by-name") << QStringList{"--mode", "weights:elbow"};
+        QTest::newRow("weights-by-index") << QStringList{"--mode", "weights:2"};
+        QTest::newRow("dominant-skeleton") << QStringList{"--mode", "dominant", "--skeleton", "--select", "wrist"};
+        QTest::newRow("influences") << QStringList{"--mode", "influences"};
+        QTest::newRow("weight-error") << QStringList{"--mode", "weight-error", "--timings"};
+    }
+
+    void renderModes() {
+        QFETCH(QStringList, extra);
+        const QString out = m_dir.filePath(QString(QTest::currentDataTag()) + ".png");
+        const Result r = runCli(QStringList{"render", "--mesh", data("arm.basemesh"), "--anim", data("arm_bend.animation"),
+                                            "--time", "0.3", "--size", "200x150", "--out", out} + extra);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains("wrote"), qPrintable(r.out));
+        if (extra.contains("--timings")) QVERIFY2(r.out.contains("timings ("), qPrintable(r.out));
+        const QImage image(out);
+        QCOMPARE(image.size(), QSize(200, 150));
+        int covered = 0;  // pixels that are not the background (the corner's colour)
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) covered += image.pixel(x, y) != image.pixel(0, 0);
+        QVERIFY2(covered > image.width() * image.height() / 50, qPrintable(QString::number(covered)));
+    }
+
+    void renderErrors_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        const QString mesh = data("arm.basemesh");
+        QTest::newRow("mode") << QStringList{"--mesh", mesh, "--mode", "xray", "--out", "x.png"} << "unknown mode 'xray'";
+        QTest::newRow("joint") << QStringList{"--mesh", mesh, "--mode", "weights:knee", "--out", "x.png"} << "no joint 'knee'";
+        QTest::newRow("no-joint") << QStringList{"--mesh", mesh, "--mode", "weights", "--out", "x.png"} << "weights:JOINT";
+        QTest::newRow("size") << QStringList{"--mesh", mesh, "--size", "big", "--out", "x.png"} << "expected WxH";
+        QTest::newRow("backend") << QStringList{"--mesh", mesh, "--backend", "warp", "--out", "x.png"} << "unknown backend 'warp'";
+        QTest::newRow("no-out") << QStringList{"--mesh", mesh} << "--mesh and --out are required";
+    }
+
+    void renderErrors() {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        const Result r = runCli(QStringList{"render"} + args);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+    }
+
+    void noDisplayIsAClearError() {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove("DISPLAY");
+        env.remove("WAYLAND_DISPLAY");
+        env.remove("QT_QPA_PLATFORM");
+        const Result r = runCli({"render", "--mesh", data("arm.basemesh"), "--out", m_dir.filePath("n.png")}, env);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("cannot create an OpenGL 3.3 context"), qPrintable(r.err));
+    }
+
+    void gpuSkinMatchesCpuObj() {
+        const QString gpu = m_dir.filePath("gpu.obj"), cpu = m_dir.filePath("cpu.obj");
+        const QStringList common{"skin", "--mesh", data("arm.basemesh"), "--anim", data("arm_bend.animation"), "--time", "0.23"};
+        Result r = runCli(common + QStringList{"--backend", "gpu-lbs-seed", "--out", gpu});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        r = runCli(common + QStringList{"--backend", "cpu-lbs-seed", "--out", cpu});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QFile a(gpu), b(cpu);
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        const QList<QByteArray> la = a.readAll().split('\n'), lb = b.readAll().split('\n');
+        QCOMPARE(la.size(), lb.size());
+        double worst = 0.0;
+        for (qsizetype i = 0; i < la.size(); ++i) {
+            if (!la[i].startsWith("v ") && !la[i].startsWith("vn ")) continue;
+            const QList<QByteArray> ta = la[i].split(' '), tb = lb[i].split(' ');
+            for (int k = 1; k < 4; ++k) worst = std::max(worst, std::abs(ta[k].toDouble() - tb[k].toDouble()));
+        }
+        QVERIFY2(worst < 3e-5, qPrintable(QString::number(worst)));
+    }
+
+private:
+    QTemporaryDir m_dir;
+};
+
+QTEST_GUILESS_MAIN(TstCliRender)
+#include "tst_cli_render.moc"

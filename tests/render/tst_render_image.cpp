@@ -1,0 +1,270 @@
+// Offscreen images: the GPU and CPU backends draw the same picture (<= 1 % of pixels differ
+// by more than 2/255), the weights heatmap shows the expected ramp colour at vertices of
+// known weight, every display mode draws, and the skeleton shows through the mesh.
+
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QtTest>
+#include <filesystem>
+
+#include "render/renderer.h"
+
+#include "core/cpu_backends.h"
+#include "core/io/animation_io.h"
+#include "core/sampling.h"
+#include "gl_test_support.h"
+#include "render/color_ramps.h"
+#include "render/offscreen.h"
+#include "test_config.h"
+
+namespace {
+
+constexpr int kW = 320, kH = 240;
+
+int channelDiff(QRgb a, QRgb b) {
+    return std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))});
+}
+
+// Fraction of pixels whose largest channel difference exceeds `threshold`.
+double differingFraction(const QImage& a, const QImage& b, int threshold) {
+    int count = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x)
+            if (channelDiff(a.pixel(x, y), b.pixel(x, y)) > threshold) ++count;
+    return static_cast<double>(count) / (a.width() * a.height());
+}
+
+QRgb toRgb(const glm::vec3& c) {
+    return qRgb(qRound(c.r * 255.0f), qRound(c.g * 255.0f), qRound(c.b * 255.0f));
+}
+
+// The weight whose heatmap colour is nearest to `pixel`.
+float invertRamp(QRgb pixel) {
+    float best = 0.0f;
+    int bestDiff = 1 << 30;
+    for (int i = 1; i <= 1000; ++i) {
+        const QRgb c = toRgb(render::weightColor(i / 1000.0f));
+        const int d = channelDiff(c, pixel);
+        if (d < bestDiff) {
+            bestDiff = d;
+            best = i / 1000.0f;
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
+class TstRenderImage : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() {
+        SKIN_REQUIRE_GL(m_context);
+        core::Report report;
+        m_arm = core::loadCharacter(std::string(SKIN_TEST_DATA_DIR) + "/arm.basemesh", report);
+        QVERIFY2(m_arm, report.text().c_str());
+        auto anim = core::io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation",
+                                                m_arm->skeleton.jointCount(), report);
+        QVERIFY2(anim, report.text().c_str());
+        core::sample(*anim, 0.23, {}, m_bent);  // between keys: slerped joints
+    }
+
+    void gpuMatchesCpu_data() {
+        QTest::addColumn<QString>("mode");
+        QTest::addColumn<bool>("skeleton");
+        QTest::newRow("shaded") << "shaded" << false;
+        QTest::newRow("wireframe") << "wireframe" << false;
+        QTest::newRow("weights") << "weights" << false;
+        QTest::newRow("dominant") << "dominant" << false;
+        QTest::newRow("influences") << "influences" << false;
+        QTest::newRow("weight-error") << "weight-error" << false;
+        QTest::newRow("shaded+skeleton") << "shaded" << true;
+    }
+
+    void gpuMatchesCpu() {
+        QFETCH(QString, mode);
+        QFETCH(bool, skeleton);
+        render::RenderOptions options = baseOptions();
+        options.draw.mode = *render::displayModeFromString(mode.toStdString());
+        options.draw.weightJoint = 1;
+        options.draw.skeleton = skeleton;
+        options.draw.selectedJoint = 1;
+        options.backend = "gpu-lbs-seed";
+        const QImage gpu = render(m_bent, options);
+        options.backend = "cpu-lbs-seed";
+        const QImage cpu = render(m_bent, options);
+        QCOMPARE(gpu.size(), QSize(kW, kH));
+        const QImage background = render(m_bent, emptyOptions());
+        const double covered = differingFraction(gpu, background, 2);
+        QVERIFY2(covered > 0.05, qPrintable(QString("the mesh covers only %1 of the image").arg(covered)));
+        const double differ = differingFraction(gpu, cpu, 2);
+        qInfo("%s: %.4f %% of pixels differ by > 2/255 (mesh covers %.1f %%)", qPrintable(mode),
+              100.0 * differ, 100.0 * covered);
+        QVERIFY2(differ <= 0.01, qPrintable(QString::number(differ)));
+    }
+
+    // The shipped character (when data_skinning/ exists), mid-clip in every animation.
+    void gpuMatchesCpuShipped() {
+        const std::filesystem::path shipped = SKIN_SHIPPED_DATA_DIR;
+        if (!std::filesystem::exists(shipped / "mesh" / "body.basemesh"))
+            return;  // nothing shipped yet: the arm rows above cover the comparison
+        core::Report report;
+        auto body = core::loadCharacter(shipped / "mesh" / "body.basemesh", report);
+        QVERIFY2(body, report.text().c_str());
+        for (const auto& entry : std::filesystem::directory_iterator(shipped / "anim")) {
+            auto anim = core::io::readAnimationFile(entry.path(), body->skeleton.jointCount(), report);
+            QVERIFY2(anim, report.text().c_str());
+            core::Pose pose;
+            core::sample(*anim, anim->duration(true) * 0.5, {}, pose);
+            render::RenderOptions options = baseOptions();
+            options.draw.skeleton = true;
+            QImage gpu, cpu;
+            QString error;
+            QVERIFY2(render::renderToImage(*body, pose, options, gpu, &error), qPrintable(error));
+            options.backend = "cpu-lbs-seed";
+            QVERIFY2(render::renderToImage(*body, pose, options, cpu, &error), qPrintable(error));
+            const double differ = differingFraction(gpu, cpu, 2);
+            qInfo("%s: %.4f %% of pixels differ by > 2/255", entry.path().filename().c_str(), 100.0 * differ);
+            QVERIFY(differ <= 0.01);
+        }
+    }
+
+    // Unlit heatmap of the shoulder / elbow, seen from the front (+Z): vertices on the front
+    // line of the tube (segment 2 of each ring, at z = +0.2) in regions of constant weight.
+    void weightColours_data() {
+        QTest::addColumn<int>("joint");
+        QTest::addColumn<int>("ring");
+        QTest::addColumn<float>("weight");
+        QTest::newRow("shoulder-1") << 0 << 1 << 1.0f;     // x = 0.25, shoulder only
+        QTest::newRow("shoulder-0") << 0 << 6 << 0.0f;     // x = 1.5, elbow only
+        QTest::newRow("elbow-1") << 1 << 6 << 1.0f;
+        QTest::newRow("wrist-0") << 2 << 1 << 0.0f;
+        QTest::newRow("shoulder-half") << 0 << 4 << 0.5f;  // x = 1.0, mid blend
+        QTest::newRow("elbow-half") << 1 << 4 << 0.5f;
+    }
+
+    void weightColours() {
+        QFETCH(int, joint);
+        QFETCH(int, ring);
+        QFETCH(float, weight);
+        const int vertex = ring * 8 + 2;
+        const glm::vec3 p = m_arm->mesh.positions()[static_cast<size_t>(vertex)];
+        QCOMPARE(p.z, 0.2f);  // the front line, facing the camera
+        render::RenderOptions options = baseOptions();
+        options.samples = 0;  // exact pixel colours
+        options.draw.mode = render::DisplayMode::Weights;
+        options.draw.weightJoint = joint;
+        options.draw.lit = false;
+        options.camera = render::frameCharacter(*m_arm, m_arm->bindPose, 0.0f, 0.0f, float(kW) / kH);
+        const QImage image = render(m_arm->bindPose, options);
+        const glm::vec3 s = options.camera->project(p, kW, kH);
+        const QRgb pixel = image.pixel(int(s.x), int(s.y));
+        const QRgb expected = toRgb(render::weightColor(weight));
+        qInfo("vertex %d at pixel (%d, %d): got #%06x, expected #%06x", vertex, int(s.x), int(s.y),
+              pixel & 0xffffff, expected & 0xffffff);
+        if (weight == 0.0f || weight == 1.0f) {
+            QVERIFY2(channelDiff(pixel, expected) <= 3, "colour differs from the ramp");
+        } else {
+            // The weight changes along the tube, so read the weight back from the colour.
+            QVERIFY2(std::abs(invertRamp(pixel) - weight) < 0.04f, qPrintable(QString::number(invertRamp(pixel))));
+        }
+    }
+
+    void zeroWeightIsDistinct() {
+        // The zero colour is far from the ramp's low end, so "no influence" never reads as
+        // "a little influence".
+        QVERIFY(channelDiff(toRgb(render::weightColor(0.0f)), toRgb(render::weightColor(0.001f))) > 40);
+    }
+
+    void skeletonShowsThroughMesh() {
+        render::RenderOptions options = baseOptions();
+        options.samples = 0;
+        options.camera = render::frameCharacter(*m_arm, m_bent, 0.0f, 0.0f, float(kW) / kH);
+        const QImage plain = render(m_bent, options);
+        options.draw.skeleton = true;
+        const QImage withBones = render(m_bent, options);
+        // The elbow joint lies inside the tube: it must still change the picture.
+        const glm::vec3 s = options.camera->project(m_bent.positions[1], kW, kH);
+        const int diff = channelDiff(plain.pixel(int(s.x), int(s.y)), withBones.pixel(int(s.x), int(s.y)));
+        QVERIFY2(diff > 30, qPrintable(QString("the elbow changes the pixel by %1 only").arg(diff)));
+    }
+
+    // The per-frame API the viewport uses: one renderer, several frames, CPU streaming
+    // refreshed every frame, picking, and cleanup when the context goes away.
+    void rendererLifecycle() {
+        render::Renderer renderer;  // no context needed to construct
+        QVERIFY(!renderer.isInitialized());
+        QOffscreenSurface surface;
+        surface.setFormat(m_context.context()->format());
+        surface.create();
+        auto context = std::make_unique<QOpenGLContext>();
+        context->setFormat(m_context.context()->format());
+        QVERIFY(context->create() && context->makeCurrent(&surface));
+        QOpenGLFramebufferObject fbo(kW, kH, QOpenGLFramebufferObject::Depth);
+        QVERIFY(fbo.bind());
+        QString error;
+        QVERIFY2(renderer.initialize(&error), qPrintable(error));
+        QVERIFY2(renderer.setBackend("cpu-lbs-seed", *m_arm, &error), qPrintable(error));
+        QVERIFY2(renderer.setCharacter(*m_arm, &error), qPrintable(error));
+        renderer.resize(kW, kH);
+        const render::OrbitCamera camera = render::frameCharacter(*m_arm, m_bent, 0.0f, 0.0f, float(kW) / kH);
+        QVERIFY(renderer.draw(m_arm->bindPose, {}, camera));
+        const QImage first = fbo.toImage();
+        QVERIFY(renderer.draw(m_bent, {}, camera));
+        const QImage second = fbo.toImage();
+        QVERIFY(differingFraction(first, second, 2) > 0.01);  // the stream buffer was refreshed
+        // The wrist, projected, is picked back; far from every joint nothing is.
+        const glm::vec3 wrist = renderer.projectJoint(m_bent, 2, camera);
+        QCOMPARE(renderer.pickJoint(m_bent, camera, glm::vec2(wrist), 6.0f), 2);
+        QCOMPARE(renderer.pickJoint(m_bent, camera, glm::vec2(-50.0f, -50.0f), 6.0f), -1);
+        fbo.release();
+        renderer.cleanupOnDestroy(context.get(), &surface);
+        context.reset();  // aboutToBeDestroyed -> cleanup()
+        QVERIFY(!renderer.isInitialized());
+        QVERIFY(!renderer.hasCharacter());
+        QVERIFY(m_context.makeCurrent());
+    }
+
+    void badOptionsFail() {
+        render::RenderOptions options = baseOptions();
+        options.backend = "warp";
+        QImage image;
+        QString error;
+        QVERIFY(!render::renderToImage(*m_arm, m_bent, options, image, &error));
+        QVERIFY2(error.contains("unknown backend 'warp'"), qPrintable(error));
+        core::Pose wrong(2);
+        options.backend = "gpu-lbs-seed";
+        QVERIFY(!render::renderToImage(*m_arm, wrong, options, image, &error));
+        QVERIFY2(error.contains("joints"), qPrintable(error));
+    }
+
+private:
+    static render::RenderOptions baseOptions() {
+        render::RenderOptions options;
+        options.size = QSize(kW, kH);
+        return options;
+    }
+    // Same view, nothing drawn but the background (to measure the mesh's coverage).
+    render::RenderOptions emptyOptions() const {
+        render::RenderOptions options = baseOptions();
+        options.camera = render::frameCharacter(*m_arm, m_bent, options.yawDeg, options.pitchDeg, float(kW) / kH);
+        options.camera->target += glm::vec3(1000.0f);  // looks away from the arm
+        return options;
+    }
+
+    QImage render(const core::Pose& pose, const render::RenderOptions& options) {
+        QImage image;
+        QString error;
+        if (!render::renderToImage(*m_arm, pose, options, image, &error)) qWarning("%s", qPrintable(error));
+        return image;
+    }
+
+    render::OffscreenContext m_context;
+    std::optional<core::Character> m_arm;
+    core::Pose m_bent;
+};
+
+SKIN_GL_TEST_MAIN(TstRenderImage)
+#include "tst_render_image.moc"
