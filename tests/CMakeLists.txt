@@ -21,3 +21,44 @@ endforeach()
 skin_add_test(app ${CMAKE_CURRENT_SOURCE_DIR}/app/tst_cli.cpp Qt6::Core)
 target_compile_definitions(tst_cli PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>")
 add_dependencies(tst_cli skinspect-cli)
+
+# render/: the camera is pure math (label render); the OpenGL tests carry the label gl and
+# run in CI under xvfb-run (Mesa llvmpipe), where they must not skip.
+if(TARGET skinspect_render)
+    skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_camera.cpp skinspect_render)
+    foreach(unit gpu_skinning render_image shader_program)
+        skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_${unit}.cpp skinspect_render)
+        set_tests_properties(render.${unit} PROPERTIES LABELS "render;gl")
+    endforeach()
+    # skinspect-cli render / skin --backend gpu-lbs-seed, end to end.
+    skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_cli_render.cpp Qt6::Gui)
+    target_compile_definitions(tst_cli_render PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>")
+    add_dependencies(tst_cli_render skinspect-cli)
+    set_tests_properties(render.cli_render PROPERTIES LABELS "render;gl")
+endif()
+
+# ui: the Session and the models need no display (label ui); the main window tests drive
+# the real window with QTest input events and need one (labels ui;gl, xvfb-run in CI).
+if(TARGET skinspect_ui)
+    foreach(unit session joint_tree_model)
+        skin_add_test(ui ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_${unit}.cpp skinspect_ui)
+    endforeach()
+    file(GLOB SKIN_UI_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_main_window*.cpp)
+    foreach(test ${SKIN_UI_GL_TESTS})
+        get_filename_component(target ${test} NAME_WE)
+        string(REGEX REPLACE "^tst_" "" unit ${target})
+        skin_add_test(ui ${test} skinspect_ui)
+        set_tests_properties(ui.${unit} PROPERTIES LABELS "ui;gl")
+    endforeach()
+endif()
+
+# character/: the shipped character in data_skinning/ (tools/character_generator). The
+# regeneration test runs the generator (15-25 s) and compares every file byte for byte.
+skin_add_test(character ${CMAKE_CURRENT_SOURCE_DIR}/character/tst_shipped_character.cpp skinspect_core)
+if(TARGET skinspect-generate-character)
+    skin_add_test(character ${CMAKE_CURRENT_SOURCE_DIR}/character/tst_generator_output.cpp Qt6::Core)
+    target_compile_definitions(tst_generator_output PRIVATE
+        SKIN_CHARACTER_GENERATOR="$<TARGET_FILE:skinspect-generate-character>")
+    add_dependencies(tst_generator_output skinspect-generate-character)
+    set_tests_properties(character.generator_output PROPERTIES TIMEOUT 300)
+endif()
