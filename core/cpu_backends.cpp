@@ -51,6 +51,21 @@ protected:
         return true;
     }
 
+    // A job of type Job (SeedLbsJob or RigidJob) over this backend's data for one frame.
+    template <class Job>
+    Job makeJob(const Pose& pose, std::span<glm::vec3> positions, std::span<glm::vec3> normals) const {
+        Job job;
+        job.influencesPerVertex = m_influencesPerVertex;
+        job.influences = m_influences;
+        job.jointPositions = pose.positions;
+        job.jointOrientations = pose.orientations;
+        job.normalRotations = m_normalRotations;
+        job.bindNormals = m_bindNormals;
+        job.outPositions = positions;
+        job.outNormals = normals;
+        return job;
+    }
+
     bool m_prepared = false;
     int m_influencesPerVertex = kSeedInfluences;
     std::vector<Influence> m_influences;
@@ -66,16 +81,8 @@ public:
     bool skin(const Pose& pose, std::span<glm::vec3> positions,
               std::span<glm::vec3> normals) override {
         if (!beginFrame(pose, positions, normals)) return false;
-        RigidJob job;
-        job.influencesPerVertex = m_influencesPerVertex;
-        job.influences = m_influences;
+        RigidJob job = makeJob<RigidJob>(pose, positions, normals);
         job.dominantSlots = m_dominant;
-        job.jointPositions = pose.positions;
-        job.jointOrientations = pose.orientations;
-        job.normalRotations = m_normalRotations;
-        job.bindNormals = m_bindNormals;
-        job.outPositions = positions;
-        job.outNormals = normals;
         return job.run();
     }
 };
@@ -86,16 +93,7 @@ public:
     bool skin(const Pose& pose, std::span<glm::vec3> positions,
               std::span<glm::vec3> normals) override {
         if (!beginFrame(pose, positions, normals)) return false;
-        SeedLbsJob job;
-        job.influencesPerVertex = m_influencesPerVertex;
-        job.influences = m_influences;
-        job.jointPositions = pose.positions;
-        job.jointOrientations = pose.orientations;
-        job.normalRotations = m_normalRotations;
-        job.bindNormals = m_bindNormals;
-        job.outPositions = positions;
-        job.outNormals = normals;
-        return job.run();
+        return makeJob<SeedLbsJob>(pose, positions, normals).run();
     }
 };
 

@@ -4,6 +4,9 @@
 
 #include <QtTest>
 
+#include <fstream>
+#include <sstream>
+
 #include <glm/gtc/quaternion.hpp>
 #include <optional>
 #include <random>
@@ -13,6 +16,16 @@
 #include "test_config.h"
 
 namespace fixtures {
+
+// The bytes of tests/data/<relative> (fatal when missing).
+inline std::string dataFile(const QString& relative) {
+    std::ifstream in(std::string(SKIN_TEST_DATA_DIR) + "/" + relative.toStdString(),
+                     std::ios::binary);
+    if (!in) qFatal("missing test file %s", qPrintable(relative));
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
 
 inline core::Character loadArm(const char* file = "arm.basemesh") {
     core::Report report;

@@ -12,19 +12,13 @@
 
 #include "core/io/basemesh_io.h"
 #include "test_config.h"
+#include "test_fixtures.h"
 
 using namespace core;
 
 namespace {
 
-std::string dataFile(const QString& relative) {
-    std::ifstream in(std::string(SKIN_TEST_DATA_DIR) + "/" + relative.toStdString(),
-                     std::ios::binary);
-    if (!in) qFatal("missing test file %s", qPrintable(relative));
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using fixtures::dataFile;
 
 std::optional<SkinnedMesh> readData(const QString& relative, int jointCount, Report& report) {
     const std::string name = relative.section('/', -1).toStdString();

@@ -9,19 +9,13 @@
 
 #include "core/io/skeleton_io.h"
 #include "test_config.h"
+#include "test_fixtures.h"
 
 using namespace core;
 
 namespace {
 
-std::string dataFile(const QString& relative) {
-    std::ifstream in(std::string(SKIN_TEST_DATA_DIR) + "/" + relative.toStdString(),
-                     std::ios::binary);
-    if (!in) qFatal("missing test file %s", qPrintable(relative));
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using fixtures::dataFile;
 
 std::optional<io::SkeletonFile> readData(const QString& relative, Report& report) {
     return io::readSkeleton(dataFile(relative), relative.section('/', -1).toStdString(), report);
