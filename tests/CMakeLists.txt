@@ -62,3 +62,15 @@ if(TARGET skinspect-generate-character)
     add_dependencies(tst_generator_output skinspect-generate-character)
     set_tests_properties(character.generator_output PROPERTIES TIMEOUT 300)
 endif()
+
+# import/: skinspect_import on Debian's assimp-testmodels (installed by .ci/run) and on
+# malformed files written by the tests. The tests read Assimp directly for expectations.
+if(TARGET skinspect_import)
+    set(SKIN_ASSIMP_MODELS_DIR "/usr/share/assimp/models" CACHE PATH "assimp-testmodels directory")
+    file(GLOB SKIN_IMPORT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/import/tst_*.cpp)
+    foreach(test ${SKIN_IMPORT_TESTS})
+        get_filename_component(target ${test} NAME_WE)
+        skin_add_test(import ${test} skinspect_import assimp::assimp)
+        target_compile_definitions(${target} PRIVATE SKIN_ASSIMP_MODELS_DIR="${SKIN_ASSIMP_MODELS_DIR}")
+    endforeach()
+endif()

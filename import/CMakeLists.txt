@@ -1,0 +1,12 @@
+# skinspect_import: Assimp scenes -> core types. Links core and Assimp; no Qt, no GL.
+add_library(skinspect_import STATIC
+    import_scene.cpp
+    import_report.cpp
+    apply_animation.cpp
+    internal/scene_graph.cpp
+    internal/skin_builder.cpp
+    internal/clip_sampler.cpp)
+set_target_properties(skinspect_import PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF
+                                                  POSITION_INDEPENDENT_CODE ON)
+target_include_directories(skinspect_import PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(skinspect_import PUBLIC skinspect_core PRIVATE assimp::assimp)

@@ -1,0 +1,68 @@
+// formatImportReport(): the report as "key: value" lines.
+#include "import/import_report.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace import {
+
+std::string formatImportReport(const ImportReport& r) {
+    std::ostringstream s;
+    s.precision(6);
+    const WeightReport& w = r.weights;
+    s << "format: " << (r.format.empty() ? "unknown" : r.format) << '\n'
+      << "meshes: " << r.meshes << ", vertices: " << r.vertices << ", faces: " << r.faces << " ("
+      << r.polygonsAboveTriangles << " with more than 3 vertices, " << r.nonConvexPolygons
+      << " not convex)\n"
+      << "joints: " << r.joints << " (" << r.bones << " bones, " << r.nodeJoints << " mesh nodes)\n"
+      << "influences per vertex: " << w.influencesPerVertex
+      << " (most in the file: " << w.maxInfluencesFound << ")\n"
+      << "truncated: " << w.truncatedVertices << " vertices, largest weight dropped "
+      << w.largestDroppedWeight << '\n'
+      << "weight sums: " << w.minWeightSum << ".." << w.maxWeightSum << ", "
+      << w.verticesNotSummingToOne << " vertices renormalised\n"
+      << "unweighted vertices: " << w.unweightedVertices << ", rigid meshes: " << r.rigidMeshes
+      << '\n'
+      << "skipped: " << w.zeroWeightsSkipped << " zero weights, " << w.invalidWeightsSkipped
+      << " invalid weights, " << w.invalidFacesSkipped << " invalid faces, "
+      << w.duplicateWeightsMerged << " repeated weights merged\n"
+      << "joints without influence: " << w.jointsWithoutInfluence.size();
+    for (size_t i = 0; i < w.jointsWithoutInfluence.size() && i < 10; ++i)
+        s << (i ? ", " : " (") << w.jointsWithoutInfluence[i];
+    if (!w.jointsWithoutInfluence.empty())
+        s << (w.jointsWithoutInfluence.size() > 10 ? ", ...)" : ")");
+    s << '\n'
+      << "bind residual: " << r.bindResidual << '\n'
+      << "singular offsets: " << r.singularOffsets << ", bones without node: " << r.bonesWithoutNode
+      << '\n';
+    if (r.skinnedMeshTransformIgnored) s << "skinned mesh node transform: ignored (glTF)\n";
+    const IgnoredData& ig = r.ignored;
+    s << "ignored: " << ig.morphTargets << " morph targets, " << ig.morphAnimations
+      << " morph channels, " << ig.extraUvSets << " extra UV sets, " << ig.vertexColorSets
+      << " colour sets, " << ig.cameras << " cameras, " << ig.lights << " lights, "
+      << ig.pointAndLineFaces << " point/line faces, " << ig.unattachedMeshes
+      << " meshes in no node\n";
+    s << "up axis: ";
+    if (r.upAxis)
+        s << "XYZ"[std::clamp(*r.upAxis, 0, 2)]
+          << (r.upAxisSign.value_or(1) < 0 ? " (negative)" : "");
+    else
+        s << "not stated";
+    s << ", unit scale factor: ";
+    if (r.unitScaleFactor)
+        s << *r.unitScaleFactor;
+    else
+        s << "not stated";
+    s << " (" << r.axisNote << ")\n";
+    for (const ClipReport& c : r.clips)
+        s << "clip '" << c.name << "': " << c.durationSeconds << " s (ticks " << c.startTicks
+          << ".." << c.endTicks << " at " << c.ticksPerSecond << "/s"
+          << (c.ticksPerSecondGuessed ? ", guessed" : "") << "), " << c.frameCount << " frames at "
+          << c.sampleRate << "/s" << (c.sampleRateFromKeys ? " (the keys' rate)" : "") << ", "
+          << c.channels << " channels, scale/shear deviation " << c.maxScaleShearDeviation << '\n';
+    for (const std::string& a : r.approximations) s << "approximated: " << a << '\n';
+    for (const std::string& n : r.formatNotes) s << "note: " << n << '\n';
+    return s.str();
+}
+
+}  // namespace import

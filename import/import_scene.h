@@ -1,0 +1,94 @@
+#pragma once
+// Import of characters and clips from any format Assimp 5.2 reads (glTF, FBX, Collada,
+// DirectX .x, MD5, SMD, BVH, ...) into core types. See docs/import.md for the conversion
+// rules and per-format notes.
+//
+// The library links Assimp; the core, render and ui layers do not. Thread-safe in the
+// sense that separate calls share nothing: run importScene() on a worker thread and post
+// the result back (conventions §11).
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/animation.h"
+#include "core/character.h"
+#include "core/report.h"
+#include "import/import_report.h"
+
+namespace import {
+
+inline constexpr float kDefaultSampleRate = 30.0f;      // clips whose keys are on no grid
+inline constexpr double kDefaultTicksPerSecond = 25.0;  // Assimp's advice for "0 = unknown"
+
+struct ImportOptions {
+    // Influence slots per vertex, 1..core::kMaxInfluences. Vertices with more keep their
+    // largest weights, renormalised, and the report counts them. 4 suits every backend;
+    // core::kMaxInfluences keeps what the file has (the mesh then has as many slots as
+    // its most influenced vertex, at least 4).
+    int maxInfluences = core::kSeedInfluences;
+    // Key frames per second of the built clips. 0: per clip, the rate of its keys when
+    // they all lie on one grid (raised to a multiple >= 24/s for sparse keys; at most
+    // 240/s; a rate within 1% of a frame of a whole number is rounded to it), else
+    // kDefaultSampleRate.
+    float sampleRate = 0.0f;
+    // Used when the file says mTicksPerSecond = 0 (the report marks it guessed).
+    double defaultTicksPerSecond = kDefaultTicksPerSecond;
+    // Upper bound of frames * joints per clip; a longer clip is sampled at a lower rate
+    // (warning). Bounds memory for files declaring absurd durations.
+    long long maxClipSamples = 4'000'000;  // ~112 MB of poses
+    // Hand Assimp aiProcess_Triangulate (ear clipping): right for concave polygons, but
+    // the polygons are then lost. Off by default; the report counts non-convex polygons.
+    bool triangulate = false;
+    // Cancellation: when `cancel` becomes true (from any thread), or `progress` returns
+    // false, importScene() stops at its next check and returns nullopt with the error
+    // "import cancelled". Assimp 5.2.5 ignores cancellation inside ReadFile() (it calls
+    // the handler at 0 and 0.5 only and ignores the answer), so the parse runs to the end;
+    // the conversion after it checks between meshes, between clips and every 64 frames.
+    // `progress` gets 0..1 (0-0.5 Assimp's read, then the skin, then the clips) and is
+    // called on the importing thread. Neither is owned; both may be null/empty.
+    const std::atomic<bool>* cancel = nullptr;
+    std::function<bool(float fraction)> progress;
+};
+
+// What importScene() returns: a complete character (or none, for animation-only files)
+// and every clip, each driving the same joints.
+struct ImportedScene {
+    // The skinned character: bindPoseSource == Imported, name = the file's stem. Absent
+    // for animation-only files: no mesh, or a scene Assimp marks incomplete (a lone
+    // .md5anim). BVH files keep Assimp's stick-figure mesh (one box per joint) here.
+    std::optional<core::Character> character;
+    // Only for animation-only files: the animated nodes as joints, and their rest pose
+    // (the node transforms without animation). Empty when `character` is set.
+    core::Skeleton animationSkeleton;
+    core::Pose animationRestPose;
+    // One per aiAnimation with node channels, in file order, names made unique. Each has
+    // the joint count of the character (or of animationSkeleton); time 0 = its first key.
+    std::vector<core::Animation> clips;
+    ImportReport report;
+
+    // The skeleton the clips drive: the character's, or animationSkeleton.
+    const core::Skeleton& skeleton() const {
+        return character ? character->skeleton : animationSkeleton;
+    }
+};
+
+// Reads `path` with Assimp and converts it (rules in docs/import.md). Returns nullopt with
+// at least one error in `report` when the file cannot be read, Assimp rejects it, it has
+// neither a mesh nor an animation, a known Assimp defect would give a wrong result (IQM
+// files lose their skin), the result fails core validation, or the import was cancelled.
+// Never a partial scene. Warnings in `report` say what was skipped or approximated;
+// `ImportedScene::report` holds the numbers. Messages are prefixed with the file name.
+std::optional<ImportedScene> importScene(const std::filesystem::path& path,
+                                         const ImportOptions& options, core::Report& report);
+
+// File extensions Assimp can read, lower case without the dot ("gltf", "fbx", ...), sorted
+// and unique: for the Open dialog's filter ("*.gltf *.fbx ...").
+std::vector<std::string> supportedExtensions();
+// True when supportedExtensions() holds the extension of `path` (case-insensitive).
+bool isSupportedFile(const std::filesystem::path& path);
+
+}  // namespace import
