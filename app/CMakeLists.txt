@@ -1,8 +1,15 @@
 add_library(skinspect_cli_commands STATIC
     cli/options.cpp cli/json.cpp cli/loaded_files.cpp
-    cli/cmd_info.cpp cli/cmd_check.cpp cli/cmd_skin.cpp cli/cmd_convert.cpp)
+    cli/cmd_info.cpp cli/cmd_check.cpp cli/cmd_skin.cpp cli/cmd_convert.cpp cli/scene_loading.cpp)
 target_link_libraries(skinspect_cli_commands PUBLIC skinspect_core)
 set_target_properties(skinspect_cli_commands PROPERTIES AUTOMOC OFF)
+# With import/ (Assimp found): info, check, skin and render read glTF, FBX, Collada, ...
+if(TARGET skinspect_import)
+  target_link_libraries(skinspect_cli_commands PUBLIC skinspect_import)
+  target_compile_definitions(skinspect_cli_commands PUBLIC SKIN_HAVE_IMPORT=1)
+else()
+  target_compile_definitions(skinspect_cli_commands PUBLIC SKIN_HAVE_IMPORT=0)
+endif()
 # With render/ (not SKIN_CORE_ONLY): `render`, and the GPU backends in `skin`/`backends`.
 if(TARGET skinspect_render)
   target_sources(skinspect_cli_commands PRIVATE cli/cmd_render.cpp cli/gl_session.cpp)

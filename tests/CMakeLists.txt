@@ -21,6 +21,10 @@ endforeach()
 skin_add_test(app ${CMAKE_CURRENT_SOURCE_DIR}/app/tst_cli.cpp Qt6::Core)
 target_compile_definitions(tst_cli PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>")
 add_dependencies(tst_cli skinspect-cli)
+if(TARGET skinspect_import)
+    target_compile_definitions(tst_cli PRIVATE SKIN_HAVE_IMPORT=1
+                               SKIN_ASSIMP_MODELS_DIR="/usr/share/assimp/models")
+endif()
 
 # render/: the camera is pure math (label render); the OpenGL tests carry the label gl and
 # run in CI under xvfb-run (Mesa llvmpipe), where they must not skip.

@@ -29,6 +29,7 @@ void writeJson(const std::vector<LoadedFile>& files, int errors, int warnings, i
     for (const LoadedFile& f : files) {
         j.beginObject().value("file", f.path).value("kind", toString(f.kind)).value("loaded", f.ok());
         if (f.character) j.value("bindResidual", static_cast<double>(core::bindResidual(*f.character)));
+        if (!f.importReport.empty()) j.value("importReport", f.importReport);
         j.beginArray("diagnostics");
         for (const core::Diagnostic& d : f.report.items()) {
             j.beginObject()
@@ -68,6 +69,7 @@ int runCheck(const std::vector<std::string>& args) {
     for (const LoadedFile& f : files) {
         std::printf("%s: %s\n", f.path.c_str(), f.ok() ? "loaded" : "not loaded");
         for (const core::Diagnostic& d : f.report.items()) std::printf("  %s\n", d.text().c_str());
+        if (!f.importReport.empty()) std::printf("%s", f.importReport.c_str());
     }
     std::printf("%d errors, %d warnings\n", errors, warnings);
     return exitCode;

@@ -46,9 +46,10 @@ void printCharacter(const LoadedFile& f) {
     const glm::vec3 lo = m.boundsMin(), hi = m.boundsMax();
     std::printf("  bounds (%.4g, %.4g, %.4g) .. (%.4g, %.4g, %.4g), size %.4g\n", lo.x, lo.y,
                 lo.z, hi.x, hi.y, hi.z, m.size());
-    std::printf("  joints %d (%s)\n", c.skeleton.jointCount(),
-                c.skeleton.isFlat() ? "no .skeleton file: flat, named by index"
-                                    : core::skeletonPathFor(f.path).filename().string().c_str());
+    const std::string source = c.bindPoseSource == core::BindPoseSource::Imported ? "from the file"
+                               : c.skeleton.isFlat() ? "no .skeleton file: flat, named by index"
+                                                     : core::skeletonPathFor(f.path).filename().string();
+    std::printf("  joints %d (%s)\n", c.skeleton.jointCount(), source.c_str());
     std::printf("  bind pose %s\n", bindSourceText(c.bindPoseSource));
     std::printf("  bind residual %.3g m\n", core::bindResidual(c));
     const core::InfluenceStats s = core::influenceStats(m);
@@ -62,9 +63,8 @@ void printCharacter(const LoadedFile& f) {
     printJointTree(c.skeleton, &stats);
 }
 
-void printAnimation(const LoadedFile& f) {
-    const core::Animation& a = *f.animation;
-    std::printf("%s: animation '%s'\n", f.path.c_str(), a.name().c_str());
+void printAnimation(const std::string& path, const core::Animation& a) {
+    std::printf("%s: animation '%s'\n", path.c_str(), a.name().c_str());
     std::printf("  frames %d, joints %d, key rate %g per second\n", a.frameCount(), a.jointCount(),
                 a.keyRate());
     std::printf("  duration %.4g s looping, %.4g s played once\n", a.duration(true), a.duration(false));
@@ -93,7 +93,9 @@ int runInfo(const std::vector<std::string>& args) {
             continue;
         }
         if (f.character) printCharacter(f);
-        if (f.animation) printAnimation(f);
+        if (f.animation) printAnimation(f.path, *f.animation);
+        for (const core::Animation& clip : f.clips) printAnimation(f.path, clip);
+        if (!f.importReport.empty()) std::printf("%s", f.importReport.c_str());
         if (f.skeleton) printSkeleton(f);
         for (const core::Diagnostic& d : f.report.items()) std::printf("  %s\n", d.text().c_str());
     }

@@ -1,4 +1,4 @@
-// skinspect-cli render --mesh M [--anim A] [--time T] [--backend B] [--mode MODE]
+// skinspect-cli render --mesh M [--anim A] [--clip C] [--time T] [--backend B] [--mode MODE]
 //                      [--skeleton] [--select JOINT] [--size WxH] [--texture PNG]
 //                      [--yaw DEG] [--pitch DEG] [--samples N] [--repeat N] [--timings]
 //                      [--unlit] [--once] [--nearest] --out frame.png
@@ -15,8 +15,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/gl_session.h"
 #include "app/cli/options.h"
-#include "core/io/animation_io.h"
-#include "core/sampling.h"
+#include "app/cli/scene_loading.h"
 #include "render/gpu_backends.h"
 #include "render/offscreen.h"
 
@@ -24,7 +23,7 @@ namespace cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: skinspect-cli render --mesh M [--anim A] [--time T] [--backend NAME]\n"
+    "usage: skinspect-cli render --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend NAME]\n"
     "       [--mode shaded|wireframe|weights:JOINT|dominant|influences|weight-error]\n"
     "       [--skeleton] [--select JOINT] [--size WxH] [--texture PNG] [--yaw DEG] [--pitch DEG]\n"
     "       [--samples N] [--repeat N] [--timings] [--unlit] [--once] [--nearest] --out frame.png\n";
@@ -109,30 +108,6 @@ std::string readRenderOptions(const Options& o, const core::Skeleton& skeleton, 
     return error;
 }
 
-// The pose: bind pose without --anim, else the clip sampled at --time.
-bool readPose(const Options& o, const core::Character& character, core::Pose& pose,
-              std::string& what, std::string& error) {
-    pose = character.bindPose;
-    what = "bind pose";
-    const auto animPath = o.value("anim");
-    if (!animPath) return true;
-    const double time = o.number("time", error).value_or(0.0);
-    if (!error.empty()) return false;
-    core::Report report;
-    std::optional<core::Animation> anim =
-        core::io::readAnimationFile(*animPath, character.skeleton.jointCount(), report);
-    if (!anim || !core::checkAnimationFits(character, *anim, *animPath, report)) {
-        error = report.text();
-        return false;
-    }
-    core::SampleOptions options;
-    options.looping = !o.has("once");
-    options.interpolation = o.has("nearest") ? core::Interpolation::Nearest : core::Interpolation::Slerp;
-    core::sample(*anim, time, options, pose);
-    what = "'" + anim->name() + "' at " + std::to_string(time) + " s";
-    return true;
-}
-
 void printTimings(const render::FrameStats& s, const render::OffscreenContext& context) {
     std::printf("timings (%d frames, %s): skin %.3f ms, upload %.3f ms, draw %.3f ms, gpu %s, frame %.3f ms\n",
                 s.frames, qPrintable(context.description()), s.skinMs, s.uploadMs, s.drawMs,
@@ -143,21 +118,22 @@ void printTimings(const render::FrameStats& s, const render::OffscreenContext& c
 
 int runRender(const std::vector<std::string>& args) {
     const Options o = parseOptions(args,
-                                   {"mesh", "anim", "time", "backend", "mode", "select", "size", "out",
+                                   {"mesh", "anim", "clip", "time", "backend", "mode", "select", "size", "out",
                                     "texture", "yaw", "pitch", "samples", "repeat"},
                                    {"skeleton", "timings", "unlit", "once", "nearest"});
     if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
     if (!o.value("mesh") || !o.value("out")) return fail(std::string("--mesh and --out are required\n") + kUsage);
     core::Report report;
-    std::optional<core::Character> character = core::loadCharacter(*o.value("mesh"), report);
-    if (!character) return fail(report.text());
+    std::optional<LoadedCharacter> loaded = loadAnyCharacter(*o.value("mesh"), report);
+    if (!loaded) return fail(report.text());
+    const core::Character* character = &loaded->character;
     render::RenderOptions options;
     std::string error = readRenderOptions(o, character->skeleton, options);
     if (!error.empty()) return fail(error);
     if (!render::allBackends().find(options.backend)) return fail("unknown backend '" + options.backend + "'");
     core::Pose pose;
     std::string what, textureUsed;
-    if (!readPose(o, *character, pose, what, error)) return fail(error);
+    if (!choosePose(o, *loaded, pose, what, error)) return fail(error);
     options.texture = findTexture(o, *o.value("mesh"), textureUsed);
     render::FrameStats stats;
     options.stats = &stats;

@@ -1,16 +1,16 @@
-// skinspect-cli skin --mesh M --anim A --time T [--backend NAME] [--once] [--nearest]
-//                    --out OUT.obj
+// skinspect-cli skin --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend NAME]
+//                    [--once] [--nearest] --out OUT.obj
 // Writes the mesh deformed at clip time T (seconds from the clip's start) as OBJ with
-// normals. Without --anim the bind pose is used.
+// normals. M is a .basemesh or any file the importer reads; the clip comes from --anim, or
+// from M itself (imported files), else the bind pose is used (scene_loading.h).
 
 #include <cstdio>
 
 #include "app/cli/commands.h"
 #include "app/cli/loaded_files.h"
 #include "app/cli/options.h"
-#include "core/io/animation_io.h"
+#include "app/cli/scene_loading.h"
 #include "core/io/obj_writer.h"
-#include "core/sampling.h"
 #include "core/skinning_backend.h"
 #if SKIN_HAVE_RENDER
 #include "app/cli/gl_session.h"
@@ -22,8 +22,8 @@ namespace cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: skinspect-cli skin --mesh M [--anim A] [--time T] [--backend NAME] [--once] "
-    "[--nearest] --out OUT.obj\n";
+    "usage: skinspect-cli skin --mesh M [--anim A] [--clip NAME|INDEX] [--time T] "
+    "[--backend NAME] [--once] [--nearest] --out OUT.obj\n";
 
 int fail(const std::string& message) {
     std::fprintf(stderr, "skinspect-cli skin: %s\n", message.c_str());
@@ -43,30 +43,18 @@ core::BackendRegistry backendRegistry() {
 }  // namespace
 
 int runSkin(const std::vector<std::string>& args) {
-    const Options o = parseOptions(args, {"mesh", "anim", "time", "backend", "out"}, {"once", "nearest"});
+    const Options o = parseOptions(args, {"mesh", "anim", "clip", "time", "backend", "out"}, {"once", "nearest"});
     if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
     if (!o.value("mesh") || !o.value("out")) return fail(std::string("--mesh and --out are required\n") + kUsage);
     std::string error;
-    const double time = o.number("time", error).value_or(0.0);
-    if (!error.empty()) return fail(error);
 
     core::Report report;
-    std::optional<core::Character> character = core::loadCharacter(*o.value("mesh"), report);
-    if (!character) return fail(report.text());
-
-    core::Pose pose = character->bindPose;
-    std::string what = "bind pose";
-    if (const auto animPath = o.value("anim")) {
-        std::optional<core::Animation> anim =
-            core::io::readAnimationFile(*animPath, character->skeleton.jointCount(), report);
-        if (!anim || !core::checkAnimationFits(*character, *anim, *animPath, report))
-            return fail(report.text());
-        core::SampleOptions options;
-        options.looping = !o.has("once");
-        options.interpolation = o.has("nearest") ? core::Interpolation::Nearest : core::Interpolation::Slerp;
-        core::sample(*anim, time, options, pose);
-        what = "'" + anim->name() + "' at " + std::to_string(time) + " s";
-    }
+    std::optional<LoadedCharacter> loaded = loadAnyCharacter(*o.value("mesh"), report);
+    if (!loaded) return fail(report.text());
+    const core::Character* character = &loaded->character;
+    core::Pose pose;
+    std::string what;
+    if (!choosePose(o, *loaded, pose, what, error)) return fail(error);
 
     const core::BackendRegistry registry = backendRegistry();
     const std::string backendName = o.value("backend").value_or("cpu-lbs-seed");

@@ -1,6 +1,9 @@
 #include "app/cli/loaded_files.h"
 
 #include "core/io/animation_io.h"
+#if SKIN_HAVE_IMPORT
+#include "import/import_scene.h"
+#endif
 
 namespace cli {
 
@@ -9,6 +12,9 @@ FileKind kindOf(const std::filesystem::path& path) {
     if (ext == ".basemesh") return FileKind::Mesh;
     if (ext == ".skeleton") return FileKind::Skeleton;
     if (ext == ".animation") return FileKind::Animation;
+#if SKIN_HAVE_IMPORT
+    if (import::isSupportedFile(path)) return FileKind::Imported;
+#endif
     return FileKind::Unknown;
 }
 
@@ -17,10 +23,27 @@ const char* toString(FileKind kind) {
         case FileKind::Mesh: return "mesh";
         case FileKind::Skeleton: return "skeleton";
         case FileKind::Animation: return "animation";
+        case FileKind::Imported: return "imported";
         case FileKind::Unknown: break;
     }
     return "unknown";
 }
+
+namespace {
+
+void importInto(LoadedFile& f) {
+#if SKIN_HAVE_IMPORT
+    std::optional<import::ImportedScene> scene = import::importScene(f.path, {}, f.report);
+    if (!scene) return;
+    f.character = std::move(scene->character);
+    f.clips = std::move(scene->clips);
+    f.importReport = import::formatImportReport(scene->report);
+#else
+    (void)f;
+#endif
+}
+
+}  // namespace
 
 const core::Character* firstCharacter(const std::vector<LoadedFile>& files) {
     for (const LoadedFile& f : files)
@@ -37,10 +60,12 @@ std::vector<LoadedFile> loadFiles(const std::vector<std::string>& paths) {
     for (LoadedFile& f : files) {
         if (f.kind == FileKind::Mesh) f.character = core::loadCharacter(f.path, f.report);
         if (f.kind == FileKind::Skeleton) f.skeleton = core::io::readSkeletonFile(f.path, f.report);
+        if (f.kind == FileKind::Imported) importInto(f);
         if (f.kind == FileKind::Unknown)
             f.report.error(f.path, 0,
                            "unknown file type '" + std::filesystem::path(f.path).extension().string() +
-                               "' (expected .basemesh, .skeleton or .animation)");
+                               "' (expected .basemesh, .skeleton, .animation" +
+                               std::string(SKIN_HAVE_IMPORT ? " or a format the importer reads)" : ")"));
     }
     const core::Character* character = firstCharacter(files);
     const int jointCount = character ? character->skeleton.jointCount() : 0;

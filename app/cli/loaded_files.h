@@ -13,7 +13,8 @@
 
 namespace cli {
 
-enum class FileKind { Mesh, Skeleton, Animation, Unknown };
+// Imported: any other format the importer reads (only in builds with import/).
+enum class FileKind { Mesh, Skeleton, Animation, Imported, Unknown };
 
 FileKind kindOf(const std::filesystem::path& path);
 const char* toString(FileKind kind);
@@ -25,8 +26,10 @@ struct LoadedFile {
     std::optional<core::Character> character;
     std::optional<core::io::SkeletonFile> skeleton;
     std::optional<core::Animation> animation;
+    std::vector<core::Animation> clips;  // an imported file's own clips
+    std::string importReport;            // an imported file's formatted import report
 
-    bool ok() const { return character || skeleton || animation; }
+    bool ok() const { return character || skeleton || animation || !clips.empty(); }
 };
 
 // Loads every path. Meshes come first (with their .skeleton); each animation is read with

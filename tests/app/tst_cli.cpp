@@ -46,6 +46,7 @@ private slots:
     void skinErrors();
     void convertRoundTrips();
     void unknownCommand();
+    void importedFiles();
 };
 
 void TestCli::infoShowsCountsTreeAndResidual() {
@@ -163,6 +164,34 @@ void TestCli::unknownCommand() {
     const Result r = runCli({"frobnicate"});
     QCOMPARE(r.exitCode, 2);
     QVERIFY(r.err.contains("unknown command 'frobnicate'"));
+}
+
+void TestCli::importedFiles() {
+#if SKIN_HAVE_IMPORT
+    // Real files from Debian's assimp-testmodels: the clips live in the mesh file.
+    const QString wuson = QString(SKIN_ASSIMP_MODELS_DIR) + "/X/Testwuson.X";
+    const Result info = runCli({"info", wuson});
+    QCOMPARE(info.exitCode, 0);
+    QVERIFY2(info.out.contains("vertices 3205, polygons 3732"), qPrintable(info.out));
+    QVERIFY(info.out.contains("joints 37 (from the file)"));
+    QVERIFY(info.out.contains("animation 'Wuson_Walk'"));
+    QVERIFY(info.out.contains("ticks 0..17280 at 4800/s"));
+
+    QTemporaryDir dir;
+    const QString out = dir.filePath("wuson.obj");
+    const Result skin = runCli({"skin", "--mesh", wuson, "--clip", "Wuson_Walk", "--time", "1", "--out", out});
+    QCOMPARE(skin.exitCode, 0);
+    QVERIFY(skin.out.contains("'Wuson_Walk' at 1.000000 s"));
+    const Result badClip = runCli({"skin", "--mesh", wuson, "--clip", "Fly", "--out", out});
+    QCOMPARE(badClip.exitCode, 2);
+    QVERIFY2(badClip.err.contains("no clip 'Fly' (clips: Wuson_Run Wuson_Walk Wuson_Bind)"), qPrintable(badClip.err));
+
+    const Result check = runCli({"check", QString(SKIN_ASSIMP_MODELS_DIR) + "/FBX/animation_with_skeleton.fbx"});
+    QCOMPARE(check.exitCode, 1);  // warnings only
+    QVERIFY(check.out.contains("1515 vertices had more than 4 influences (up to 6)"));
+#else
+    QSKIP("built without import/ (Assimp not found)");
+#endif
 }
 
 QTEST_GUILESS_MAIN(TestCli)
