@@ -1,0 +1,154 @@
+#include "ui/docks/backend_dock.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFontDatabase>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QVBoxLayout>
+#include <utility>
+
+#include "ui/internal/sized_widget.h"
+#include "ui/session.h"
+
+namespace ui {
+
+namespace {
+
+constexpr int kStatsRefreshMs = 250;  // readable numbers, not a flicker at 500 fps
+constexpr int kNameRole = Qt::UserRole + 1;
+
+QString ms(double value) {
+    if (value <= 0.0) return QStringLiteral("–");
+    return QStringLiteral("%1 ms").arg(value, 0, 'f', value < 1.0 ? 3 : (value < 10.0 ? 2 : 1));
+}
+
+}  // namespace
+
+BackendDock::BackendDock(QWidget* parent)
+    : QDockWidget(tr("Backend"), parent),
+      m_backends(new QComboBox),
+      m_vsync(new QCheckBox(tr("Sync to display refresh (vsync)"))) {
+    setObjectName(QStringLiteral("backendDock"));
+    m_backends->setObjectName(QStringLiteral("backendCombo"));
+    m_vsync->setObjectName(QStringLiteral("vsyncCheck"));
+    m_vsync->setToolTip(tr("On: at most one frame per display refresh. Off: frames are drawn as fast "
+                           "as possible, for measuring"));
+
+    auto* content = new SizedWidget({320, 170});
+    auto* layout = new QVBoxLayout(content);
+    layout->setContentsMargins(6, 6, 6, 6);
+    layout->addWidget(m_backends);
+    layout->addWidget(createStats());
+    layout->addWidget(m_vsync);
+    layout->addStretch(1);
+    setWidget(content);
+
+    connect(m_backends, &QComboBox::currentIndexChanged, this, [this](int index) {
+        if (m_session && index >= 0) m_session->setBackendName(m_backends->itemData(index, kNameRole).toString());
+    });
+    connect(m_vsync, &QCheckBox::toggled, this, [this](bool on) {
+        if (m_session) m_session->setVsync(on);
+    });
+    m_statsTimer.setInterval(kStatsRefreshMs);
+    connect(&m_statsTimer, &QTimer::timeout, this, &BackendDock::refreshStats);
+    m_statsTimer.start();
+}
+
+QGroupBox* BackendDock::createStats() {
+    m_stats = new QGroupBox(tr("Per frame, while playing"));
+    m_stats->setObjectName(QStringLiteral("frameStats"));
+    auto* grid = new QGridLayout(m_stats);
+    grid->setHorizontalSpacing(8);
+    grid->setVerticalSpacing(2);
+    m_fps = statLabel(QStringLiteral("fps"));
+    m_frame = statLabel(QStringLiteral("frameMs"));
+    m_skinning = statLabel(QStringLiteral("skinningMs"));
+    m_upload = statLabel(QStringLiteral("uploadMs"));
+    m_draw = statLabel(QStringLiteral("drawMs"));
+    const std::pair<QString, QLabel*> cells[] = {{tr("fps"), m_fps},           {tr("Frame"), m_frame},
+                                                 {tr("Skinning"), m_skinning}, {tr("Upload"), m_upload},
+                                                 {tr("Draw"), m_draw}};
+    for (int i = 0; i < 5; ++i) {
+        auto* name = new QLabel(cells[i].first);
+        name->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        grid->addWidget(name, i / 2, (i % 2) * 2);
+        grid->addWidget(cells[i].second, i / 2, (i % 2) * 2 + 1);
+    }
+    m_frame->setToolTip(tr("Time spent in paintGL (CPU), averaged over half a second"));
+    m_skinning->setToolTip(tr("CPU backends: deforming on the CPU; GPU backends: building the joint block"));
+    m_upload->setToolTip(tr("CPU backends: streaming the deformed vertices to the GPU"));
+    for (int column : {1, 3}) grid->setColumnStretch(column, 1);
+    return m_stats;
+}
+
+QLabel* BackendDock::statLabel(const QString& name) {
+    auto* label = new QLabel(QStringLiteral("–"));
+    label->setObjectName(name);
+    label->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    label->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    return label;
+}
+
+void BackendDock::setSession(Session* session) {
+    if (m_session == session) return;
+    if (m_session) disconnect(m_session, nullptr, this, nullptr);
+    m_session = session;
+    if (m_session) {
+        connect(m_session, &Session::backendNameChanged, this, &BackendDock::onBackendChanged);
+        connect(m_session, &Session::vsyncChanged, m_vsync, &QCheckBox::setChecked);
+        connect(m_session, &Session::rendererInfoChanged, this, &BackendDock::onRendererChanged);
+        m_vsync->setChecked(m_session->vsync());
+    }
+    refreshBackends();
+    onRendererChanged();
+}
+
+void BackendDock::refreshBackends() {
+    const QSignalBlocker block(m_backends);
+    m_backends->clear();
+    if (!m_session) return;
+    for (const core::BackendInfo& info : m_session->backends().list()) {
+        m_backends->addItem(QString::fromStdString(info.label));
+        const int row = m_backends->count() - 1;
+        m_backends->setItemData(row, QString::fromStdString(info.name), kNameRole);
+        m_backends->setItemData(row,
+                                QStringLiteral("%1: %2").arg(QString::fromStdString(info.name),
+                                                             QString::fromStdString(info.description)),
+                                Qt::ToolTipRole);
+    }
+    onBackendChanged();
+}
+
+void BackendDock::onBackendChanged() {
+    if (!m_session) return;
+    const int row = m_backends->findData(m_session->backendName(), kNameRole);
+    {
+        const QSignalBlocker block(m_backends);
+        m_backends->setCurrentIndex(row);
+    }
+    m_backends->setToolTip(row >= 0 ? m_backends->itemData(row, Qt::ToolTipRole).toString() : QString());
+}
+
+void BackendDock::onRendererChanged() {
+    // The numbers only mean something with the device they were measured on.
+    const QString info = m_session ? m_session->rendererInfo() : QString();
+    const QString title = info.isEmpty() ? tr("Per frame, while playing") : tr("Per frame on %1").arg(info);
+    m_stats->setTitle(fontMetrics().elidedText(title, Qt::ElideRight, 300));
+    m_stats->setToolTip(info);
+}
+
+void BackendDock::refreshStats() {
+    if (!m_session || !isVisible()) return;
+    const FrameStats& s = m_session->frameStats();
+    m_fps->setText(s.fps > 0.0 ? QString::number(s.fps, 'f', 1) : QStringLiteral("–"));
+    m_frame->setText(ms(s.frameMs));
+    m_skinning->setText(ms(s.skinningMs));
+    m_upload->setText(ms(s.uploadMs));
+    m_draw->setText(ms(s.drawMs));
+    m_draw->setToolTip(s.gpuTimed ? tr("GPU time of the draw calls (timer queries)")
+                                  : tr("CPU time issuing the draw calls (no GPU timer queries)"));
+}
+
+}  // namespace ui

@@ -1,0 +1,51 @@
+#pragma once
+// The selected joint at the current time: parent, world position, orientation (quaternion
+// and Euler angles), transform relative to its parent, rotation away from the bind pose,
+// how many vertices it influences and its largest weight.
+
+#include <QDockWidget>
+#include <QPointer>
+#include <vector>
+
+#include "core/mesh_stats.h"
+
+class QFormLayout;
+class QLabel;
+
+namespace ui {
+
+class Session;
+
+class JointInspectorDock : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit JointInspectorDock(QWidget* parent = nullptr);
+
+    void setSession(Session* session);
+    // The shown value of a field by its object name ("worldPosition", "parent", …), for tests.
+    QString fieldText(const QString& field) const;
+
+private:
+    void onCharacterChanged();
+    void refresh();
+    void showJoint(int joint);
+    void clearFields(const QString& why);
+    QLabel* addField(QFormLayout* form, const QString& label, const QString& name);
+
+    QPointer<Session> m_session;
+    std::vector<core::JointWeightStats> m_stats;
+    QLabel* m_title;
+    QLabel* m_parent;
+    QLabel* m_children;
+    QLabel* m_worldPosition;
+    QLabel* m_worldQuat;
+    QLabel* m_worldEuler;
+    QLabel* m_localPosition;
+    QLabel* m_localQuat;
+    QLabel* m_localEuler;
+    QLabel* m_fromBind;
+    QLabel* m_vertexCount;
+    QLabel* m_maxWeight;
+};
+
+}  // namespace ui

@@ -1,0 +1,284 @@
+#include "ui/docks/timeline_dock.h"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QDir>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSlider>
+#include <QStyle>
+#include <QToolButton>
+#include <cmath>
+
+#include "ui/session.h"
+
+namespace ui {
+
+namespace {
+
+constexpr int kMinTickSpacingPx = 6;
+
+QToolButton* toolButton(QAction* action) {
+    auto* button = new QToolButton;
+    button->setDefaultAction(action);
+    button->setAutoRaise(true);
+    return button;
+}
+
+}  // namespace
+
+TimelineDock::TimelineDock(QWidget* parent) : QDockWidget(tr("Timeline"), parent) {
+    setObjectName(QStringLiteral("timelineDock"));
+    createActions();
+    setWidget(createControls());
+    updateEnabled();
+}
+
+void TimelineDock::createActions() {
+    auto make = [this](QStyle::StandardPixmap icon, const QString& text, const QKeySequence& key) {
+        auto* action = new QAction(style()->standardIcon(icon), text, this);
+        action->setShortcut(key);
+        action->setToolTip(QStringLiteral("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText)));
+        return action;
+    };
+    m_first = make(QStyle::SP_MediaSkipBackward, tr("First Key"), QKeySequence(Qt::Key_Home));
+    m_stepBack = make(QStyle::SP_MediaSeekBackward, tr("Previous Key"), QKeySequence(Qt::Key_Left));
+    m_play = make(QStyle::SP_MediaPlay, tr("Play"), QKeySequence(Qt::Key_Space));
+    m_stepForward = make(QStyle::SP_MediaSeekForward, tr("Next Key"), QKeySequence(Qt::Key_Right));
+    m_last = make(QStyle::SP_MediaSkipForward, tr("Last Key"), QKeySequence(Qt::Key_End));
+    m_play->setObjectName(QStringLiteral("playAction"));
+    connect(m_play, &QAction::triggered, this, [this] { if (m_session) m_session->togglePlaying(); });
+    connect(m_stepBack, &QAction::triggered, this, [this] { if (m_session) m_session->stepKey(-1); });
+    connect(m_stepForward, &QAction::triggered, this, [this] { if (m_session) m_session->stepKey(1); });
+    connect(m_first, &QAction::triggered, this, [this] { if (m_session) m_session->goToFirstKey(); });
+    connect(m_last, &QAction::triggered, this, [this] { if (m_session) m_session->goToLastKey(); });
+}
+
+QWidget* TimelineDock::createControls() {
+    createWidgets();
+    auto* content = new QWidget;
+    content->setLayout(layoutControls());
+    connectControls();
+    return content;
+}
+
+void TimelineDock::createWidgets() {
+    m_clips = new QComboBox;
+    m_clips->setObjectName(QStringLiteral("clipCombo"));
+    m_clips->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_clips->setMinimumContentsLength(15);
+    m_clips->setToolTip(tr("Clips loaded for this character (File ▸ Open Animation… adds more)"));
+    m_slider = new QSlider(Qt::Horizontal);
+    m_slider->setObjectName(QStringLiteral("timeSlider"));
+    m_slider->setTickPosition(QSlider::TicksBelow);
+    m_slider->setToolTip(tr("Scrub: one tick per key frame"));
+    m_speed = new QDoubleSpinBox;
+    m_speed->setObjectName(QStringLiteral("speedSpin"));
+    m_speed->setRange(-4.0, 4.0);
+    m_speed->setSingleStep(0.25);
+    m_speed->setDecimals(2);
+    m_speed->setSuffix(QStringLiteral(" ×"));
+    m_speed->setValue(1.0);
+    m_speed->setToolTip(tr("Playback speed; negative values play backwards"));
+    m_loop = new QCheckBox(tr("Loop"));
+    m_loop->setObjectName(QStringLiteral("loopCheck"));
+    m_loop->setChecked(true);
+    m_interpolation = new QComboBox;
+    m_interpolation->setObjectName(QStringLiteral("interpolationCombo"));
+    m_interpolation->addItem(tr("Slerp"), int(core::Interpolation::Slerp));
+    m_interpolation->addItem(tr("Nearest key"), int(core::Interpolation::Nearest));
+    m_interpolation->setToolTip(tr("Between key frames: slerp blends positions and rotations smoothly; "
+                                   "nearest key holds each key (jerky, the lab's first step)"));
+    m_timeLabel = new QLabel;
+    m_timeLabel->setObjectName(QStringLiteral("timeLabel"));
+    m_keyLabel = new QLabel;
+    m_keyLabel->setObjectName(QStringLiteral("keyLabel"));
+    const QFont mono = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+    m_timeLabel->setFont(mono);
+    m_keyLabel->setFont(mono);
+}
+
+QLayout* TimelineDock::layoutControls() {
+    auto* grid = new QGridLayout;
+    grid->setContentsMargins(6, 4, 6, 4);
+    auto* transport = new QHBoxLayout;
+    transport->setSpacing(0);
+    for (QAction* action : {m_first, m_stepBack, m_play, m_stepForward, m_last}) transport->addWidget(toolButton(action));
+    // Three columns (transport | slider | time, clip | options | key) keep the dock
+    // narrow enough to sit between the side docks at 1280 pixels.
+    grid->addLayout(transport, 0, 0);
+    grid->addWidget(m_slider, 0, 1);
+    grid->addWidget(m_timeLabel, 0, 2);
+    auto* options = new QHBoxLayout;
+    options->addWidget(new QLabel(tr("Speed")));
+    options->addWidget(m_speed);
+    options->addSpacing(8);
+    options->addWidget(m_loop);
+    options->addSpacing(8);
+    options->addWidget(m_interpolation);
+    options->addStretch(1);
+    grid->addWidget(m_clips, 1, 0);
+    grid->addLayout(options, 1, 1);
+    grid->addWidget(m_keyLabel, 1, 2);
+    grid->setColumnStretch(1, 1);
+    return grid;
+}
+
+void TimelineDock::connectControls() {
+    connect(m_clips, &QComboBox::currentIndexChanged, this, [this](int index) {
+        if (m_session && !m_updating) m_session->setCurrentClip(index);
+    });
+    connect(m_slider, &QSlider::valueChanged, this, &TimelineDock::onSliderMoved);
+    connect(m_slider, &QSlider::sliderPressed, this, [this] {
+        m_resumeAfterScrub = m_session && m_session->isPlaying();
+        if (m_session) m_session->setPlaying(false);
+    });
+    connect(m_slider, &QSlider::sliderReleased, this, [this] {
+        if (m_session && m_resumeAfterScrub) m_session->setPlaying(true);
+        m_resumeAfterScrub = false;
+    });
+    connect(m_speed, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        if (m_session && !m_updating) m_session->setSpeed(v);
+    });
+    connect(m_loop, &QCheckBox::toggled, this, [this](bool on) {
+        if (m_session && !m_updating) m_session->setLooping(on);
+    });
+    connect(m_interpolation, &QComboBox::currentIndexChanged, this, [this](int) {
+        if (m_session && !m_updating)
+            m_session->setInterpolation(core::Interpolation(m_interpolation->currentData().toInt()));
+    });
+}
+
+void TimelineDock::resizeEvent(QResizeEvent* event) {
+    QDockWidget::resizeEvent(event);
+    updateSliderRange();  // the tick spacing follows the slider's width
+}
+
+QList<QAction*> TimelineDock::playbackActions() const {
+    return {m_play, m_stepBack, m_stepForward, m_first, m_last};
+}
+
+void TimelineDock::setSession(Session* session) {
+    if (m_session == session) return;
+    if (m_session) disconnect(m_session, nullptr, this, nullptr);
+    m_session = session;
+    if (m_session) {
+        connect(m_session, &Session::clipsChanged, this, &TimelineDock::onClipsChanged);
+        connect(m_session, &Session::currentClipChanged, this, &TimelineDock::onCurrentClipChanged);
+        connect(m_session, &Session::timeChanged, this, &TimelineDock::onTimeChanged);
+        connect(m_session, &Session::playingChanged, this, &TimelineDock::onPlayingChanged);
+        connect(m_session, &Session::loopingChanged, this, [this](bool on) {
+            const QSignalBlocker block(m_loop);
+            m_loop->setChecked(on);
+            updateSliderRange();
+        });
+        connect(m_session, &Session::speedChanged, this, [this](double v) {
+            m_updating = true;
+            m_speed->setValue(v);
+            m_updating = false;
+        });
+        connect(m_session, &Session::interpolationChanged, this, [this](core::Interpolation i) {
+            const QSignalBlocker block(m_interpolation);
+            m_interpolation->setCurrentIndex(m_interpolation->findData(int(i)));
+        });
+    }
+    onClipsChanged();
+    onPlayingChanged();
+}
+
+void TimelineDock::onClipsChanged() {
+    m_updating = true;
+    m_clips->clear();
+    if (m_session) {
+        for (const Clip& clip : m_session->clips()) {
+            const core::Animation& a = *clip.animation;
+            m_clips->addItem(tr("%1 · %2 keys").arg(QString::fromStdString(a.name())).arg(a.frameCount()));
+            m_clips->setItemData(m_clips->count() - 1,
+                                 tr("%1\n%2 keys at %3 keys/s, %4 s looping")
+                                     .arg(QDir::toNativeSeparators(clip.path))
+                                     .arg(a.frameCount())
+                                     .arg(static_cast<double>(a.keyRate()))
+                                     .arg(a.duration(true), 0, 'f', 2),
+                                 Qt::ToolTipRole);
+        }
+    }
+    if (m_clips->count() == 0) m_clips->setPlaceholderText(tr("no clip: bind pose"));
+    m_updating = false;
+    onCurrentClipChanged();
+}
+
+void TimelineDock::onCurrentClipChanged() {
+    m_updating = true;
+    m_clips->setCurrentIndex(m_session ? m_session->currentClip() : -1);
+    m_updating = false;
+    updateSliderRange();
+    updateEnabled();
+    onTimeChanged();
+}
+
+void TimelineDock::updateSliderRange() {
+    const core::Animation* a = m_session ? m_session->currentAnimation() : nullptr;
+    const QSignalBlocker block(m_slider);
+    if (!a) {
+        m_slider->setRange(0, 0);
+        return;
+    }
+    // Looping, the slider also covers the blend from the last key back into the first.
+    const int keys = m_session->isLooping() ? a->frameCount() : a->frameCount() - 1;
+    m_slider->setRange(0, keys * kStepsPerKey);
+    const int width = std::max(1, m_slider->width());
+    const int keysPerTick = std::max(1, (keys * kMinTickSpacingPx + width - 1) / width);
+    m_slider->setTickInterval(keysPerTick * kStepsPerKey);
+    m_slider->setSingleStep(kStepsPerKey / 10);
+    m_slider->setPageStep(kStepsPerKey);
+    onTimeChanged();
+}
+
+void TimelineDock::onTimeChanged() {
+    const core::Animation* a = m_session ? m_session->currentAnimation() : nullptr;
+    if (!a) {
+        m_timeLabel->setText(tr("no clip"));
+        m_keyLabel->setText(m_session && m_session->hasCharacter() ? tr("bind pose") : QString());
+        return;
+    }
+    const double t = m_session->time();
+    {
+        const QSignalBlocker block(m_slider);
+        m_slider->setValue(static_cast<int>(std::lround(t * a->keyRate() * kStepsPerKey)));
+    }
+    m_timeLabel->setText(tr("%1 / %2 s").arg(t, 6, 'f', 3).arg(m_session->duration(), 0, 'f', 3));
+    const core::KeyInterval key = m_session->keyInterval();
+    const bool nearest = m_session->interpolation() == core::Interpolation::Nearest;
+    if (key.ratio == 0.0f || nearest)
+        m_keyLabel->setText(tr("key %1 / %2").arg(key.current).arg(a->frameCount() - 1));
+    else
+        m_keyLabel->setText(tr("key %1 → %2  (%3)").arg(key.current).arg(key.next).arg(key.ratio, 0, 'f', 2));
+}
+
+void TimelineDock::onPlayingChanged() {
+    const bool playing = m_session && m_session->isPlaying();
+    m_play->setText(playing ? tr("Pause") : tr("Play"));
+    m_play->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+    m_play->setToolTip(QStringLiteral("%1 (%2)").arg(m_play->text(), m_play->shortcut().toString(QKeySequence::NativeText)));
+}
+
+void TimelineDock::onSliderMoved(int value) {
+    const core::Animation* a = m_session ? m_session->currentAnimation() : nullptr;
+    if (!a) return;
+    m_session->setTime(value / (static_cast<double>(kStepsPerKey) * a->keyRate()));
+}
+
+void TimelineDock::updateEnabled() {
+    const bool hasClip = m_session && m_session->currentAnimation();
+    for (QAction* action : playbackActions()) action->setEnabled(hasClip);
+    m_slider->setEnabled(hasClip);
+    for (QWidget* w : std::initializer_list<QWidget*>{m_speed, m_loop, m_interpolation}) w->setEnabled(hasClip);
+    m_clips->setEnabled(m_session && !m_session->clips().empty());
+}
+
+}  // namespace ui

@@ -1,0 +1,72 @@
+#pragma once
+// The timeline: clip chooser, transport (first, step back, play/pause, step forward, last),
+// a scrub slider with a tick per key frame, speed (negative plays backwards), loop and
+// interpolation, and the current time and key frame. The transport actions carry the
+// standard shortcuts (Space, Left, Right, Home, End); the main window puts them in its
+// Playback menu so the shortcuts work wherever the focus is (text fields excepted).
+
+#include <QDockWidget>
+#include <QPointer>
+
+class QAction;
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLayout;
+class QSlider;
+
+namespace ui {
+
+class Session;
+
+class TimelineDock : public QDockWidget {
+    Q_OBJECT
+public:
+    // Slider steps per key frame.
+    static constexpr int kStepsPerKey = 100;
+
+    explicit TimelineDock(QWidget* parent = nullptr);
+
+    void setSession(Session* session);
+    // Play/pause, step back, step forward, first key, last key.
+    QList<QAction*> playbackActions() const;
+    QAction* playAction() const { return m_play; }
+    QSlider* slider() const { return m_slider; }
+    QComboBox* clipCombo() const { return m_clips; }
+
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
+private:
+    void createActions();
+    QWidget* createControls();
+    void createWidgets();
+    QLayout* layoutControls();
+    void connectControls();
+    void onClipsChanged();
+    void onCurrentClipChanged();
+    void onTimeChanged();
+    void onPlayingChanged();
+    void onSliderMoved(int value);
+    void updateSliderRange();
+    void updateEnabled();
+
+    QPointer<Session> m_session;
+    QAction* m_play = nullptr;
+    QAction* m_stepBack = nullptr;
+    QAction* m_stepForward = nullptr;
+    QAction* m_first = nullptr;
+    QAction* m_last = nullptr;
+    QComboBox* m_clips = nullptr;
+    QSlider* m_slider = nullptr;
+    QDoubleSpinBox* m_speed = nullptr;
+    QCheckBox* m_loop = nullptr;
+    QComboBox* m_interpolation = nullptr;
+    QLabel* m_timeLabel = nullptr;
+    QLabel* m_keyLabel = nullptr;
+    bool m_updating = false;   // set while the dock writes its own widgets
+    bool m_resumeAfterScrub = false;
+};
+
+}  // namespace ui

@@ -1,0 +1,104 @@
+#include "ui/internal/loading.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+
+#include "core/io/animation_io.h"
+
+namespace ui::internal {
+
+namespace {
+
+QString toQString(const std::string& s) { return QString::fromStdString(s); }
+
+// Fills the outcome's failure fields from `report` (which holds an error).
+LoadOutcome failure(const QString& file, const core::Report& report) {
+    LoadOutcome outcome;
+    outcome.failedFile = file;
+    QStringList errors;
+    for (const core::Diagnostic& d : report.items())
+        if (d.severity == core::Severity::Error) errors << toQString(d.text());
+    outcome.message = errors.join('\n');
+    return outcome;
+}
+
+QString warningsOf(const core::Report& report) {
+    QStringList warnings;
+    for (const core::Diagnostic& d : report.items())
+        if (d.severity == core::Severity::Warning) warnings << toQString(d.text());
+    return warnings.join('\n');
+}
+
+// Reads each animation for `character`; appends to outcome.clips. False on the first error.
+bool readClips(const core::Character& character, const QStringList& paths, LoadOutcome& outcome) {
+    const int jointCount = character.skeleton.jointCount();
+    for (const QString& path : paths) {
+        core::Report report;
+        std::optional<core::Animation> animation =
+            core::io::readAnimationFile(toPath(path), jointCount, report);
+        if (animation)
+            core::checkAnimationFits(character, *animation, path.toStdString(), report);
+        if (!animation || report.hasErrors()) {
+            const QString warnings = outcome.warnings;
+            outcome = failure(path, report);
+            outcome.warnings = warnings;
+            return false;
+        }
+        if (report.hasWarnings()) outcome.warnings += warningsOf(report) + '\n';
+        outcome.clips.push_back(
+            {std::make_shared<const core::Animation>(std::move(*animation)), QFileInfo(path).absoluteFilePath()});
+    }
+    return true;
+}
+
+}  // namespace
+
+QString findTexture(const QString& meshPath) {
+    const QFileInfo mesh(meshPath);
+    const QString stem = mesh.completeBaseName();
+    const QDir dir = mesh.absoluteDir();
+    for (const QString& candidate : {stem + ".png", QStringLiteral("texture.png"), "../texture/" + stem + ".png",
+                                     QStringLiteral("../texture/texture.png")}) {
+        const QString path = QDir::cleanPath(dir.filePath(candidate));
+        if (QFileInfo(path).isFile()) return path;
+    }
+    return {};
+}
+
+std::filesystem::path toPath(const QString& path) {
+    return std::filesystem::path(QFile::encodeName(path).toStdString());
+}
+
+LoadOutcome loadCharacterFiles(const QString& meshPath, const QStringList& animations) {
+    core::Report report;
+    std::optional<core::Character> character = core::loadCharacter(toPath(meshPath), report);
+    if (!character) return failure(meshPath, report);
+    LoadOutcome outcome;
+    outcome.warnings = report.hasWarnings() ? warningsOf(report) + '\n' : QString();
+    auto shared = std::make_shared<const core::Character>(std::move(*character));
+    if (!readClips(*shared, animations, outcome)) return outcome;
+    outcome.character = std::move(shared);
+    outcome.characterPath = QFileInfo(meshPath).absoluteFilePath();
+    outcome.texturePath = findTexture(meshPath);
+    if (!outcome.texturePath.isEmpty() && !outcome.texture.load(outcome.texturePath)) {
+        outcome.warnings = (outcome.warnings + '\n' + QStringLiteral("%1: not a readable image, drawing a checker")
+                                                          .arg(outcome.texturePath)).trimmed();
+        outcome.texturePath.clear();
+    }
+    outcome.ok = true;
+    outcome.warnings = outcome.warnings.trimmed();
+    return outcome;
+}
+
+LoadOutcome loadAnimationFiles(std::shared_ptr<const core::Character> character,
+                               const QStringList& animations) {
+    LoadOutcome outcome;
+    if (!readClips(*character, animations, outcome)) return outcome;
+    outcome.clipsCheckedAgainst = std::move(character);
+    outcome.ok = true;
+    outcome.warnings = outcome.warnings.trimmed();
+    return outcome;
+}
+
+}  // namespace ui::internal

@@ -1,0 +1,337 @@
+#include "ui/main_window.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <utility>
+
+#include "render/gpu_backends.h"
+#include "ui/docks/backend_dock.h"
+#include "ui/docks/joint_inspector_dock.h"
+#include "ui/docks/skeleton_dock.h"
+#include "ui/docks/timeline_dock.h"
+#include "ui/docks/weights_dock.h"
+#include "ui/internal/legend_content.h"
+#include "ui/recent_files.h"
+#include "ui/session.h"
+#include "ui/viewport_widget.h"
+
+namespace ui {
+
+namespace {
+
+constexpr int kStateVersion = 1;  // bump when the dock set changes
+constexpr int kStatusMessageMs = 6000;
+constexpr int kErrorLinesShown = 8;
+
+bool isCharacterFile(const QString& path) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == QLatin1String("basemesh") || suffix == QLatin1String("skeleton");
+}
+
+bool isKnownFile(const QString& path) {
+    return isCharacterFile(path) || QFileInfo(path).suffix().toLower() == QLatin1String("animation");
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), m_session(new Session(this)), m_viewport(new ViewportWidget(m_session)) {
+    setObjectName(QStringLiteral("mainWindow"));
+    render::registerGpuBackends(m_session->backends());
+    if (m_session->backends().find(render::kGpuLbsSeed)) m_session->setBackendName(render::kGpuLbsSeed);
+    setCentralWidget(m_viewport);
+    setAcceptDrops(true);
+    setDockNestingEnabled(true);
+    createDocks();
+    createMenus();
+    createStatusBar();
+    connectSession();
+    restoreSettings();
+    updateTitle();
+    updateActions();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createDocks() {
+    m_skeletonDock = new SkeletonDock(this);
+    m_inspectorDock = new JointInspectorDock(this);
+    m_weightsDock = new WeightsDock(this);
+    m_timelineDock = new TimelineDock(this);
+    m_backendDock = new BackendDock(this);
+    m_skeletonDock->setSession(m_session);
+    m_inspectorDock->setSession(m_session);
+    m_weightsDock->setSession(m_session);
+    m_timelineDock->setSession(m_session);
+    m_backendDock->setSession(m_session);
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    placeDocks();
+}
+
+void MainWindow::placeDocks() {
+    // Feature-wise: the hierarchy and the joint on the left, weights and backends on the
+    // right, time along the bottom under the viewport only. Sizes come from the docks'
+    // size hints, which QMainWindow uses for docks it adds.
+    const std::pair<Qt::DockWidgetArea, QDockWidget*> placement[] = {
+        {Qt::LeftDockWidgetArea, m_skeletonDock}, {Qt::LeftDockWidgetArea, m_inspectorDock},
+        {Qt::RightDockWidgetArea, m_weightsDock}, {Qt::RightDockWidgetArea, m_backendDock},
+        {Qt::BottomDockWidgetArea, m_timelineDock}};
+    for (const auto& [area, dock] : placement) {
+        removeDockWidget(dock);
+        dock->setFloating(false);
+        addDockWidget(area, dock, Qt::Vertical);
+        dock->show();
+    }
+}
+
+void MainWindow::scheduleDefaultSizes() {
+    // The weights dock lists up to four influences of three lines each: give it the height.
+    // Applied once the window is laid out (resizeDocks() works in pixels).
+    QTimer::singleShot(0, this, [this] {
+        resizeDocks({m_weightsDock, m_backendDock}, {height() - 170, 170}, Qt::Vertical);
+    });
+}
+
+void MainWindow::createMenus() {
+    createFileMenu();
+    createViewMenu();
+    createPlaybackMenu();
+    createHelpMenu();
+}
+
+void MainWindow::createFileMenu() {
+    QMenu* menu = menuBar()->addMenu(tr("&File"));
+    QAction* open = menu->addAction(tr("&Open Character…"), this, &MainWindow::openCharacterDialog);
+    open->setShortcut(QKeySequence::Open);
+    m_openAnimationAction = menu->addAction(tr("Open &Animation…"), this, &MainWindow::openAnimationDialog);
+    m_openAnimationAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+    QMenu* recentMenu = menu->addMenu(tr("Open &Recent"));
+    m_recent = new RecentFiles(recentMenu, this);
+    connect(m_recent, &RecentFiles::fileTriggered, this, [this](const QString& path) { openFiles({path}); });
+    m_reloadAction = menu->addAction(tr("Re&load"), m_session, &Session::reload);
+    m_reloadAction->setShortcut(QKeySequence::Refresh);
+    menu->addSeparator();
+    m_exportAction = menu->addAction(tr("&Export Deformed Mesh…"), this, &MainWindow::exportDialog);
+    m_exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    m_screenshotAction = menu->addAction(tr("Save &Screenshot…"), this, &MainWindow::screenshotDialog);
+    m_screenshotAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    menu->addSeparator();
+    QAction* quit = menu->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+    quit->setMenuRole(QAction::QuitRole);
+}
+
+void MainWindow::createViewMenu() {
+    QMenu* menu = menuBar()->addMenu(tr("&View"));
+    m_modeGroup = new QActionGroup(this);
+    int key = Qt::Key_1;
+    for (const auto& [mode, text] : displayModeNames()) {
+        QAction* action = menu->addAction(text);
+        action->setCheckable(true);
+        action->setData(int(mode));
+        action->setShortcut(QKeySequence(Qt::CTRL | key++));
+        m_modeGroup->addAction(action);
+        connect(action, &QAction::triggered, this, [this, mode = mode] { m_session->setDisplayMode(mode); });
+    }
+    menu->addSeparator();
+    m_skeletonAction = menu->addAction(tr("Show S&keleton"));
+    m_skeletonAction->setCheckable(true);
+    m_skeletonAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
+    connect(m_skeletonAction, &QAction::toggled, m_session, &Session::setSkeletonVisible);
+    m_frameAction = menu->addAction(tr("&Frame Character"), m_viewport, &ViewportWidget::frameAll);
+    m_frameAction->setShortcut(QKeySequence(Qt::Key_F));
+    menu->addSeparator();
+    for (QDockWidget* dock : {static_cast<QDockWidget*>(m_skeletonDock), static_cast<QDockWidget*>(m_inspectorDock),
+                              static_cast<QDockWidget*>(m_weightsDock), static_cast<QDockWidget*>(m_timelineDock),
+                              static_cast<QDockWidget*>(m_backendDock)})
+        menu->addAction(dock->toggleViewAction());
+    menu->addSeparator();
+    menu->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
+}
+
+void MainWindow::createPlaybackMenu() {
+    QMenu* menu = menuBar()->addMenu(tr("&Playback"));
+    // In the menu bar, the shortcuts work wherever the focus is in the window.
+    for (QAction* action : m_timelineDock->playbackActions()) menu->addAction(action);
+    menu->addSeparator();
+    QAction* loop = menu->addAction(tr("&Loop"));
+    loop->setCheckable(true);
+    loop->setChecked(m_session->isLooping());
+    loop->setShortcut(QKeySequence(Qt::Key_L));
+    connect(loop, &QAction::toggled, m_session, &Session::setLooping);
+    connect(m_session, &Session::loopingChanged, loop, &QAction::setChecked);
+}
+
+void MainWindow::createHelpMenu() {
+    QMenu* menu = menuBar()->addMenu(tr("&Help"));
+    menu->addAction(tr("&Mouse and Keyboard"), this, &MainWindow::showControls)->setShortcut(QKeySequence::HelpContents);
+    menu->addAction(tr("&About Skinspect"), this, &MainWindow::showAbout)->setMenuRole(QAction::AboutRole);
+}
+
+void MainWindow::createStatusBar() {
+    m_progress = new QProgressBar;
+    m_progress->setObjectName(QStringLiteral("loadProgress"));
+    m_progress->setRange(0, 0);  // the readers report no progress: a busy indicator
+    m_progress->setMaximumWidth(160);
+    m_progress->setVisible(false);
+    m_summary = new QLabel;
+    m_summary->setObjectName(QStringLiteral("characterSummary"));
+    statusBar()->addPermanentWidget(m_progress);
+    statusBar()->addPermanentWidget(m_summary);
+}
+
+void MainWindow::connectSession() {
+    connect(m_session, &Session::loadingChanged, m_progress, &QWidget::setVisible);
+    connect(m_session, &Session::loadStarted, this, [this](const QString& what) { statusBar()->showMessage(what); });
+    connect(m_session, &Session::loadFailed, this, &MainWindow::showLoadError);
+    connect(m_session, &Session::loadSucceeded, this, [this](const QString& what, const QString& warnings) {
+        const QString first = warnings.section('\n', 0, 0);
+        statusBar()->showMessage(first.isEmpty() ? what : tr("%1 — warning: %2").arg(what, first), kStatusMessageMs);
+    });
+    connect(m_session, &Session::characterChanged, this, [this] {
+        updateTitle();
+        updateActions();
+    });
+    connect(m_session, &Session::clipsChanged, this, &MainWindow::updateActions);
+    // Open Recent lists what the user opened: the mesh of a character (not every clip
+    // that came with it), or the animations added to one.
+    connect(m_session, &Session::loadSucceeded, this, [this] {
+        for (const QString& path : std::exchange(m_pendingRecent, {})) m_recent->add(path);
+    });
+    connect(m_session, &Session::loadFailed, this, [this] { m_pendingRecent.clear(); });
+    connect(m_session, &Session::displayModeChanged, this, [this](Session::DisplayMode mode) {
+        for (QAction* action : m_modeGroup->actions()) action->setChecked(action->data().toInt() == int(mode));
+    });
+    connect(m_session, &Session::skeletonVisibleChanged, m_skeletonAction, &QAction::setChecked);
+    for (QAction* action : m_modeGroup->actions())
+        action->setChecked(action->data().toInt() == int(m_session->displayMode()));
+    m_skeletonAction->setChecked(m_session->isSkeletonVisible());
+}
+
+void MainWindow::updateTitle() {
+    const auto character = m_session->character();
+    setWindowTitle(character ? tr("%1 — Skinspect").arg(QString::fromStdString(character->name)) : tr("Skinspect"));
+    m_summary->setText(character ? describeCharacter(*character) : tr("No character"));
+}
+
+void MainWindow::updateActions() {
+    const bool has = m_session->hasCharacter();
+    for (QAction* action : {m_reloadAction, m_openAnimationAction, m_exportAction, m_frameAction}) action->setEnabled(has);
+}
+
+void MainWindow::resetLayout() {
+    placeDocks();
+    scheduleDefaultSizes();
+}
+
+void MainWindow::restoreSettings() {
+    QSettings settings;
+    settings.beginGroup(QStringLiteral("mainWindow"));
+    if (!restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray())) resize(1280, 800);
+    if (!restoreState(settings.value(QStringLiteral("state")).toByteArray(), kStateVersion)) scheduleDefaultSizes();
+    settings.endGroup();
+    settings.beginGroup(QStringLiteral("view"));
+    m_session->setSkeletonVisible(settings.value(QStringLiteral("skeleton"), true).toBool());
+    m_session->setVsync(settings.value(QStringLiteral("vsync"), true).toBool());
+    m_session->setBackendName(settings.value(QStringLiteral("backend"), m_session->backendName()).toString());
+    settings.endGroup();
+}
+
+void MainWindow::saveSettings() const {
+    QSettings settings;
+    settings.beginGroup(QStringLiteral("mainWindow"));
+    settings.setValue(QStringLiteral("geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("state"), saveState(kStateVersion));
+    settings.endGroup();
+    settings.beginGroup(QStringLiteral("view"));
+    settings.setValue(QStringLiteral("skeleton"), m_session->isSkeletonVisible());
+    settings.setValue(QStringLiteral("vsync"), m_session->vsync());
+    settings.setValue(QStringLiteral("backend"), m_session->backendName());
+    settings.endGroup();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    saveSettings();
+    QMainWindow::closeEvent(event);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (!event->mimeData()->hasUrls()) return;
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile() && isKnownFile(url.toLocalFile())) return event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    QStringList paths;
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile()) paths << url.toLocalFile();
+    openFiles(paths);
+    event->acceptProposedAction();
+}
+
+void MainWindow::openFiles(const QStringList& paths) {
+    QString mesh;
+    QStringList animations;
+    QStringList unknown;
+    for (const QString& path : paths) {
+        if (isCharacterFile(path) && mesh.isEmpty()) {
+            // A dropped .skeleton opens the mesh of the same name beside it.
+            const QFileInfo info(path);
+            mesh = info.suffix().toLower() == QLatin1String("skeleton")
+                       ? info.dir().filePath(info.completeBaseName() + QStringLiteral(".basemesh"))
+                       : path;
+        } else if (QFileInfo(path).suffix().toLower() == QLatin1String("animation")) {
+            animations << path;
+        } else if (!isCharacterFile(path)) {
+            unknown << path;
+        }
+    }
+    if (!unknown.isEmpty())
+        return showLoadError(unknown.front(), tr("%1: not a file Skinspect reads (expected .basemesh, .skeleton "
+                                                 "or .animation).")
+                                                  .arg(QFileInfo(unknown.front()).fileName()));
+    if (!mesh.isEmpty()) {
+        rememberDirectory(mesh);
+        m_pendingRecent = {mesh};
+        m_session->openCharacter(mesh, animations);
+    } else if (!animations.isEmpty()) {
+        rememberDirectory(animations.front());
+        m_pendingRecent = animations;
+        m_session->openAnimations(animations);
+    }
+}
+
+void MainWindow::showLoadError(const QString& file, const QString& message) {
+    if (m_errorDialog) m_errorDialog->close();
+    QStringList lines = message.split('\n', Qt::SkipEmptyParts);
+    const bool truncated = lines.size() > kErrorLinesShown;
+    const QString shown = QStringList(lines.mid(0, kErrorLinesShown)).join('\n');
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Could not open %1").arg(QFileInfo(file).fileName()),
+                                tr("Could not open %1.").arg(QFileInfo(file).fileName()), QMessageBox::Ok, this);
+    box->setObjectName(QStringLiteral("loadErrorDialog"));
+    QString info = shown;
+    if (truncated) info += '\n' + tr("… and %1 more (see details).").arg(lines.size() - kErrorLinesShown);
+    if (m_session->hasCharacter()) info += QStringLiteral("\n\n") + tr("The current character and its clips are unchanged.");
+    box->setInformativeText(info);
+    if (truncated) box->setDetailedText(message);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setWindowModality(Qt::WindowModal);
+    m_errorDialog = box;
+    box->open();
+    statusBar()->showMessage(tr("Could not open %1").arg(QFileInfo(file).fileName()), kStatusMessageMs);
+}
+
+}  // namespace ui

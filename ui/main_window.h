@@ -1,0 +1,117 @@
+#pragma once
+// The inspector's main window: the viewport in the centre, one dock per panel (skeleton,
+// joint inspector, weights, timeline, backend), the File / View / Playback / Help menus,
+// drag and drop of files, and the window geometry and dock layout kept in QSettings.
+//
+// The window owns the Session; docks and viewport only talk to it. Errors while loading
+// are shown in a window-modal, non-blocking QMessageBox named "loadErrorDialog".
+
+#include <QMainWindow>
+#include <QPointer>
+#include <QStringList>
+
+class QAction;
+class QActionGroup;
+class QLabel;
+class QMenu;
+#include <QMessageBox>
+class QProgressBar;
+
+namespace ui {
+
+class BackendDock;
+class JointInspectorDock;
+class RecentFiles;
+class Session;
+class SkeletonDock;
+class TimelineDock;
+class ViewportWidget;
+class WeightsDock;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    Session* session() const { return m_session; }
+    ViewportWidget* viewport() const { return m_viewport; }
+    SkeletonDock* skeletonDock() const { return m_skeletonDock; }
+    JointInspectorDock* jointInspectorDock() const { return m_inspectorDock; }
+    WeightsDock* weightsDock() const { return m_weightsDock; }
+    TimelineDock* timelineDock() const { return m_timelineDock; }
+    BackendDock* backendDock() const { return m_backendDock; }
+    // The dialog of the last load error while it is open, else nullptr.
+    QMessageBox* errorDialog() const { return m_errorDialog; }
+
+    // Where the file dialogs start when no file was opened yet (the shipped data).
+    void setDataDirectory(const QString& directory) { m_dataDirectory = directory; }
+    // Opens files by extension: a .basemesh (or a .skeleton's mesh) with the animations,
+    // or animations for the current character. Asynchronous, like the menus.
+    void openFiles(const QStringList& paths);
+    // The whole window as shown, viewport included (QWidget::grab() alone leaves out what
+    // QPainter draws over the GL image).
+    QImage grabWindow();
+    // Writes the viewport image (PNG by the extension). False with *error on failure.
+    bool saveScreenshot(const QString& path, QString* error = nullptr);
+    // Writes the deformed mesh at the current time as OBJ. False with *error on failure.
+    bool exportDeformedMesh(const QString& path, QString* error = nullptr);
+    // Puts the docks back where a fresh install has them.
+    void resetLayout();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void createDocks();
+    void placeDocks();
+    void scheduleDefaultSizes();
+    void createMenus();
+    void createFileMenu();
+    void createViewMenu();
+    void createPlaybackMenu();
+    void createHelpMenu();
+    void createStatusBar();
+    void connectSession();
+    void restoreSettings();
+    void saveSettings() const;
+    void updateTitle();
+    void updateActions();
+
+    void openCharacterDialog();
+    void openAnimationDialog();
+    void exportDialog();
+    void screenshotDialog();
+    void showLoadError(const QString& file, const QString& message);
+    void showAbout();
+    void showControls();
+    QString dialogDirectory() const;
+    void rememberDirectory(const QString& file);
+    QString suggestedName(const QString& suffix) const;
+
+    Session* m_session;
+    ViewportWidget* m_viewport;
+    SkeletonDock* m_skeletonDock = nullptr;
+    JointInspectorDock* m_inspectorDock = nullptr;
+    WeightsDock* m_weightsDock = nullptr;
+    TimelineDock* m_timelineDock = nullptr;
+    BackendDock* m_backendDock = nullptr;
+    RecentFiles* m_recent = nullptr;
+
+    QAction* m_reloadAction = nullptr;
+    QAction* m_openAnimationAction = nullptr;
+    QAction* m_exportAction = nullptr;
+    QAction* m_screenshotAction = nullptr;
+    QAction* m_skeletonAction = nullptr;
+    QAction* m_frameAction = nullptr;
+    QActionGroup* m_modeGroup = nullptr;
+    QLabel* m_summary = nullptr;
+    QProgressBar* m_progress = nullptr;
+    QPointer<QMessageBox> m_errorDialog;
+    QString m_dataDirectory;
+    QStringList m_pendingRecent;  // added to Open Recent when the load succeeds
+};
+
+}  // namespace ui

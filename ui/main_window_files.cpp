@@ -1,0 +1,159 @@
+// MainWindow: the file dialogs, export, screenshots and the help boxes (the window's
+// construction, menus and settings are in main_window.cpp).
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QImage>
+#include <QMessageBox>
+#include <QPainter>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+
+#include "core/io/obj_writer.h"
+#include "ui/internal/loading.h"
+#include "ui/main_window.h"
+#include "ui/session.h"
+#include "ui/viewport_widget.h"
+
+namespace ui {
+
+namespace {
+
+const char* const kDirectoryKey = "lastDirectory";
+
+void setError(QString* error, const QString& text) {
+    if (error) *error = text;
+}
+
+}  // namespace
+
+QString MainWindow::dialogDirectory() const {
+    const QString last = QSettings().value(kDirectoryKey).toString();
+    if (!last.isEmpty() && QFileInfo(last).isDir()) return last;
+    if (!m_dataDirectory.isEmpty()) return m_dataDirectory;
+    return QStandardPaths::writableLocation(QStandardPaths::HomeLocation);
+}
+
+void MainWindow::rememberDirectory(const QString& file) {
+    QSettings().setValue(kDirectoryKey, QFileInfo(file).absolutePath());
+}
+
+QString MainWindow::suggestedName(const QString& suffix) const {
+    const auto character = m_session->character();
+    QString name = character ? QString::fromStdString(character->name) : QStringLiteral("skinspect");
+    if (const core::Animation* clip = m_session->currentAnimation())
+        name += QStringLiteral("_%1_%2s").arg(QString::fromStdString(clip->name())).arg(m_session->time(), 0, 'f', 2);
+    return QDir(dialogDirectory()).filePath(name + suffix);
+}
+
+void MainWindow::openCharacterDialog() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Character"), dialogDirectory(),
+                                                      tr("Skinned meshes (*.basemesh);;All files (*)"));
+    if (!path.isEmpty()) openFiles({path});
+}
+
+void MainWindow::openAnimationDialog() {
+    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Open Animation"), dialogDirectory(),
+                                                            tr("Animations (*.animation);;All files (*)"));
+    if (!paths.isEmpty()) openFiles(paths);
+}
+
+void MainWindow::exportDialog() {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export Deformed Mesh"), suggestedName(".obj"),
+                                                      tr("Wavefront OBJ (*.obj)"));
+    if (path.isEmpty()) return;
+    rememberDirectory(path);
+    QString error;
+    if (exportDeformedMesh(path, &error))
+        statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 6000);
+    else
+        QMessageBox::warning(this, tr("Export failed"), error);
+}
+
+void MainWindow::screenshotDialog() {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save Screenshot"), suggestedName(".png"),
+                                                      tr("PNG images (*.png)"));
+    if (path.isEmpty()) return;
+    rememberDirectory(path);
+    QString error;
+    if (saveScreenshot(path, &error))
+        statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 6000);
+    else
+        QMessageBox::warning(this, tr("Screenshot failed"), error);
+}
+
+bool MainWindow::exportDeformedMesh(const QString& path, QString* error) {
+    const auto character = m_session->character();
+    if (!character) {
+        setError(error, tr("No character is loaded."));
+        return false;
+    }
+    const core::Animation* clip = m_session->currentAnimation();
+    const std::string comment =
+        QStringLiteral("%1 deformed by Skinspect (%2) at %3")
+            .arg(QString::fromStdString(character->name), m_session->backendName(),
+                 clip ? QStringLiteral("clip %1, t = %2 s").arg(QString::fromStdString(clip->name())).arg(m_session->time(), 0, 'f', 4)
+                      : QStringLiteral("the bind pose"))
+            .toStdString();
+    core::Report report;
+    const bool ok = core::io::writeObjFile(internal::toPath(path), character->mesh, m_session->deformedPositions(),
+                                           m_session->deformedNormals(), comment, report);
+    if (!ok) setError(error, QString::fromStdString(report.text()));
+    return ok;
+}
+
+QImage MainWindow::grabWindow() {
+    QImage window = grab().toImage();
+    const QImage view = m_viewport->grabFramebuffer();
+    if (view.isNull()) return window;
+    QPainter painter(&window);
+    const QRect target(m_viewport->mapTo(this, QPoint(0, 0)), m_viewport->size());
+    painter.drawImage(target, view);
+    return window;
+}
+
+bool MainWindow::saveScreenshot(const QString& path, QString* error) {
+    const QImage image = m_viewport->grabFramebuffer();
+    if (image.isNull()) {
+        setError(error, tr("The viewport has no image (OpenGL is not available)."));
+        return false;
+    }
+    if (!image.save(path, "PNG")) {
+        setError(error, tr("Cannot write %1.").arg(QDir::toNativeSeparators(path)));
+        return false;
+    }
+    return true;
+}
+
+void MainWindow::showAbout() {
+    QMessageBox::about(this, tr("About Skinspect"),
+                       tr("<h3>Skinspect %1</h3><p>An inspector for skinned animated characters: skeleton, "
+                          "skin weights and skinning backends (CPU and GPU), frame by frame.</p>"
+                          "<p>Qt %2, OpenGL: %3</p>")
+                           .arg(QCoreApplication::applicationVersion(), QString::fromLatin1(qVersion()),
+                                m_session->rendererInfo().toHtmlEscaped()));
+}
+
+void MainWindow::showControls() {
+    QMessageBox::information(
+        this, tr("Mouse and Keyboard"),
+        tr("<table cellpadding=3>"
+           "<tr><td><b>Left drag</b></td><td>orbit</td></tr>"
+           "<tr><td><b>Right or middle drag, Shift+left drag</b></td><td>pan</td></tr>"
+           "<tr><td><b>Wheel</b></td><td>zoom</td></tr>"
+           "<tr><td><b>Click</b></td><td>pick the joint or bone under the cursor, else the vertex</td></tr>"
+           "<tr><td><b>F</b></td><td>frame the character</td></tr>"
+           "<tr><td><b>Space</b></td><td>play / pause</td></tr>"
+           "<tr><td><b>← / →</b></td><td>previous / next key frame</td></tr>"
+           "<tr><td><b>Home / End</b></td><td>first / last key frame</td></tr>"
+           "<tr><td><b>L</b></td><td>loop on / off</td></tr>"
+           "<tr><td><b>Ctrl+1 … Ctrl+6</b></td><td>display modes</td></tr>"
+           "<tr><td><b>Ctrl+K</b></td><td>skeleton overlay</td></tr>"
+           "<tr><td><b>Esc</b></td><td>clear the joint and vertex selection</td></tr>"
+           "</table><p>Drop .basemesh and .animation files on the window to open them.</p>"));
+}
+
+}  // namespace ui

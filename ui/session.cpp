@@ -1,0 +1,445 @@
+#include "ui/session.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
+#include <cmath>
+
+#include "ui/internal/format.h"
+#include "ui/internal/loading.h"
+
+namespace ui {
+
+namespace {
+
+constexpr int kPlayTimerMs = 15;  // the clock's resolution while playing without a viewport
+
+QString fileNameOf(const QString& path) { return QFileInfo(path).fileName(); }
+
+}  // namespace
+
+QString describeCharacter(const core::Character& character) {
+    return QStringLiteral("%1 · %2 joints · %3 vertices · %4 triangles")
+        .arg(QString::fromStdString(character.name))
+        .arg(character.skeleton.jointCount())
+        .arg(character.mesh.vertexCount())
+        .arg(character.mesh.triangleCount());
+}
+
+Session::Session(QObject* parent) : QObject(parent) {
+    core::registerCpuBackends(m_backends);
+    m_backendName = QStringLiteral("cpu-lbs-seed");
+    m_clock.start();
+    m_playTimer.setInterval(kPlayTimerMs);
+    m_playTimer.setTimerType(Qt::PreciseTimer);
+    connect(&m_playTimer, &QTimer::timeout, this, &Session::tick);
+}
+
+Session::~Session() = default;
+
+double Session::now() const {
+    if (m_wallClock) return m_wallClock();
+    return static_cast<double>(m_clock.nsecsElapsed()) * 1e-9;
+}
+
+void Session::setWallClock(std::function<double()> clock) { m_wallClock = std::move(clock); }
+
+// --- Loading ----------------------------------------------------------------------------
+
+void Session::openCharacter(const QString& meshPath, const QStringList& animations) {
+    ++m_characterRequests;
+    startLoad(tr("Loading %1…").arg(fileNameOf(meshPath)),
+              [meshPath, animations] { return internal::loadCharacterFiles(meshPath, animations); });
+}
+
+void Session::openAnimations(const QStringList& paths) {
+    if (paths.isEmpty()) return;
+    if (!m_character) {
+        emit loadFailed(paths.front(), tr("Open a character first: an animation drives the "
+                                          "joints of a loaded character."));
+        return;
+    }
+    std::shared_ptr<const core::Character> character = m_character;
+    startLoad(tr("Loading %1…").arg(fileNameOf(paths.front())),
+              [character, paths] { return internal::loadAnimationFiles(character, paths); });
+}
+
+void Session::reload() {
+    if (!m_character) return;
+    QStringList clipPaths;
+    for (const Clip& clip : m_clips) clipPaths << clip.path;
+    const int clip = m_currentClip;
+    const double t = time();
+    const bool playing = isPlaying();
+    const int joint = m_selectedJoint;
+    const int vertex = m_selectedVertex;
+    const int heatmap = m_heatmapJoint;
+    ++m_characterRequests;
+    const QString mesh = m_characterPath;
+    startLoad(
+        tr("Reloading %1…").arg(fileNameOf(mesh)),
+        [mesh, clipPaths] { return internal::loadCharacterFiles(mesh, clipPaths); },
+        [this, clip, t, playing, joint, vertex, heatmap] {
+            // The same file read again: keep what the user was looking at (out of range
+            // indices, if the file changed, are dropped by the setters).
+            setCurrentClip(clip);
+            setTime(t);
+            setPlaying(playing);
+            setSelectedJoint(joint);
+            setHeatmapJoint(heatmap);  // after the joint, which moves the heatmap with it
+            setSelectedVertex(vertex);
+        });
+}
+
+void Session::startLoad(const QString& description, std::function<LoadOutcome()> work,
+                        std::function<void()> afterSuccess) {
+    const int characterRequest = m_characterRequests;
+    auto* watcher = new QFutureWatcher<LoadOutcome>(this);
+    connect(watcher, &QFutureWatcher<LoadOutcome>::finished, this,
+            [this, watcher, characterRequest, afterSuccess] {
+                watcher->deleteLater();
+                const bool ok = applyOutcome(watcher->result(), characterRequest);
+                if (ok && afterSuccess) afterSuccess();
+                if (--m_pending == 0) emit loadingChanged(false);
+            });
+    if (m_pending++ == 0) emit loadingChanged(true);
+    emit loadStarted(description);
+    watcher->setFuture(QtConcurrent::run(std::move(work)));
+}
+
+bool Session::waitForIdle(int timeoutMs) {
+    QElapsedTimer timer;
+    timer.start();
+    while (isLoading() && timer.elapsed() < timeoutMs)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+    return !isLoading();
+}
+
+bool Session::applyOutcome(LoadOutcome outcome, int characterRequest) {
+    // A character request overtaken by a newer one is dropped; so are clips read for a
+    // character that has been replaced meanwhile (they were checked against the old one).
+    if (outcome.character && characterRequest != m_characterRequests) return false;
+    if (outcome.ok && !outcome.character && outcome.clipsCheckedAgainst != m_character) {
+        outcome.ok = false;
+        outcome.failedFile = outcome.clips.empty() ? QString() : outcome.clips.front().path;
+        outcome.message = tr("The character changed while the animation was loading; open it again.");
+    }
+    if (!outcome.ok) {
+        emit loadFailed(outcome.failedFile, outcome.message);
+        return false;
+    }
+    if (outcome.character) {
+        const QString description = describeCharacter(*outcome.character);
+        applyCharacter(outcome);
+        emit loadSucceeded(description, outcome.warnings);
+    } else {
+        const int count = static_cast<int>(outcome.clips.size());
+        mergeClips(std::move(outcome.clips));
+        emit loadSucceeded(tr("%1 loaded").arg(countOf(count, tr("clip"), tr("clips"))), outcome.warnings);
+    }
+    return true;
+}
+
+void Session::applyCharacter(LoadOutcome& outcome) {
+    m_character = std::move(outcome.character);
+    m_characterPath = outcome.characterPath;
+    m_texture = std::move(outcome.texture);
+    m_texturePath = outcome.texturePath;
+    m_clips = std::move(outcome.clips);
+    m_currentClip = m_clips.empty() ? -1 : 0;
+    // Indices of the old character mean nothing for the new one: reset them before anyone
+    // hears of the change.
+    m_selectedJoint = -1;
+    m_selectedVertex = -1;
+    m_heatmapJoint = 0;
+    const bool wasPlaying = isPlaying();
+    prepareCpuBackend();
+    syncPlaybackClip();
+    if (!currentAnimation()) m_playback.pause(now());  // nothing to play
+    updatePose();
+    emit characterChanged();
+    emit clipsChanged();
+    emit currentClipChanged(m_currentClip);
+    emit timeChanged(time());
+    emit selectedJointChanged(-1);
+    emit selectedVertexChanged(-1);
+    emit heatmapJointChanged(0);
+    if (isPlaying() != wasPlaying) afterClockChange(time(), wasPlaying);
+}
+
+void Session::mergeClips(std::vector<Clip> clips) {
+    int firstNew = -1;
+    for (Clip& clip : clips) {
+        auto same = std::find_if(m_clips.begin(), m_clips.end(),
+                                 [&](const Clip& c) { return c.path == clip.path; });
+        int index = static_cast<int>(same - m_clips.begin());
+        if (same != m_clips.end()) {
+            *same = std::move(clip);
+        } else {
+            m_clips.push_back(std::move(clip));
+            index = static_cast<int>(m_clips.size()) - 1;
+        }
+        if (firstNew < 0) firstNew = index;
+    }
+    emit clipsChanged();
+    // Show the first clip of the request (restarting it if it was already current).
+    if (firstNew == m_currentClip) {
+        syncPlaybackClip();
+        updatePose();
+        emit currentClipChanged(m_currentClip);
+        emit timeChanged(time());
+    } else {
+        setCurrentClip(firstNew);
+    }
+}
+
+const core::Animation* Session::currentAnimation() const {
+    if (m_currentClip < 0 || m_currentClip >= static_cast<int>(m_clips.size())) return nullptr;
+    return m_clips[static_cast<size_t>(m_currentClip)].animation.get();
+}
+
+// --- Playback ---------------------------------------------------------------------------
+
+void Session::syncPlaybackClip() {
+    const core::Animation* animation = currentAnimation();
+    const double wall = now();
+    m_playback.update(wall);
+    if (animation)
+        m_playback.setClip(animation->duration(true), animation->duration(false));
+    else
+        m_playback.setClip(0.0, 0.0);
+}
+
+void Session::setCurrentClip(int index) {
+    if (index < -1 || index >= static_cast<int>(m_clips.size()) || index == m_currentClip) return;
+    const bool wasPlaying = isPlaying();
+    m_currentClip = index;
+    syncPlaybackClip();
+    updatePose();
+    emit currentClipChanged(index);
+    emit timeChanged(time());
+    if (wasPlaying != isPlaying()) emit playingChanged(isPlaying());
+}
+
+void Session::afterClockChange(double previousTime, bool previouslyPlaying) {
+    if (time() != previousTime) {
+        updatePose();
+        emit timeChanged(time());
+    }
+    if (isPlaying() != previouslyPlaying) {
+        if (isPlaying())
+            m_playTimer.start();
+        else
+            m_playTimer.stop();
+        emit playingChanged(isPlaying());
+    }
+}
+
+void Session::tick() {
+    const double t = time();
+    const bool playing = isPlaying();
+    m_playback.update(now());
+    afterClockChange(t, playing);
+}
+
+void Session::setTime(double seconds) {
+    const double t = time();
+    const bool playing = isPlaying();
+    m_playback.seek(seconds, now());
+    afterClockChange(t, playing);
+}
+
+void Session::setPlaying(bool playing) {
+    if (playing == isPlaying()) return;
+    const double t = time();
+    if (playing && currentAnimation())
+        m_playback.play(now());
+    else
+        m_playback.pause(now());
+    afterClockChange(t, !playing);
+}
+
+void Session::setSpeed(double speed) {
+    if (!std::isfinite(speed) || speed == this->speed()) return;
+    const double t = time();
+    const bool playing = isPlaying();
+    m_playback.update(now());
+    m_playback.setSpeed(speed);
+    emit speedChanged(speed);
+    afterClockChange(t, playing);
+}
+
+void Session::setLooping(bool looping) {
+    if (looping == isLooping()) return;
+    const double t = time();
+    const bool playing = isPlaying();
+    m_playback.update(now());
+    m_playback.setLooping(looping);
+    updatePose();  // the sampler's wrap rule changed with it
+    emit loopingChanged(looping);
+    afterClockChange(t, playing);
+}
+
+void Session::setInterpolation(core::Interpolation interpolation) {
+    if (interpolation == m_interpolation) return;
+    m_interpolation = interpolation;
+    updatePose();
+    emit interpolationChanged(interpolation);
+}
+
+core::KeyInterval Session::keyInterval() const {
+    const core::Animation* animation = currentAnimation();
+    if (!animation) return {};
+    return core::keyIntervalAt(animation->frameCount(), animation->keyRate(), time(), isLooping());
+}
+
+void Session::stepKey(int delta) {
+    const core::Animation* animation = currentAnimation();
+    if (!animation || delta == 0) return;
+    setPlaying(false);
+    const core::KeyInterval key = keyInterval();
+    // Between two keys, one step back lands on the key just passed.
+    const int from = (delta < 0 && key.ratio > 0.0f) ? key.current + 1 : key.current;
+    const int frames = animation->frameCount();
+    int target = from + delta;
+    if (isLooping())
+        target = ((target % frames) + frames) % frames;
+    else
+        target = std::clamp(target, 0, frames - 1);
+    setTime(target / static_cast<double>(animation->keyRate()));
+}
+
+void Session::goToFirstKey() {
+    setPlaying(false);
+    setTime(0.0);
+}
+
+void Session::goToLastKey() {
+    const core::Animation* animation = currentAnimation();
+    if (!animation) return;
+    setPlaying(false);
+    setTime((animation->frameCount() - 1) / static_cast<double>(animation->keyRate()));
+}
+
+void Session::updatePose() {
+    if (!m_character) {
+        m_pose = core::Pose();
+    } else if (const core::Animation* animation = currentAnimation()) {
+        core::sample(*animation, time(), {isLooping(), m_interpolation}, m_pose);
+    } else {
+        m_pose = m_character->bindPose;
+    }
+    m_deformedDirty = true;
+    emit poseChanged();
+}
+
+// --- Deformed mesh ----------------------------------------------------------------------
+
+void Session::prepareCpuBackend() {
+    m_cpuBackend.reset();
+    m_deformedDirty = true;
+    if (!m_character) return;
+    // The CPU twin of the chosen backend: same method, so picking and export match the image.
+    const core::BackendInfo* chosen = m_backends.find(m_backendName.toStdString());
+    std::string name = "cpu-lbs-seed";
+    for (const core::BackendInfo& info : m_backends.list())
+        if (chosen && info.device == core::SkinningDevice::Cpu && info.method == chosen->method) {
+            name = info.name;
+            break;
+        }
+    m_cpuBackend = m_backends.create(name);
+    core::Report report;
+    if (m_cpuBackend && !m_cpuBackend->prepare(*m_character, report)) m_cpuBackend.reset();
+}
+
+void Session::ensureDeformed() {
+    if (!m_deformedDirty) return;
+    m_deformedDirty = false;
+    if (!m_character) {
+        m_deformedPositions.clear();
+        m_deformedNormals.clear();
+        return;
+    }
+    const auto n = static_cast<size_t>(m_character->mesh.vertexCount());
+    m_deformedPositions.resize(n);
+    m_deformedNormals.resize(n);
+    if (!m_cpuBackend || !m_cpuBackend->skin(m_pose, m_deformedPositions, m_deformedNormals)) {
+        std::copy_n(m_character->mesh.positions().begin(), n, m_deformedPositions.begin());
+        std::copy_n(m_character->mesh.normals().begin(), n, m_deformedNormals.begin());
+    }
+}
+
+std::span<const glm::vec3> Session::deformedPositions() {
+    ensureDeformed();
+    return m_deformedPositions;
+}
+
+std::span<const glm::vec3> Session::deformedNormals() {
+    ensureDeformed();
+    return m_deformedNormals;
+}
+
+// --- Selection, display, backend ----------------------------------------------------------
+
+void Session::setSelectedJoint(int joint) {
+    const int count = m_character ? m_character->skeleton.jointCount() : 0;
+    if (joint < -1 || joint >= count) joint = -1;
+    if (joint >= 0) setHeatmapJoint(joint);
+    if (joint == m_selectedJoint) return;
+    m_selectedJoint = joint;
+    emit selectedJointChanged(joint);
+}
+
+void Session::setSelectedVertex(int vertex) {
+    const int count = m_character ? m_character->mesh.vertexCount() : 0;
+    if (vertex < -1 || vertex >= count) vertex = -1;
+    if (vertex == m_selectedVertex) return;
+    m_selectedVertex = vertex;
+    emit selectedVertexChanged(vertex);
+}
+
+void Session::setHeatmapJoint(int joint) {
+    const int count = m_character ? m_character->skeleton.jointCount() : 0;
+    if (joint < 0 || joint >= count || joint == m_heatmapJoint) return;
+    m_heatmapJoint = joint;
+    emit heatmapJointChanged(joint);
+}
+
+void Session::setDisplayMode(DisplayMode mode) {
+    if (mode == m_displayMode) return;
+    m_displayMode = mode;
+    emit displayModeChanged(mode);
+}
+
+void Session::setSkeletonVisible(bool visible) {
+    if (visible == m_skeletonVisible) return;
+    m_skeletonVisible = visible;
+    emit skeletonVisibleChanged(visible);
+}
+
+void Session::setBackendName(const QString& name) {
+    if (name == m_backendName || !m_backends.find(name.toStdString())) return;
+    m_backendName = name;
+    prepareCpuBackend();
+    emit backendNameChanged(name);
+}
+
+void Session::setVsync(bool on) {
+    if (on == m_vsync) return;
+    m_vsync = on;
+    emit vsyncChanged(on);
+}
+
+void Session::setFrameStats(const FrameStats& stats) {
+    m_frameStats = stats;
+    emit frameStatsChanged();
+}
+
+void Session::setRendererInfo(const QString& info) {
+    if (info == m_rendererInfo) return;
+    m_rendererInfo = info;
+    emit rendererInfoChanged(info);
+}
+
+}  // namespace ui

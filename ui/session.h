@@ -1,0 +1,248 @@
+#pragma once
+// The inspector's central state (Tiled's MapDocument, RenderDoc's CaptureContext).
+//
+// One Session holds everything the docks and the viewport show: the loaded character and
+// its clips, the playback clock, the selection, the display options and the skinning
+// backend. Docks and the viewport never talk to each other: they read from the Session and
+// write to it through its setters. Every setter emits its …Changed signal only when the
+// value actually changes, so two widgets showing the same value cannot ping-pong.
+//
+// Loading runs on a worker thread (QtConcurrent) and posts the result back; a request is
+// all or nothing: when any file of it fails, the character and clips stay exactly as they
+// were and loadFailed() carries the reader's message.
+
+#include <QElapsedTimer>
+#include <QFutureWatcher>
+#include <QImage>
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <QTimer>
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/animation.h"
+#include "core/character.h"
+#include "core/pose.h"
+#include "core/sampling.h"
+#include "core/skinning_backend.h"
+
+namespace ui {
+
+// A clip loaded for the current character, with the file it came from.
+struct Clip {
+    std::shared_ptr<const core::Animation> animation;
+    QString path;
+};
+
+// Per-frame timings the viewport measures, shown by the backend dock. Milliseconds.
+struct FrameStats {
+    double fps = 0.0;       // frames drawn per second, averaged over the last half second
+    double skinningMs = 0.0;
+    double uploadMs = 0.0;
+    double drawMs = 0.0;
+    double frameMs = 0.0;   // whole paintGL
+    bool gpuTimed = false;  // skinning/draw measured with GPU timer queries
+};
+
+// What a worker thread produced for one load request (internal, public for QFutureWatcher).
+struct LoadOutcome {
+    bool ok = false;
+    std::shared_ptr<const core::Character> character;  // set when a mesh was requested
+    QString characterPath;                             // absolute, with `character`
+    QImage texture;                                    // the colour map found beside the mesh
+    QString texturePath;
+    std::vector<Clip> clips;
+    std::shared_ptr<const core::Character> clipsCheckedAgainst;  // for animation-only requests
+    QString failedFile;  // the first file that failed
+    QString message;     // the reader's diagnostics ("file:line: field …"), one per line
+    QString warnings;
+};
+
+class Session : public QObject {
+    Q_OBJECT
+public:
+    enum class DisplayMode { Shaded, Wireframe, WeightHeatmap, DominantJoint, InfluenceCount, WeightError };
+    Q_ENUM(DisplayMode)
+
+    explicit Session(QObject* parent = nullptr);
+    ~Session() override;
+
+    // --- Loading (asynchronous) ------------------------------------------------------
+    // Loads a mesh (with the .skeleton beside it) and, with it, `animations`. On success the
+    // new character replaces the old one and its clips replace the old clips.
+    void openCharacter(const QString& meshPath, const QStringList& animations = {});
+    // Adds clips for the current character (a path already loaded is replaced by the new
+    // read). Fails when there is no character or a clip's joint count does not match.
+    void openAnimations(const QStringList& paths);
+    // Reads the character and every clip again from their files, keeping the current clip,
+    // time, playing state and selection (indices the new files no longer have are dropped).
+    void reload();
+    bool isLoading() const { return m_pending > 0; }
+    // Blocks (processing events) until no load is pending or `timeoutMs` passed; for tests
+    // and the command line. True when idle.
+    bool waitForIdle(int timeoutMs = 30000);
+
+    // --- Character and clips ---------------------------------------------------------
+    std::shared_ptr<const core::Character> character() const { return m_character; }
+    bool hasCharacter() const { return m_character != nullptr; }
+    QString characterPath() const { return m_characterPath; }
+    // The character's colour map (null when none was found: the viewport draws a checker).
+    // Looked up beside the mesh: <stem>.png, texture.png, ../texture/<stem>.png,
+    // ../texture/texture.png (the shipped layout).
+    const QImage& texture() const { return m_texture; }
+    QString texturePath() const { return m_texturePath; }
+    const std::vector<Clip>& clips() const { return m_clips; }
+    int currentClip() const { return m_currentClip; }  // -1 when there is no clip
+    const core::Animation* currentAnimation() const;
+
+    // --- Playback -------------------------------------------------------------------
+    double time() const { return m_playback.time(); }
+    double duration() const { return m_playback.duration(); }
+    bool isPlaying() const { return m_playback.isPlaying(); }
+    double speed() const { return m_playback.speed(); }
+    bool isLooping() const { return m_playback.isLooping(); }
+    core::Interpolation interpolation() const { return m_interpolation; }
+    // The key interval of the current time ({0, 0, 0} without a clip).
+    core::KeyInterval keyInterval() const;
+    // The pose at the current time (the bind pose without a clip; empty without character).
+    const core::Pose& pose() const { return m_pose; }
+
+    // --- Deformed mesh (CPU, the current backend's method) ---------------------------
+    // Vertex positions / normals of the character at the current pose, computed on first
+    // use after a change by the CPU backend of the chosen backend's method (cpu-lbs-seed
+    // for gpu-lbs-seed), so export, picking and the weights panel match the image without
+    // a GL context. Empty without a character.
+    std::span<const glm::vec3> deformedPositions();
+    std::span<const glm::vec3> deformedNormals();
+
+    // --- Selection and display ------------------------------------------------------
+    int selectedJoint() const { return m_selectedJoint; }    // -1 for none
+    int selectedVertex() const { return m_selectedVertex; }  // -1 for none
+    int heatmapJoint() const { return m_heatmapJoint; }
+    DisplayMode displayMode() const { return m_displayMode; }
+    bool isSkeletonVisible() const { return m_skeletonVisible; }
+
+    // --- Backends -------------------------------------------------------------------
+    // The registry every backend is created from: the core's CPU backends are registered
+    // by the constructor; the application adds the GPU ones (render::).
+    core::BackendRegistry& backends() { return m_backends; }
+    const core::BackendRegistry& backends() const { return m_backends; }
+    QString backendName() const { return m_backendName; }
+    bool vsync() const { return m_vsync; }
+    const FrameStats& frameStats() const { return m_frameStats; }
+    QString rendererInfo() const { return m_rendererInfo; }
+
+    // For tests: the wall clock the playback runs on (seconds, monotonic).
+    void setWallClock(std::function<double()> clock);
+
+public slots:
+    void setCurrentClip(int index);
+    void setTime(double seconds);
+    void setPlaying(bool playing);
+    void togglePlaying() { setPlaying(!isPlaying()); }
+    void setSpeed(double speed);
+    void setLooping(bool looping);
+    void setInterpolation(core::Interpolation interpolation);
+    void stepKey(int delta);  // pauses, then moves to the previous / next key frame
+    void goToFirstKey();
+    void goToLastKey();
+    // Advances the clock to now (called by a timer while playing, and by the viewport
+    // before drawing).
+    void tick();
+
+    // Also sets the heatmap joint when joint >= 0 (a joint chosen in the tree is shown).
+    void setSelectedJoint(int joint);
+    void setSelectedVertex(int vertex);
+    void setHeatmapJoint(int joint);
+    void setDisplayMode(ui::Session::DisplayMode mode);
+    void setSkeletonVisible(bool visible);
+    // Unknown names are ignored (returns without a change).
+    void setBackendName(const QString& name);
+    void setVsync(bool on);
+    void setFrameStats(const ui::FrameStats& stats);
+    void setRendererInfo(const QString& info);
+
+signals:
+    void characterChanged();
+    void clipsChanged();
+    void currentClipChanged(int index);
+    void timeChanged(double seconds);
+    void playingChanged(bool playing);
+    void speedChanged(double speed);
+    void loopingChanged(bool looping);
+    void interpolationChanged(core::Interpolation interpolation);
+    void poseChanged();
+    void selectedJointChanged(int joint);
+    void selectedVertexChanged(int vertex);
+    void heatmapJointChanged(int joint);
+    void displayModeChanged(ui::Session::DisplayMode mode);
+    void skeletonVisibleChanged(bool visible);
+    void backendNameChanged(const QString& name);
+    void vsyncChanged(bool on);
+    void frameStatsChanged();
+    void rendererInfoChanged(const QString& info);
+
+    void loadingChanged(bool loading);
+    void loadStarted(const QString& description);
+    // The whole request failed; nothing changed. `file` is the first file that failed,
+    // `message` the reader's diagnostics.
+    void loadFailed(const QString& file, const QString& message);
+    // The request succeeded (`warnings` may hold the readers' warnings).
+    void loadSucceeded(const QString& description, const QString& warnings);
+
+private:
+    void startLoad(const QString& description, std::function<LoadOutcome()> work,
+                   std::function<void()> afterSuccess = {});
+    bool applyOutcome(LoadOutcome outcome, int characterRequest);
+    void applyCharacter(LoadOutcome& outcome);
+    void mergeClips(std::vector<Clip> clips);
+    void syncPlaybackClip();
+    void afterClockChange(double previousTime, bool previouslyPlaying);
+    void updatePose();
+    void prepareCpuBackend();
+    void ensureDeformed();
+    double now() const;
+
+    core::BackendRegistry m_backends;
+    std::shared_ptr<const core::Character> m_character;
+    QString m_characterPath;
+    QImage m_texture;
+    QString m_texturePath;
+    std::vector<Clip> m_clips;
+    int m_currentClip = -1;
+
+    core::Playback m_playback;
+    core::Interpolation m_interpolation = core::Interpolation::Slerp;
+    core::Pose m_pose;
+    QElapsedTimer m_clock;
+    std::function<double()> m_wallClock;
+    QTimer m_playTimer;
+
+    std::unique_ptr<core::SkinningBackend> m_cpuBackend;  // for picking, inspector, export
+    std::vector<glm::vec3> m_deformedPositions;
+    std::vector<glm::vec3> m_deformedNormals;
+    bool m_deformedDirty = true;
+
+    int m_selectedJoint = -1;
+    int m_selectedVertex = -1;
+    int m_heatmapJoint = 0;
+    DisplayMode m_displayMode = DisplayMode::Shaded;
+    bool m_skeletonVisible = true;
+    QString m_backendName;
+    bool m_vsync = true;
+    FrameStats m_frameStats;
+    QString m_rendererInfo;
+
+    int m_pending = 0;
+    int m_characterRequests = 0;  // numbers character requests; older results are dropped
+};
+
+// Short human description of a loaded character: "arm · 3 joints · 106 vertices · …".
+QString describeCharacter(const core::Character& character);
+
+}  // namespace ui

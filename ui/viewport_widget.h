@@ -1,0 +1,119 @@
+#pragma once
+// The 3D viewport, the main window's central widget (conventions item 13). It owns a
+// render::Renderer, created in initializeGL() and released in cleanup() (connected to the
+// context's aboutToBeDestroyed and called from the destructor, between makeCurrent() and
+// doneCurrent()), and draws the Session's pose with the Session's display options.
+//
+// Mouse: left drag orbits, right/middle (or Shift+left) drag pans, the wheel zooms; a click
+// selects the joint or bone under the cursor (when the skeleton is shown), else the vertex
+// of the mesh under it. Esc clears the selection. While playing it redraws continuously,
+// paced to the display refresh when the Session's vsync is on, flat out when off, and
+// reports frame times to the Session.
+
+#include <QElapsedTimer>
+#include <QFileSystemWatcher>
+#include <QOpenGLFunctions>
+#include <QOpenGLWidget>
+#include <QPointer>
+#include <QTimer>
+#include <memory>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "render/camera.h"
+#include "render/render_options.h"
+
+namespace render {
+class Renderer;
+}
+
+class QPainter;
+
+namespace ui {
+
+class Session;
+
+class ViewportWidget : public QOpenGLWidget, protected QOpenGLFunctions {
+    Q_OBJECT
+public:
+    explicit ViewportWidget(Session* session, QWidget* parent = nullptr);
+    ~ViewportWidget() override;
+
+    // The format the viewport asks for (OpenGL 3.3 core, depth, 4x MSAA, swap interval 0:
+    // the viewport paces itself). Set it as the default before creating the QApplication.
+    static QSurfaceFormat surfaceFormat();
+
+    void setSession(Session* session);
+    Session* session() const { return m_session; }
+
+    render::OrbitCamera camera() const { return m_camera; }
+    void setCamera(const render::OrbitCamera& camera);
+    // Frames the character as posed now, keeping the view direction.
+    void frameAll();
+
+    // What the last frame drew (for tests and the status line).
+    const render::DrawOptions& drawnOptions() const { return m_drawn; }
+    std::string drawnBackend() const;
+    // Empty while the renderer works; else why the viewport shows no character.
+    QString errorString() const { return m_error; }
+
+    // Picking in widget coordinates (logical pixels, y down). -1 when nothing is there.
+    int jointAt(const QPoint& position) const;
+    int vertexAt(const QPoint& position) const;
+    // Where a joint / deformed vertex of the current pose appears, in widget coordinates.
+    QPointF jointPosition(int joint) const;
+    QPointF vertexPosition(int vertex) const;
+
+protected:
+    void initializeGL() override;
+    void resizeGL(int width, int height) override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+
+private:
+    void cleanup();
+    void watchShaders();
+    void reloadShaders();
+    void onCharacterChanged();
+    bool syncRenderer();
+    render::DrawOptions drawOptions() const;
+    void paintOverlay(QPainter& painter);
+    void paintMessage(QPainter& painter, const QString& text);
+    void recordFrame(double frameMs);
+    void scheduleNextFrame();
+    void pick(const QPoint& position);
+    void updateHover(const QPoint& position);
+    glm::vec2 toDevice(const QPointF& position) const;
+    int deviceWidth() const;
+    int deviceHeight() const;
+
+    QPointer<Session> m_session;
+    std::unique_ptr<render::Renderer> m_renderer;
+    render::OrbitCamera m_camera;
+    render::DrawOptions m_drawn;
+    bool m_characterDirty = true;
+    bool m_backendDirty = true;
+    bool m_needsFraming = true;
+    QString m_framedPath;  // the character the camera was framed for
+    QString m_error;
+
+    QPoint m_pressPosition;
+    QPoint m_lastPosition;
+    Qt::MouseButton m_dragButton = Qt::NoButton;
+    bool m_dragged = false;
+    int m_hoveredJoint = -1;
+
+    QFileSystemWatcher* m_shaderWatcher = nullptr;  // debug builds with SKINSPECT_SHADER_DIR
+    QTimer m_frameTimer;           // paces continuous redraws
+    QElapsedTimer m_statsClock;    // averaging window for the frame stats
+    int m_statsFrames = 0;
+    double m_sumSkin = 0.0, m_sumUpload = 0.0, m_sumDraw = 0.0, m_sumFrame = 0.0;
+    bool m_sumGpuTimed = false;
+};
+
+}  // namespace ui
