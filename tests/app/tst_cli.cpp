@@ -8,28 +8,14 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "cli_runner.h"
 #include "test_config.h"
 
 namespace {
 
-struct Result {
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
-
-Result runCli(const QStringList& args) {
-    QProcess p;
-    p.start(SKIN_CLI_PATH, args);
-    if (!p.waitForFinished(60000)) qFatal("skinspect-cli did not finish");
-    Result r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;  // -2: crashed
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
-
-QString data(const char* name) { return QString(SKIN_TEST_DATA_DIR) + "/" + name; }
+using cli_runner::data;
+using cli_runner::Result;
+using cli_runner::runCli;
 
 }  // namespace
 

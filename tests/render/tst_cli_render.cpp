@@ -8,29 +8,14 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "cli_runner.h"
 #include "test_config.h"
 
 namespace {
 
-struct Result {
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
-
-Result runCli(const QStringList& args, const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment()) {
-    QProcess p;
-    p.setProcessEnvironment(env);
-    p.start(SKIN_CLI_PATH, args);
-    if (!p.waitForFinished(120000)) qFatal("skinspect-cli did not finish");
-    Result r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;  // -2: crashed
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
-
-QString data(const char* name) { return QString(SKIN_TEST_DATA_DIR) + "/" + name; }
+using cli_runner::data;
+using cli_runner::Result;
+using cli_runner::runCli;
 
 bool displayPromised() {
     return qEnvironmentVariableIsSet("DISPLAY") || qEnvironmentVariableIsSet("WAYLAND_DISPLAY");
