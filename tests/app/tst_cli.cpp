@@ -7,6 +7,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <array>
 
 #include "cli_runner.h"
 #include "test_config.h"
@@ -16,6 +17,27 @@ namespace {
 using cli_runner::data;
 using cli_runner::Result;
 using cli_runner::runCli;
+
+// Largest distance between corresponding "v" lines of two OBJ files (1e30 when the
+// counts differ or a file is missing).
+double maxVertexDistance(const QString& a, const QString& b) {
+    auto vertices = [](const QString& path) {
+        QFile f(path);
+        QList<std::array<double, 3>> out;
+        if (!f.open(QIODevice::ReadOnly)) return out;
+        for (const QString& line : QString::fromUtf8(f.readAll()).split('\n')) {
+            const QStringList t = line.split(' ');
+            if (t.size() == 4 && t[0] == "v") out.append({t[1].toDouble(), t[2].toDouble(), t[3].toDouble()});
+        }
+        return out;
+    };
+    const QList<std::array<double, 3>> va = vertices(a), vb = vertices(b);
+    if (va.isEmpty() || va.size() != vb.size()) return 1e30;
+    double worst = 0.0;
+    for (qsizetype i = 0; i < va.size(); ++i)
+        worst = std::max(worst, std::hypot(va[i][0] - vb[i][0], va[i][1] - vb[i][1], va[i][2] - vb[i][2]));
+    return worst;
+}
 
 }  // namespace
 
@@ -171,6 +193,17 @@ void TestCli::importedFiles() {
     const Result badClip = runCli({"skin", "--mesh", wuson, "--clip", "Fly", "--out", out});
     QCOMPARE(badClip.exitCode, 2);
     QVERIFY2(badClip.err.contains("no clip 'Fly' (clips: Wuson_Run Wuson_Walk Wuson_Bind)"), qPrintable(badClip.err));
+
+    // Exported to the seed formats, the character deforms exactly as imported.
+    const QString seedMesh = dir.filePath("seed/wuson.basemesh");
+    QVERIFY(QDir().mkpath(dir.filePath("seed")));
+    const Result convert = runCli({"convert", wuson, seedMesh});
+    QCOMPARE(convert.exitCode, 0);
+    QVERIFY(convert.out.contains("Wuson_Walk.animation"));
+    const QString seedOut = dir.filePath("seed.obj");
+    QCOMPARE(runCli({"skin", "--mesh", seedMesh, "--anim", dir.filePath("seed/Wuson_Walk.animation"),
+                     "--time", "1", "--out", seedOut}).exitCode, 0);
+    QVERIFY(maxVertexDistance(out, seedOut) < 1e-5);
 
     const Result check = runCli({"check", QString(SKIN_ASSIMP_MODELS_DIR) + "/FBX/animation_with_skeleton.fbx"});
     QCOMPARE(check.exitCode, 1);  // warnings only
