@@ -54,6 +54,12 @@ if(TARGET skinspect_ui)
         skin_add_test(ui ${test} skinspect_ui)
         set_tests_properties(ui.${unit} PROPERTIES LABELS "ui;gl")
     endforeach()
+    if(TARGET skinspect_import)  # SKIN_HAVE_IMPORT comes with skinspect_ui
+        foreach(target tst_session tst_main_window)
+            target_compile_definitions(${target} PRIVATE SKIN_HAVE_IMPORT=1
+                                       SKIN_ASSIMP_MODELS_DIR="/usr/share/assimp/models")
+        endforeach()
+    endif()
 endif()
 
 # character/: the shipped character in data_skinning/ (tools/character_generator). The

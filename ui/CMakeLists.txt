@@ -18,3 +18,8 @@ target_link_libraries(skinspect_ui PUBLIC skinspect_core Qt6::Widgets Qt6::OpenG
 if(TARGET skinspect_render)
   target_link_libraries(skinspect_ui PUBLIC skinspect_render)
 endif()
+# Files Assimp reads (glTF, FBX, .x, BVH, ...) open through skinspect_import when it is built.
+if(TARGET skinspect_import)
+  target_link_libraries(skinspect_ui PUBLIC skinspect_import)
+  target_compile_definitions(skinspect_ui PUBLIC SKIN_HAVE_IMPORT=1)
+endif()

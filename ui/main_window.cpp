@@ -4,16 +4,22 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QFileInfo>
+#include <QFontDatabase>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
 #include <utility>
 
 #include "render/gpu_backends.h"
@@ -22,6 +28,7 @@
 #include "ui/docks/skeleton_dock.h"
 #include "ui/docks/timeline_dock.h"
 #include "ui/docks/weights_dock.h"
+#include "ui/internal/import_loading.h"
 #include "ui/internal/legend_content.h"
 #include "ui/recent_files.h"
 #include "ui/session.h"
@@ -41,7 +48,7 @@ bool isCharacterFile(const QString& path) {
 }
 
 bool isKnownFile(const QString& path) {
-    return isCharacterFile(path) || QFileInfo(path).suffix().toLower() == QLatin1String("animation");
+    return internal::isSeedFile(path) || internal::isImportFile(path);
 }
 
 }  // namespace
@@ -187,14 +194,38 @@ void MainWindow::createStatusBar() {
     m_progress->setRange(0, 0);  // the readers report no progress: a busy indicator
     m_progress->setMaximumWidth(160);
     m_progress->setVisible(false);
+    m_cancelButton = new QToolButton;
+    m_cancelButton->setObjectName(QStringLiteral("cancelLoadButton"));
+    m_cancelButton->setText(tr("Cancel"));
+    m_cancelButton->setToolTip(tr("Stop the import (the current character stays)"));
+    m_cancelButton->setVisible(false);
+    connect(m_cancelButton, &QToolButton::clicked, m_session, &Session::cancelLoading);
+    m_progressTimer = new QTimer(this);
+    m_progressTimer->setInterval(100);
+    connect(m_progressTimer, &QTimer::timeout, this, &MainWindow::updateProgress);
     m_summary = new QLabel;
     m_summary->setObjectName(QStringLiteral("characterSummary"));
     statusBar()->addPermanentWidget(m_progress);
+    statusBar()->addPermanentWidget(m_cancelButton);
     statusBar()->addPermanentWidget(m_summary);
 }
 
 void MainWindow::connectSession() {
-    connect(m_session, &Session::loadingChanged, m_progress, &QWidget::setVisible);
+    connect(m_session, &Session::loadingChanged, this, [this](bool loading) {
+        m_progress->setRange(0, 0);
+        m_progress->setVisible(loading);
+        m_cancelButton->setVisible(loading);
+        m_cancelButton->setEnabled(true);
+        if (loading)
+            m_progressTimer->start();
+        else
+            m_progressTimer->stop();
+    });
+    connect(m_cancelButton, &QToolButton::clicked, this, [this] {
+        m_cancelButton->setEnabled(false);
+        statusBar()->showMessage(tr("Cancelling…"));
+    });
+    connect(m_session, &Session::importReportReady, this, &MainWindow::showImportReport);
     connect(m_session, &Session::loadStarted, this, [this](const QString& what) { statusBar()->showMessage(what); });
     connect(m_session, &Session::loadFailed, this, &MainWindow::showLoadError);
     connect(m_session, &Session::loadSucceeded, this, [this](const QString& what, const QString& warnings) {
@@ -287,7 +318,15 @@ void MainWindow::openFiles(const QStringList& paths) {
     QStringList animations;
     QStringList unknown;
     for (const QString& path : paths) {
-        if (isCharacterFile(path) && mesh.isEmpty()) {
+        if (internal::isImportFile(path)) {
+            // Motion capture drives the current character; any other scene is a character.
+            if (internal::isMotionFile(path) && m_session->hasCharacter())
+                animations << path;
+            else if (mesh.isEmpty())
+                mesh = path;
+            else
+                animations << path;
+        } else if (isCharacterFile(path) && mesh.isEmpty()) {
             // A dropped .skeleton opens the mesh of the same name beside it.
             const QFileInfo info(path);
             mesh = info.suffix().toLower() == QLatin1String("skeleton")
@@ -300,9 +339,13 @@ void MainWindow::openFiles(const QStringList& paths) {
         }
     }
     if (!unknown.isEmpty())
-        return showLoadError(unknown.front(), tr("%1: not a file Skinspect reads (expected .basemesh, .skeleton "
-                                                 "or .animation).")
-                                                  .arg(QFileInfo(unknown.front()).fileName()));
+        return showLoadError(unknown.front(),
+                             tr("%1: not a file Skinspect reads (expected .basemesh, .skeleton, .animation%2).")
+                                 .arg(QFileInfo(unknown.front()).fileName(),
+                                      internal::importExtensions().isEmpty()
+                                          ? QString()
+                                          : tr(" or a format the importer reads: %1")
+                                                .arg(internal::importExtensions().join(QStringLiteral(", ")))));
     if (!mesh.isEmpty()) {
         rememberDirectory(mesh);
         m_pendingRecent = {mesh};
@@ -332,6 +375,44 @@ void MainWindow::showLoadError(const QString& file, const QString& message) {
     m_errorDialog = box;
     box->open();
     statusBar()->showMessage(tr("Could not open %1").arg(QFileInfo(file).fileName()), kStatusMessageMs);
+}
+
+}  // namespace ui
+
+namespace ui {
+
+void MainWindow::updateProgress() {
+    const double fraction = m_session->loadProgress();
+    if (fraction < 0.0) {
+        m_progress->setRange(0, 0);  // busy indicator
+    } else {
+        m_progress->setRange(0, 1000);
+        m_progress->setValue(static_cast<int>(fraction * 1000.0));
+    }
+}
+
+void MainWindow::showImportReport(const QString& report) {
+    if (!m_reportDialog) {
+        auto* dialog = new QDialog(this);
+        dialog->setObjectName(QStringLiteral("importReportDialog"));
+        dialog->setWindowTitle(tr("Import Report"));
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->setModal(false);
+        auto* layout = new QVBoxLayout(dialog);
+        m_reportText = new QPlainTextEdit(dialog);
+        m_reportText->setObjectName(QStringLiteral("importReportText"));
+        m_reportText->setReadOnly(true);
+        m_reportText->setLineWrapMode(QPlainTextEdit::NoWrap);
+        m_reportText->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+        layout->addWidget(m_reportText);
+        auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
+        connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::close);
+        layout->addWidget(buttons);
+        dialog->resize(560, 480);
+        m_reportDialog = dialog;
+    }
+    m_reportText->setPlainText(report);
+    m_reportDialog->show();
 }
 
 }  // namespace ui

@@ -4,7 +4,9 @@
 // drag and drop of files, and the window geometry and dock layout kept in QSettings.
 //
 // The window owns the Session; docks and viewport only talk to it. Errors while loading
-// are shown in a window-modal, non-blocking QMessageBox named "loadErrorDialog".
+// are shown in a window-modal, non-blocking QMessageBox named "loadErrorDialog"; the report
+// of an imported file in a non-modal dialog named "importReportDialog". While loading, the
+// status bar shows a progress bar and a Cancel button ("cancelLoadButton").
 
 #include <QMainWindow>
 #include <QPointer>
@@ -12,7 +14,11 @@
 
 class QAction;
 class QActionGroup;
+class QDialog;
 class QLabel;
+class QPlainTextEdit;
+class QTimer;
+class QToolButton;
 class QMenu;
 #include <QMessageBox>
 class QProgressBar;
@@ -43,11 +49,14 @@ public:
     BackendDock* backendDock() const { return m_backendDock; }
     // The dialog of the last load error while it is open, else nullptr.
     QMessageBox* errorDialog() const { return m_errorDialog; }
+    // The import report dialog while it is open, else nullptr.
+    QDialog* importReportDialog() const { return m_reportDialog; }
 
     // Where the file dialogs start when no file was opened yet (the shipped data).
     void setDataDirectory(const QString& directory) { m_dataDirectory = directory; }
-    // Opens files by extension: a .basemesh (or a .skeleton's mesh) with the animations,
-    // or animations for the current character. Asynchronous, like the menus.
+    // Opens files by extension: a .basemesh (or a .skeleton's mesh) or a file the import
+    // library reads, with the animations; or animations (.animation, and BVH / .md5anim
+    // while a character is loaded) for the current character. Asynchronous, like the menus.
     void openFiles(const QStringList& paths);
     // The whole window as shown, viewport included (QWidget::grab() alone leaves out what
     // QPainter draws over the GL image).
@@ -85,6 +94,8 @@ private:
     void exportDialog();
     void screenshotDialog();
     void showLoadError(const QString& file, const QString& message);
+    void showImportReport(const QString& report);
+    void updateProgress();
     void showAbout();
     void showControls();
     QString dialogDirectory() const;
@@ -109,6 +120,10 @@ private:
     QActionGroup* m_modeGroup = nullptr;
     QLabel* m_summary = nullptr;
     QProgressBar* m_progress = nullptr;
+    QToolButton* m_cancelButton = nullptr;
+    QTimer* m_progressTimer = nullptr;
+    QPointer<QDialog> m_reportDialog;
+    QPlainTextEdit* m_reportText = nullptr;
     QPointer<QMessageBox> m_errorDialog;
     QString m_dataDirectory;
     QStringList m_pendingRecent;  // added to Open Recent when the load succeeds

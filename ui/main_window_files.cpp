@@ -13,6 +13,7 @@
 #include <QStatusBar>
 
 #include "core/io/obj_writer.h"
+#include "ui/internal/import_loading.h"
 #include "ui/internal/loading.h"
 #include "ui/main_window.h"
 #include "ui/session.h"
@@ -51,13 +52,13 @@ QString MainWindow::suggestedName(const QString& suffix) const {
 
 void MainWindow::openCharacterDialog() {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open Character"), dialogDirectory(),
-                                                      tr("Skinned meshes (*.basemesh);;All files (*)"));
+                                                      internal::characterFileFilter());
     if (!path.isEmpty()) openFiles({path});
 }
 
 void MainWindow::openAnimationDialog() {
     const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Open Animation"), dialogDirectory(),
-                                                            tr("Animations (*.animation);;All files (*)"));
+                                                            internal::animationFileFilter());
     if (!paths.isEmpty()) openFiles(paths);
 }
 
@@ -153,7 +154,8 @@ void MainWindow::showControls() {
            "<tr><td><b>Ctrl+1 … Ctrl+6</b></td><td>display modes</td></tr>"
            "<tr><td><b>Ctrl+K</b></td><td>skeleton overlay</td></tr>"
            "<tr><td><b>Esc</b></td><td>clear the joint and vertex selection</td></tr>"
-           "</table><p>Drop .basemesh and .animation files on the window to open them.</p>"));
+           "</table><p>Drop .basemesh and .animation files (or any format the importer reads, such as "
+           "glTF, FBX, Collada or BVH) on the window to open them.</p>"));
 }
 
 }  // namespace ui

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "ui/internal/format.h"
+#include "ui/internal/import_loading.h"
 #include "ui/internal/loading.h"
 
 namespace ui {
@@ -36,7 +37,10 @@ Session::Session(QObject* parent) : QObject(parent) {
     connect(&m_playTimer, &QTimer::timeout, this, &Session::tick);
 }
 
-Session::~Session() = default;
+Session::~Session() {
+    // Let running imports stop early; their results are dropped with the watchers.
+    for (const auto& control : m_controls) control->cancel.store(true);
+}
 
 double Session::now() const {
     if (m_wallClock) return m_wallClock();
@@ -50,7 +54,9 @@ void Session::setWallClock(std::function<double()> clock) { m_wallClock = std::m
 void Session::openCharacter(const QString& meshPath, const QStringList& animations) {
     ++m_characterRequests;
     startLoad(tr("Loading %1…").arg(fileNameOf(meshPath)),
-              [meshPath, animations] { return internal::loadCharacterFiles(meshPath, animations); });
+              [meshPath, animations](internal::LoadControl* control) {
+                  return internal::loadCharacterFiles(meshPath, animations, control);
+              });
 }
 
 void Session::openAnimations(const QStringList& paths) {
@@ -62,7 +68,9 @@ void Session::openAnimations(const QStringList& paths) {
     }
     std::shared_ptr<const core::Character> character = m_character;
     startLoad(tr("Loading %1…").arg(fileNameOf(paths.front())),
-              [character, paths] { return internal::loadAnimationFiles(character, paths); });
+              [character, paths](internal::LoadControl* control) {
+                  return internal::loadAnimationFiles(character, paths, control);
+              });
 }
 
 void Session::reload() {
@@ -79,7 +87,9 @@ void Session::reload() {
     const QString mesh = m_characterPath;
     startLoad(
         tr("Reloading %1…").arg(fileNameOf(mesh)),
-        [mesh, clipPaths] { return internal::loadCharacterFiles(mesh, clipPaths); },
+        [mesh, clipPaths](internal::LoadControl* control) {
+            return internal::loadCharacterFiles(mesh, clipPaths, control);
+        },
         [this, clip, t, playing, joint, vertex, heatmap] {
             // The same file read again: keep what the user was looking at (out of range
             // indices, if the file changed, are dropped by the setters).
@@ -92,20 +102,35 @@ void Session::reload() {
         });
 }
 
-void Session::startLoad(const QString& description, std::function<LoadOutcome()> work,
-                        std::function<void()> afterSuccess) {
+void Session::startLoad(const QString& description, LoadWork work, std::function<void()> afterSuccess) {
     const int characterRequest = m_characterRequests;
+    auto control = std::make_shared<internal::LoadControl>();
+    m_controls.push_back(control);
     auto* watcher = new QFutureWatcher<LoadOutcome>(this);
     connect(watcher, &QFutureWatcher<LoadOutcome>::finished, this,
-            [this, watcher, characterRequest, afterSuccess] {
+            [this, watcher, characterRequest, afterSuccess, control] {
                 watcher->deleteLater();
-                const bool ok = applyOutcome(watcher->result(), characterRequest);
+                std::erase(m_controls, control);
+                const bool ok = applyOutcome(watcher->result(), characterRequest, control->cancel.load());
                 if (ok && afterSuccess) afterSuccess();
                 if (--m_pending == 0) emit loadingChanged(false);
             });
     if (m_pending++ == 0) emit loadingChanged(true);
     emit loadStarted(description);
-    watcher->setFuture(QtConcurrent::run(std::move(work)));
+    // The worker holds its own reference: the control outlives the Session if need be.
+    watcher->setFuture(QtConcurrent::run([work = std::move(work), control] { return work(control.get()); }));
+}
+
+void Session::cancelLoading() {
+    for (const auto& control : m_controls) control->cancel.store(true);
+}
+
+double Session::loadProgress() const {
+    for (auto it = m_controls.rbegin(); it != m_controls.rend(); ++it) {
+        const int permille = (*it)->progress.load();
+        if (permille >= 0) return permille / 1000.0;
+    }
+    return -1.0;
 }
 
 bool Session::waitForIdle(int timeoutMs) {
@@ -116,7 +141,13 @@ bool Session::waitForIdle(int timeoutMs) {
     return !isLoading();
 }
 
-bool Session::applyOutcome(LoadOutcome outcome, int characterRequest) {
+bool Session::applyOutcome(LoadOutcome outcome, int characterRequest, bool cancelled) {
+    if (cancelled && outcome.ok) {  // finished before it saw the flag: drop it all the same
+        outcome.ok = false;
+        outcome.failedFile = outcome.characterPath.isEmpty() && !outcome.clips.empty() ? outcome.clips.front().path
+                                                                                       : outcome.characterPath;
+        outcome.message = tr("%1: import cancelled").arg(fileNameOf(outcome.failedFile));
+    }
     // A character request overtaken by a newer one is dropped; so are clips read for a
     // character that has been replaced meanwhile (they were checked against the old one).
     if (outcome.character && characterRequest != m_characterRequests) return false;
@@ -129,6 +160,7 @@ bool Session::applyOutcome(LoadOutcome outcome, int characterRequest) {
         emit loadFailed(outcome.failedFile, outcome.message);
         return false;
     }
+    const QString importReport = outcome.importReport;
     if (outcome.character) {
         const QString description = describeCharacter(*outcome.character);
         applyCharacter(outcome);
@@ -138,6 +170,8 @@ bool Session::applyOutcome(LoadOutcome outcome, int characterRequest) {
         mergeClips(std::move(outcome.clips));
         emit loadSucceeded(tr("%1 loaded").arg(countOf(count, tr("clip"), tr("clips"))), outcome.warnings);
     }
+    m_lastImportReport = importReport;
+    if (!importReport.isEmpty()) emit importReportReady(importReport);
     return true;
 }
 
@@ -169,19 +203,23 @@ void Session::applyCharacter(LoadOutcome& outcome) {
 }
 
 void Session::mergeClips(std::vector<Clip> clips) {
+    // A path already loaded is replaced by its new read (an imported file gives several
+    // clips: all of its old ones go, the new ones take the place of the first).
     int firstNew = -1;
-    for (Clip& clip : clips) {
-        auto same = std::find_if(m_clips.begin(), m_clips.end(),
-                                 [&](const Clip& c) { return c.path == clip.path; });
-        int index = static_cast<int>(same - m_clips.begin());
-        if (same != m_clips.end()) {
-            *same = std::move(clip);
-        } else {
-            m_clips.push_back(std::move(clip));
-            index = static_cast<int>(m_clips.size()) - 1;
-        }
-        if (firstNew < 0) firstNew = index;
+    size_t i = 0;
+    while (i < clips.size()) {
+        const QString path = clips[i].path;
+        size_t end = i;
+        while (end < clips.size() && clips[end].path == path) ++end;
+        auto same = std::find_if(m_clips.begin(), m_clips.end(), [&](const Clip& c) { return c.path == path; });
+        const auto at = same - m_clips.begin();
+        if (same != m_clips.end()) std::erase_if(m_clips, [&](const Clip& c) { return c.path == path; });
+        m_clips.insert(m_clips.begin() + at, std::make_move_iterator(clips.begin() + static_cast<std::ptrdiff_t>(i)),
+                       std::make_move_iterator(clips.begin() + static_cast<std::ptrdiff_t>(end)));
+        if (firstNew < 0) firstNew = static_cast<int>(at);
+        i = end;
     }
+    if (m_currentClip >= static_cast<int>(m_clips.size())) m_currentClip = static_cast<int>(m_clips.size()) - 1;
     emit clipsChanged();
     // Show the first clip of the request (restarting it if it was already current).
     if (firstNew == m_currentClip) {

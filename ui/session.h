@@ -61,7 +61,12 @@ struct LoadOutcome {
     QString failedFile;  // the first file that failed
     QString message;     // the reader's diagnostics ("file:line: field …"), one per line
     QString warnings;
+    QString importReport;  // import::formatImportReport() of each imported file
 };
+
+namespace internal {
+struct LoadControl;
+}
 
 class Session : public QObject {
     Q_OBJECT
@@ -83,6 +88,15 @@ public:
     // time, playing state and selection (indices the new files no longer have are dropped).
     void reload();
     bool isLoading() const { return m_pending > 0; }
+    // Cancels every pending request: an import stops at its next check (Assimp's parse
+    // itself runs to its end) and the request fails with "import cancelled", changing
+    // nothing. Seed files are read to the end, then dropped the same way.
+    void cancelLoading();
+    // Progress of the running import, 0..1; -1 when not known (seed files, Assimp's parse).
+    double loadProgress() const;
+    // The import report (import::formatImportReport) of the last successful request that
+    // imported a file; empty when it read seed files only.
+    QString lastImportReport() const { return m_lastImportReport; }
     // Blocks (processing events) until no load is pending or `timeoutMs` passed; for tests
     // and the command line. True when idle.
     bool waitForIdle(int timeoutMs = 30000);
@@ -194,11 +208,13 @@ signals:
     void loadFailed(const QString& file, const QString& message);
     // The request succeeded (`warnings` may hold the readers' warnings).
     void loadSucceeded(const QString& description, const QString& warnings);
+    // After loadSucceeded, when the request imported a file: the import report's text.
+    void importReportReady(const QString& report);
 
 private:
-    void startLoad(const QString& description, std::function<LoadOutcome()> work,
-                   std::function<void()> afterSuccess = {});
-    bool applyOutcome(LoadOutcome outcome, int characterRequest);
+    using LoadWork = std::function<LoadOutcome(internal::LoadControl*)>;
+    void startLoad(const QString& description, LoadWork work, std::function<void()> afterSuccess = {});
+    bool applyOutcome(LoadOutcome outcome, int characterRequest, bool cancelled);
     void applyCharacter(LoadOutcome& outcome);
     void mergeClips(std::vector<Clip> clips);
     void syncPlaybackClip();
@@ -239,6 +255,8 @@ private:
     QString m_rendererInfo;
 
     int m_pending = 0;
+    std::vector<std::shared_ptr<internal::LoadControl>> m_controls;  // of the pending requests
+    QString m_lastImportReport;
     int m_characterRequests = 0;  // numbers character requests; older results are dropped
 };
 

@@ -17,7 +17,10 @@
 #include <QSettings>
 #include <QSlider>
 #include <QSurfaceFormat>
+#include <QPlainTextEdit>
+#include <QProgressBar>
 #include <QTemporaryDir>
+#include <QToolButton>
 #include <QTreeView>
 #include <QtTest>
 #include <limits>
@@ -88,6 +91,9 @@ private slots:
     void weightsLegendFollowsMode();
     void dropFilesOpensThem();
     void exportAndScreenshot();
+#if SKIN_HAVE_IMPORT
+    void importShowsReportAndCancels();
+#endif
 
 private:
     // A shown window with `files` loaded; `size` (when valid) replaces the restored one.
@@ -455,6 +461,49 @@ void TestMainWindow::exportAndScreenshot() {
     QVERIFY(!window->exportDeformedMesh(dir.filePath(QStringLiteral("missing/dir/x.obj")), &error));
     QVERIFY(!error.isEmpty());
 }
+
+#if SKIN_HAVE_IMPORT
+void TestMainWindow::importShowsReportAndCancels() {
+    auto window = openWindow({data("arm.basemesh")});
+    QVERIFY(window);
+    ui::Session& session = *window->session();
+    const QString wuson = QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/X/Testwuson.X");
+    // Cancelled: the previous character stays, the error says why.
+    const auto arm = session.character();
+    window->openFiles({wuson});
+    auto* cancel = window->findChild<QToolButton*>(QStringLiteral("cancelLoadButton"));
+    QVERIFY(cancel);
+    QVERIFY(cancel->isVisible());
+    QVERIFY(window->findChild<QProgressBar*>(QStringLiteral("loadProgress"))->isVisible());
+    cancel->click();
+    QVERIFY(session.waitForIdle());
+    QVERIFY(!cancel->isVisible());
+    QTRY_VERIFY(window->errorDialog() && window->errorDialog()->isVisible());
+    QVERIFY2(window->errorDialog()->informativeText().contains(QStringLiteral("import cancelled")),
+             qPrintable(window->errorDialog()->informativeText()));
+    QCOMPARE(session.character(), arm);
+    QVERIFY(!window->importReportDialog());
+    window->errorDialog()->close();
+    // Dropped: accepted, opened with its clips, the report shown in a non-modal dialog.
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(wuson)});
+    const QPoint at = window->rect().center();
+    QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window.get(), &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window.get(), &drop);
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(session.character()->skeleton.jointCount(), 37);
+    QCOMPARE(window->timelineDock()->clipCombo()->count(), 3);
+    QTRY_VERIFY(window->importReportDialog() && window->importReportDialog()->isVisible());
+    QVERIFY(!window->importReportDialog()->isModal());
+    auto* text = window->importReportDialog()->findChild<QPlainTextEdit*>(QStringLiteral("importReportText"));
+    QVERIFY(text && text->isReadOnly());
+    QCOMPARE(text->toPlainText(), session.lastImportReport());
+    QVERIFY(text->toPlainText().contains(QStringLiteral("Testwuson.X")));
+}
+#endif
 
 int main(int argc, char** argv) {
     // Without any display, start on the offscreen platform so initTestCase() can skip with

@@ -12,6 +12,9 @@
 namespace {
 
 QString data(const char* file) { return QStringLiteral(SKIN_TEST_DATA_DIR "/") + QLatin1String(file); }
+#if SKIN_HAVE_IMPORT
+QString model(const QString& file) { return QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/") + file; }
+#endif
 
 // Opens the arm with its bend clip and waits for the result.
 bool openArm(ui::Session& session) {
@@ -39,6 +42,14 @@ private slots:
     void reloadKeepsClipAndTime();
     void textureBesideMesh();
     void newCharacterResetsSelection();
+#if SKIN_HAVE_IMPORT
+    // Imported files (skinspect_import).
+    void importCharacterWithClips();
+    void brokenImportKeepsCharacter_data();
+    void brokenImportKeepsCharacter();
+    void cancelledImportKeepsCharacter();
+    void motionAppliedByJointName();
+#endif
     // Playback.
     void seekShowsKey();
     void stepKeys();
@@ -254,6 +265,98 @@ void TestSession::newCharacterResetsSelection() {
     QCOMPARE(playing.count(), 1);
     QCOMPARE(session.pose().jointCount(), session.character()->skeleton.jointCount());
 }
+
+#if SKIN_HAVE_IMPORT
+void TestSession::importCharacterWithClips() {
+    ui::Session session;
+    QSignalSpy ok(&session, &ui::Session::loadSucceeded);
+    QSignalSpy report(&session, &ui::Session::importReportReady);
+    session.openCharacter(model("X/Testwuson.X"));
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(ok.count(), 1);
+    QCOMPARE(session.character()->skeleton.jointCount(), 37);
+    QStringList names;
+    for (const ui::Clip& clip : session.clips()) names << QString::fromStdString(clip.animation->name());
+    QCOMPARE(names, QStringList({"Wuson_Run", "Wuson_Walk", "Wuson_Bind"}));
+    QCOMPARE(session.currentClip(), 0);
+    QCOMPARE(report.count(), 1);
+    QVERIFY(!session.lastImportReport().isEmpty());
+    QCOMPARE(report.front().at(0).toString(), session.lastImportReport());
+    // A reload reads the scene once: its clips are not added twice.
+    session.setCurrentClip(1);
+    session.reload();
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(int(session.clips().size()), 3);
+    QCOMPARE(session.currentClip(), 1);
+    // Seed files read nothing through the importer: no report.
+    QVERIFY(openArm(session));
+    QVERIFY(session.lastImportReport().isEmpty());
+}
+
+void TestSession::brokenImportKeepsCharacter_data() {
+    QTest::addColumn<QString>("file");
+    QTest::newRow("empty-x") << "invalid/empty.x";
+    QTest::newRow("malformed-obj") << "invalid/malformed.obj";
+    QTest::newRow("empty-smd") << "invalid/empty.smd";
+}
+
+void TestSession::brokenImportKeepsCharacter() {
+    QFETCH(QString, file);
+    ui::Session session;
+    QVERIFY(openArm(session));
+    const auto before = session.character();
+    QSignalSpy failed(&session, &ui::Session::loadFailed);
+    QSignalSpy changed(&session, &ui::Session::characterChanged);
+    session.openCharacter(model(file));
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(failed.count(), 1);
+    QVERIFY2(failed.front().at(1).toString().contains(file.section('/', -1)), qPrintable(failed.front().at(1).toString()));
+    QCOMPARE(changed.count(), 0);
+    QCOMPARE(session.character(), before);
+    QCOMPARE(int(session.clips().size()), 1);
+}
+
+void TestSession::cancelledImportKeepsCharacter() {
+    ui::Session session;
+    QVERIFY(openArm(session));
+    const auto before = session.character();
+    QSignalSpy failed(&session, &ui::Session::loadFailed);
+    session.openCharacter(model("X/Testwuson.X"));
+    session.cancelLoading();  // before the conversion (at worst after it: dropped the same)
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(failed.count(), 1);
+    QVERIFY2(failed.front().at(1).toString().contains("import cancelled"), qPrintable(failed.front().at(1).toString()));
+    QCOMPARE(session.character(), before);
+    QCOMPARE(int(session.clips().size()), 1);
+    QCOMPARE(session.loadProgress(), -1.0);
+}
+
+void TestSession::motionAppliedByJointName() {
+    const QString bvh = model("BVH/01_01.bvh");
+    ui::Session session;
+    QSignalSpy failed(&session, &ui::Session::loadFailed);
+    session.openAnimations({bvh});  // no character: refused at once
+    QCOMPARE(failed.count(), 1);
+    // The arm has none of the BVH's joints: an error, the clips stay.
+    QVERIFY(openArm(session));
+    session.openAnimations({bvh});
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(failed.count(), 2);
+    QCOMPARE(int(session.clips().size()), 1);
+    // BVH opened as a character (Assimp's stick figure), then applied to it: all match.
+    session.openCharacter(bvh);
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(failed.count(), 2);
+    const int clips = int(session.clips().size());
+    QVERIFY(clips >= 1);
+    QSignalSpy ok(&session, &ui::Session::loadSucceeded);
+    session.openAnimations({bvh});  // the same path: its clips are replaced, not added
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(ok.count(), 1);
+    QCOMPARE(int(session.clips().size()), clips);
+    QCOMPARE(session.clips().front().animation->jointCount(), session.character()->skeleton.jointCount());
+}
+#endif
 
 void TestSession::seekShowsKey() {
     ui::Session session;

@@ -5,6 +5,7 @@
 #include <QFileInfo>
 
 #include "core/io/animation_io.h"
+#include "ui/internal/import_loading.h"
 
 namespace ui::internal {
 
@@ -12,8 +13,37 @@ namespace {
 
 QString toQString(const std::string& s) { return QString::fromStdString(s); }
 
+// Reads each animation for `character`; appends to outcome.clips. False on the first error.
+bool readClips(const core::Character& character, const QStringList& paths, LoadControl* control,
+               LoadOutcome& outcome) {
+    const int jointCount = character.skeleton.jointCount();
+    for (const QString& path : paths) {
+        if (isImportFile(path)) {
+            if (!importAnimationFile(character, path, control, outcome)) return false;
+            continue;
+        }
+        core::Report report;
+        std::optional<core::Animation> animation =
+            core::io::readAnimationFile(toPath(path), jointCount, report);
+        if (animation)
+            core::checkAnimationFits(character, *animation, path.toStdString(), report);
+        if (!animation || report.hasErrors()) {
+            const QString warnings = outcome.warnings;
+            outcome = failureOf(path, report);
+            outcome.warnings = warnings;
+            return false;
+        }
+        if (report.hasWarnings()) outcome.warnings += warningsOf(report) + '\n';
+        outcome.clips.push_back(
+            {std::make_shared<const core::Animation>(std::move(*animation)), QFileInfo(path).absoluteFilePath()});
+    }
+    return true;
+}
+
+}  // namespace
+
 // Fills the outcome's failure fields from `report` (which holds an error).
-LoadOutcome failure(const QString& file, const core::Report& report) {
+LoadOutcome failureOf(const QString& file, const core::Report& report) {
     LoadOutcome outcome;
     outcome.failedFile = file;
     QStringList errors;
@@ -29,30 +59,6 @@ QString warningsOf(const core::Report& report) {
         if (d.severity == core::Severity::Warning) warnings << toQString(d.text());
     return warnings.join('\n');
 }
-
-// Reads each animation for `character`; appends to outcome.clips. False on the first error.
-bool readClips(const core::Character& character, const QStringList& paths, LoadOutcome& outcome) {
-    const int jointCount = character.skeleton.jointCount();
-    for (const QString& path : paths) {
-        core::Report report;
-        std::optional<core::Animation> animation =
-            core::io::readAnimationFile(toPath(path), jointCount, report);
-        if (animation)
-            core::checkAnimationFits(character, *animation, path.toStdString(), report);
-        if (!animation || report.hasErrors()) {
-            const QString warnings = outcome.warnings;
-            outcome = failure(path, report);
-            outcome.warnings = warnings;
-            return false;
-        }
-        if (report.hasWarnings()) outcome.warnings += warningsOf(report) + '\n';
-        outcome.clips.push_back(
-            {std::make_shared<const core::Animation>(std::move(*animation)), QFileInfo(path).absoluteFilePath()});
-    }
-    return true;
-}
-
-}  // namespace
 
 QString findTexture(const QString& meshPath) {
     const QFileInfo mesh(meshPath);
@@ -70,16 +76,29 @@ std::filesystem::path toPath(const QString& path) {
     return std::filesystem::path(QFile::encodeName(path).toStdString());
 }
 
-LoadOutcome loadCharacterFiles(const QString& meshPath, const QStringList& animations) {
-    core::Report report;
-    std::optional<core::Character> character = core::loadCharacter(toPath(meshPath), report);
-    if (!character) return failure(meshPath, report);
+LoadOutcome loadCharacterFiles(const QString& meshPath, const QStringList& animations,
+                               LoadControl* control) {
     LoadOutcome outcome;
-    outcome.warnings = report.hasWarnings() ? warningsOf(report) + '\n' : QString();
-    auto shared = std::make_shared<const core::Character>(std::move(*character));
-    if (!readClips(*shared, animations, outcome)) return outcome;
+    std::shared_ptr<const core::Character> shared;
+    if (isImportFile(meshPath)) {
+        if (!importCharacterFile(meshPath, control, outcome)) return outcome;
+        if (!outcome.warnings.isEmpty()) outcome.warnings += '\n';
+        shared = std::move(outcome.character);
+    } else {
+        core::Report report;
+        std::optional<core::Character> character = core::loadCharacter(toPath(meshPath), report);
+        if (!character) return failureOf(meshPath, report);
+        outcome.warnings = report.hasWarnings() ? warningsOf(report) + '\n' : QString();
+        shared = std::make_shared<const core::Character>(std::move(*character));
+    }
+    // The scene's own clips come with it (a reload lists its path among the clips).
+    QStringList others;
+    const QString absolute = QFileInfo(meshPath).absoluteFilePath();
+    for (const QString& path : animations)
+        if (QFileInfo(path).absoluteFilePath() != absolute && !others.contains(path)) others << path;
+    if (!readClips(*shared, others, control, outcome)) return outcome;
     outcome.character = std::move(shared);
-    outcome.characterPath = QFileInfo(meshPath).absoluteFilePath();
+    outcome.characterPath = absolute;
     outcome.texturePath = findTexture(meshPath);
     if (!outcome.texturePath.isEmpty() && !outcome.texture.load(outcome.texturePath)) {
         outcome.warnings = (outcome.warnings + '\n' + QStringLiteral("%1: not a readable image, drawing a checker")
@@ -92,9 +111,12 @@ LoadOutcome loadCharacterFiles(const QString& meshPath, const QStringList& anima
 }
 
 LoadOutcome loadAnimationFiles(std::shared_ptr<const core::Character> character,
-                               const QStringList& animations) {
+                               const QStringList& animations, LoadControl* control) {
     LoadOutcome outcome;
-    if (!readClips(*character, animations, outcome)) return outcome;
+    QStringList unique;
+    for (const QString& path : animations)
+        if (!unique.contains(path)) unique << path;
+    if (!readClips(*character, unique, control, outcome)) return outcome;
     outcome.clipsCheckedAgainst = std::move(character);
     outcome.ok = true;
     outcome.warnings = outcome.warnings.trimmed();

@@ -1,24 +1,33 @@
 #pragma once
 // The work a load request does on a worker thread: read and validate files with the core
-// readers, never touching the Session. Pure functions, so they can run anywhere.
+// readers (and the import library, see import_loading.h), never touching the Session.
+// Pure functions, so they can run anywhere.
 
 #include <QString>
 #include <QStringList>
 #include <memory>
 
 #include "core/character.h"
+#include "core/report.h"
 #include "ui/session.h"
 
 namespace ui::internal {
 
-// Reads `meshPath` (and the .skeleton beside it) and every animation for it.
-LoadOutcome loadCharacterFiles(const QString& meshPath, const QStringList& animations);
+struct LoadControl;
+
+// Reads `meshPath` (and the .skeleton beside it, or an imported scene with its own clips)
+// and every animation for it. `control` (may be null) carries the cancel flag.
+LoadOutcome loadCharacterFiles(const QString& meshPath, const QStringList& animations,
+                               LoadControl* control = nullptr);
 // Reads animations for `character` (must not be null) and checks that each fits it.
 LoadOutcome loadAnimationFiles(std::shared_ptr<const core::Character> character,
-                               const QStringList& animations);
+                               const QStringList& animations, LoadControl* control = nullptr);
 // The colour map for a mesh (see Session::texture()), or an empty string.
 QString findTexture(const QString& meshPath);
 // The path as the core readers take it.
 std::filesystem::path toPath(const QString& path);
+// A failed outcome for `file` with the errors of `report`; the warnings of a report.
+LoadOutcome failureOf(const QString& file, const core::Report& report);
+QString warningsOf(const core::Report& report);
 
 }  // namespace ui::internal
