@@ -14,21 +14,26 @@ namespace {
 // A residual above this means the local coordinates and the bind pose disagree.
 constexpr float kResidualWarning = 1e-4f;
 
-void addCharacterChecks(LoadedFile& f) {
-    if (!f.character) return;
+// Returns the bind residual (negative when the file holds no character), computed once:
+// it is a full skinning pass in double precision.
+float addCharacterChecks(LoadedFile& f) {
+    if (!f.character) return -1.0f;
     const float residual = core::bindResidual(*f.character);
     if (residual > kResidualWarning)
         f.report.warning(f.path, 0,
                          "bind residual " + std::to_string(residual) +
                              " m: the local coordinates disagree with the bind pose");
+    return residual;
 }
 
-void writeJson(const std::vector<LoadedFile>& files, int errors, int warnings, int exitCode) {
+void writeJson(const std::vector<LoadedFile>& files, const std::vector<float>& residuals,
+               int errors, int warnings, int exitCode) {
     JsonWriter j;
     j.beginObject().beginArray("files");
-    for (const LoadedFile& f : files) {
+    for (size_t i = 0; i < files.size(); ++i) {
+        const LoadedFile& f = files[i];
         j.beginObject().value("file", f.path).value("kind", toString(f.kind)).value("loaded", f.ok());
-        if (f.character) j.value("bindResidual", static_cast<double>(core::bindResidual(*f.character)));
+        if (residuals[i] >= 0.0f) j.value("bindResidual", static_cast<double>(residuals[i]));
         if (!f.importReport.empty()) j.value("importReport", f.importReport);
         j.beginArray("diagnostics");
         for (const core::Diagnostic& d : f.report.items()) {
@@ -56,14 +61,15 @@ int runCheck(const std::vector<std::string>& args) {
     }
     std::vector<LoadedFile> files = loadFiles(o.positional);
     int errors = 0, warnings = 0;
+    std::vector<float> residuals;
     for (LoadedFile& f : files) {
-        addCharacterChecks(f);
+        residuals.push_back(addCharacterChecks(f));
         for (const core::Diagnostic& d : f.report.items())
             ++(d.severity == core::Severity::Error ? errors : warnings);
     }
     const int exitCode = errors > 0 ? 2 : warnings > 0 ? 1 : 0;
     if (o.has("json")) {
-        writeJson(files, errors, warnings, exitCode);
+        writeJson(files, residuals, errors, warnings, exitCode);
         return exitCode;
     }
     for (const LoadedFile& f : files) {

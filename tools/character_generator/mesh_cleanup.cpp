@@ -1,5 +1,6 @@
-// Mesh clean-up. Simplification is meshoptimizer's quadric edge collapse
-// (Garland & Heckbert 1997, "Surface simplification using quadric error metrics").
+// Mesh clean-up: components, checks, simplification (the link-condition quadric edge
+// collapse of edge_collapse.h, Garland & Heckbert 1997) and meshoptimizer's vertex-cache
+// ordering.
 #include "mesh_cleanup.h"
 
 #include "edge_collapse.h"
@@ -178,28 +179,9 @@ void keepLargestComponent(TriMesh& m) {
 }
 
 bool simplify(TriMesh& mesh, int targetVertices, std::string& log) {
-    std::vector<float> pos(mesh.positions.size() * 3);
-    for (size_t i = 0; i < mesh.positions.size(); ++i)
-        for (int k = 0; k < 3; ++k) pos[3 * i + k] = static_cast<float>(mesh.positions[i][k]);
+    // Not meshopt_simplify: 0.18 does not test the link condition and leaves hundreds of
+    // non-manifold edges on this mesh (docs/character.md), so its result was never usable.
     char line[400];
-    {
-        std::vector<std::uint32_t> out(mesh.indices.size());
-        float error = 0.0f;
-        out.resize(meshopt_simplify(out.data(), mesh.indices.data(), mesh.indices.size(),
-                                    pos.data(), mesh.positions.size(), sizeof(float) * 3,
-                                    static_cast<size_t>(targetVertices) * 6, 1e-2f, 0, &error));
-        TriMesh candidate{mesh.positions, out};
-        compact(candidate);
-        const MeshCheck check = checkMesh(candidate);
-        std::snprintf(line, sizeof line, "meshopt_simplify: %zu vertices, %zu triangles; %s\n",
-                      candidate.positions.size(), out.size() / 3, check.text().c_str());
-        log += line;
-        if (check.ok()) {
-            mesh = std::move(candidate);
-            finishOrder(mesh);
-            return true;
-        }
-    }
     TriMesh candidate = mesh;
     collapseEdges(candidate, targetVertices, kLengthWeight);
     const MeshCheck check = checkMesh(candidate);

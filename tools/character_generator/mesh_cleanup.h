@@ -29,10 +29,8 @@ MeshCheck checkMesh(const TriMesh& mesh);
 // Keeps the connected piece with the most triangles and drops unused vertices.
 void keepLargestComponent(TriMesh& mesh);
 
-// Simplifies to about `targetVertices` vertices. First meshopt_simplify (2 triangles per
-// vertex on a closed genus-0 mesh); its result is kept only when it passes checkMesh(). When
-// it does not, the link-condition edge collapse of edge_collapse.h is used instead, and its
-// result is checked too. Vertices end up in first-use order of a vertex-cache-optimised
+// Simplifies to about `targetVertices` vertices with the link-condition edge collapse of
+// edge_collapse.h; the result must pass checkMesh(). Vertices end up in first-use order of a vertex-cache-optimised
 // index buffer. Appends what happened to `log`; false when no result passed (mesh unchanged).
 bool simplify(TriMesh& mesh, int targetVertices, std::string& log);
 
