@@ -34,8 +34,22 @@ public:
         m_dominant.resize(static_cast<size_t>(mesh.vertexCount()));
         for (int v = 0; v < mesh.vertexCount(); ++v)
             m_dominant[static_cast<size_t>(v)] = static_cast<std::uint8_t>(mesh.dominantSlot(v));
+        m_ownPositions.assign(m_dominant.size(), glm::vec3(0));
+        m_ownNormals.assign(m_dominant.size(), glm::vec3(0));
         m_prepared = true;
         return true;
+    }
+
+    bool deformInPlace(const Pose& pose, bool withNormals) override {
+        return skin(pose, m_ownPositions,
+                    withNormals ? std::span<glm::vec3>(m_ownNormals) : std::span<glm::vec3>());
+    }
+
+    // Seed form per vertex and slot: joint index + weight + local xyz read, plus (with
+    // normals) the bind normal; position (and normal) written.
+    std::size_t bytesPerVertex(bool withNormals) const override {
+        const std::size_t in = static_cast<std::size_t>(m_influencesPerVertex) * sizeof(Influence);
+        return in + sizeof(glm::vec3) + (withNormals ? 2 * sizeof(glm::vec3) : 0);
     }
 
 protected:
@@ -73,6 +87,8 @@ protected:
     std::vector<glm::quat> m_bindOrientations;
     std::vector<glm::quat> m_normalRotations;  // per frame, sized at prepare()
     std::vector<std::uint8_t> m_dominant;
+    std::vector<glm::vec3> m_ownPositions;  // deformInPlace() output, sized at prepare()
+    std::vector<glm::vec3> m_ownNormals;
 };
 
 class CpuRigidBackend final : public SeedFormBackend {

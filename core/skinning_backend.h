@@ -8,6 +8,7 @@
 // positions and normals to CPU memory through skin(): that is what export, picking and the
 // CPU-vs-GPU tests use. GPU backends additionally draw from their own buffers (render/).
 
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <span>
@@ -52,6 +53,31 @@ public:
     // Allocates nothing.
     virtual bool skin(const Pose& pose, std::span<glm::vec3> positions,
                       std::span<glm::vec3> normals) = 0;
+
+    // Deforms the prepared character for `pose` into the backend's own storage, without
+    // copying the result out: what a renderer draws from and what benchmarks time. GPU
+    // backends run their skinning pass into their output buffer and wait for the GPU to
+    // finish (glFinish); CPU backends skin into internal buffers sized at prepare().
+    // withNormals=false deforms positions only where the backend can. False when not
+    // prepared or the pose has the wrong joint count. Allocates nothing.
+    virtual bool deformInPlace(const Pose& pose, bool withNormals) = 0;
+
+    // Worker threads skin() / deformInPlace() may use: 1 = the calling thread only,
+    // 0 = every hardware thread. Single-threaded backends ignore it (threadCount() == 1).
+    virtual void setThreadCount(int threads) { (void)threads; }
+    virtual int threadCount() const { return 1; }
+
+    // Bytes of memory traffic one vertex needs at least in this backend's data layout
+    // (inputs read + outputs written, per frame), for the bandwidth bound that benchmarks
+    // report. 0 when not meaningful (GPU backends).
+    virtual std::size_t bytesPerVertex(bool withNormals) const {
+        (void)withNormals;
+        return 0;
+    }
+
+    // The SIMD instruction set the backend's kernel runs with on this machine, e.g.
+    // "AVX3", "AVX2", "SSE4", "SSE2", "scalar"; "" for GPU backends.
+    virtual std::string simdTarget() const { return "scalar"; }
 };
 
 class BackendRegistry {

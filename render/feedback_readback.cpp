@@ -19,12 +19,8 @@ void FeedbackReadback::release() {
     m_vertexCount = 0;
 }
 
-bool FeedbackReadback::capture(const MeshBuffers& mesh, std::span<glm::vec3> positions,
-                               std::span<glm::vec3> normals) {
+void FeedbackReadback::runPass(const MeshBuffers& mesh) {
     auto* f = internal::gl();
-    const size_t n = static_cast<size_t>(m_vertexCount);
-    if (!f || !isCreated() || positions.size() != n || (!normals.empty() && normals.size() != n))
-        return false;
     mesh.bind();
     f->glEnable(GL_RASTERIZER_DISCARD);
     f->glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, m_buffer.id());
@@ -32,6 +28,25 @@ bool FeedbackReadback::capture(const MeshBuffers& mesh, std::span<glm::vec3> pos
     mesh.drawPoints();
     f->glEndTransformFeedback();
     f->glDisable(GL_RASTERIZER_DISCARD);
+}
+
+bool FeedbackReadback::run(const MeshBuffers& mesh) {
+    auto* f = internal::gl();
+    if (!f || !isCreated()) return false;
+    runPass(mesh);
+    f->glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+    f->glFinish();
+    internal::checkGlError("render::FeedbackReadback::run()");
+    return true;
+}
+
+bool FeedbackReadback::capture(const MeshBuffers& mesh, std::span<glm::vec3> positions,
+                               std::span<glm::vec3> normals) {
+    auto* f = internal::gl();
+    const size_t n = static_cast<size_t>(m_vertexCount);
+    if (!f || !isCreated() || positions.size() != n || (!normals.empty() && normals.size() != n))
+        return false;
+    runPass(mesh);
     // Mapping waits for the capture to finish; interleaved (position, normal) per vertex.
     const auto* data = static_cast<const float*>(
         f->glMapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, static_cast<GLsizeiptr>(n * 6 * sizeof(float)), GL_MAP_READ_BIT));

@@ -49,6 +49,20 @@ public:
         return ok;
     }
 
+    bool deformInPlace(const core::Pose& pose, bool withNormals) override {
+        (void)withNormals;  // the shader always deforms both
+        if (!contextUsable() || pose.jointCount() != static_cast<int>(m_bindOrientations.size()))
+            return false;
+        core::computeNormalRotations(pose.orientations, m_bindOrientations, m_normalRotations);
+        m_joints.update(pose, m_normalRotations);
+        m_program.bind();
+        m_joints.bind();
+        const bool ok = m_readback.run(m_mesh);
+        VertexArray::unbind();
+        return ok;
+    }
+    std::string simdTarget() const override { return ""; }
+
     ~GpuLbsSeedBackend() override {
         if (contextUsable()) releaseGl();
     }

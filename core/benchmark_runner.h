@@ -1,0 +1,97 @@
+#pragma once
+// Skinning benchmarks shared by `skinspect-cli bench` and the app's Benchmark dock, so both
+// report the same figures for a backend.
+//
+// For each (backend, vertex count) case: the character is replicated to that many vertices
+// (replicateCharacter), the backend is prepared, `warmupFrames` frames are deformed and
+// discarded, then `runs` runs of `frames` frames are timed with a steady clock. A frame is
+// one call of SkinningBackend::deformInPlace() for the next pose of a fixed pose cycle
+// (the clip sampled at evenly spaced times), so every backend deforms the same poses.
+// Reported: the median over runs of ms per frame, its spread (fastest and slowest run),
+// vertices per second from the median, the ratio to the in-run baseline backend
+// (kBaselineBackend, measured in the same run at the same size and thread count) and the
+// ratio to the memory-bandwidth bound (backend bytesPerVertex() / measured copy bandwidth).
+//
+// GPU backends need a current OpenGL context on the calling thread (the caller's job).
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/animation.h"
+#include "core/character.h"
+#include "core/pose.h"
+#include "core/skinning_backend.h"
+
+namespace core {
+
+// The plain scalar GLM loop (blend four mat3x4, transform) every ratio is relative to.
+inline constexpr const char* kBaselineBackend = "cpu-lbs-glm-scalar";
+
+struct BenchConfig {
+    std::vector<std::string> backends;        // registry names, in the order to run
+    std::vector<std::size_t> vertexCounts;    // 0 = the character as loaded
+    int threads = 1;                          // SkinningBackend::setThreadCount()
+    bool normals = true;                      // deform normals too
+    int warmupFrames = 10;
+    int frames = 50;                          // frames per timed run
+    int runs = 7;                             // timed runs; the median is reported
+    int poseCount = 32;                       // size of the pose cycle
+    bool includeBaseline = true;              // run kBaselineBackend first when not listed
+};
+
+struct BenchResult {
+    std::string backend;
+    SkinningDevice device = SkinningDevice::Cpu;
+    std::string simdTarget;                   // SkinningBackend::simdTarget()
+    std::size_t vertices = 0;
+    int threads = 1;                          // SkinningBackend::threadCount() as run
+    bool normals = true;
+    int runs = 0;
+    int frames = 0;
+    double msPerFrame = 0;                    // median over runs
+    double msPerFrameMin = 0;                 // fastest run
+    double msPerFrameMax = 0;                 // slowest run
+    double verticesPerSecond = 0;             // vertices / median seconds per frame
+    double ratioToBaseline = 0;               // verticesPerSecond / baseline's; 0 if none
+    double boundVerticesPerSecond = 0;        // copy bandwidth / bytesPerVertex; 0 if n/a
+    double ratioToBound = 0;                  // verticesPerSecond / bound; 0 if n/a
+    std::string error;                        // non-empty: this case failed (others ran)
+};
+
+struct BenchMachine {
+    std::string cpuModel;                     // /proc/cpuinfo "model name", or "unknown"
+    int hardwareThreads = 1;
+    double copyBytesPerSecond = 0;            // bytes read + written per second by memcpy
+};
+
+// Progress: (cases done, cases total, result of the case just done). Return false from
+// `cancelled` (polled between frames) to stop: the cases finished so far are returned.
+struct BenchCallbacks {
+    std::function<void(int done, int total, const BenchResult& last)> progress;
+    std::function<bool()> cancelled;
+};
+
+// A character with exactly `vertexCount` vertices made of copies of `character`'s mesh
+// (0 or the mesh's own count: an equal copy). Triangles are copied with the vertices they
+// use; the skeleton and bind pose are shared unchanged.
+Character replicateCharacter(const Character& character, std::size_t vertexCount);
+
+// `count` poses sampled evenly over `clip` (looping), or the bind pose repeated without one.
+std::vector<Pose> benchPoses(const Character& character, const Animation* clip, int count);
+
+// Measures memcpy bandwidth over a buffer well beyond the caches (best of a few copies).
+double measureCopyBandwidth();
+BenchMachine describeMachine();
+
+// Runs every case of `config` on `character` with backends from `registry`.
+std::vector<BenchResult> runBenchmark(const BenchConfig& config, const Character& character,
+                                      const Animation* clip, const BackendRegistry& registry,
+                                      const BenchMachine& machine,
+                                      const BenchCallbacks& callbacks = {});
+
+// CSV with a header row, one row per result (the CLI's --csv and the dock's export).
+std::string benchResultsToCsv(const BenchMachine& machine, const std::vector<BenchResult>& results);
+
+}  // namespace core
