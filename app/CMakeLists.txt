@@ -1,10 +1,17 @@
 add_library(skinspect_cli_commands STATIC
     cli/options.cpp cli/json.cpp cli/loaded_files.cpp
-    cli/cmd_info.cpp cli/cmd_check.cpp cli/cmd_skin.cpp cli/cmd_convert.cpp cli/scene_loading.cpp)
+    cli/cmd_info.cpp cli/cmd_check.cpp cli/cmd_skin.cpp cli/cmd_convert.cpp cli/scene_loading.cpp
+    cli/cmd_bench.cpp cli/bench_output.cpp)
 target_link_libraries(skinspect_cli_commands PUBLIC skinspect_core)
 set_target_properties(skinspect_cli_commands PROPERTIES AUTOMOC OFF)
-# With import/ (Assimp found): info, check, skin and render read glTF, FBX, Collada, ...
+# `bench` falls back to the source tree's data_skinning/ when none is beside the executable.
+target_compile_definitions(skinspect_cli_commands PRIVATE SKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# With import/ (Assimp found): info, check, skin and render read glTF, FBX, Collada, ...,
+# each file in a skinspect-import-worker process beside the executable (isolated_import.h).
 if(TARGET skinspect_import)
+  add_executable(skinspect-import-worker import_worker_main.cpp)
+  target_link_libraries(skinspect-import-worker PRIVATE skinspect_import)
+  set_target_properties(skinspect-import-worker PROPERTIES AUTOMOC OFF)
   target_link_libraries(skinspect_cli_commands PUBLIC skinspect_import)
   target_compile_definitions(skinspect_cli_commands PUBLIC SKIN_HAVE_IMPORT=1)
 else()
@@ -22,11 +29,17 @@ endif()
 add_executable(skinspect-cli cli_main.cpp)
 target_link_libraries(skinspect-cli PRIVATE skinspect_cli_commands)
 set_target_properties(skinspect-cli PROPERTIES AUTOMOC OFF)
+if(TARGET skinspect-import-worker)
+  add_dependencies(skinspect-cli skinspect-import-worker)
+endif()
 
 # The inspector application (ui/). Not built with SKIN_CORE_ONLY.
 if(TARGET skinspect_ui)
   add_executable(skinspect main.cpp)
   target_link_libraries(skinspect PRIVATE skinspect_ui)
+  if(TARGET skinspect-import-worker)
+    add_dependencies(skinspect skinspect-import-worker)
+  endif()
   target_compile_definitions(skinspect PRIVATE SKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                SKIN_VERSION="${PROJECT_VERSION}")
 endif()

@@ -18,10 +18,19 @@ constexpr const char* kHelp =
     "  skin --mesh M [--anim A] [--time T] [--backend NAME] [--once] [--nearest] --out OUT.obj\n"
     "                            the mesh deformed at clip time T, as OBJ with normals\n"
     "  convert IN OUT            rewrite a seed file normalised (.basemesh, .skeleton, .animation)\n"
+#if SKIN_HAVE_IMPORT
+    "  convert IN [ANIM...] OUT.gltf|OUT.glb\n"
+    "                            a character and its clips as glTF 2.0 (IN: .basemesh or imported)\n"
+#endif
     "  backends                  list the skinning backends\n"
+    "  bench [--mesh M] [--anim A] [--vertices N,...] [--backends A,B,...] [--frames F]\n"
+    "        [--runs R] [--threads T,...] [--positions-only] [--json|--csv]\n"
+    "                            time the backends (ms per frame, vertices/s, x baseline,\n"
+    "                            % of the memory bound); default: the shipped character\n"
 #if SKIN_HAVE_RENDER
     "  render --mesh M [--anim A] [--time T] [--backend NAME] [--mode MODE] [--skeleton]\n"
-    "         [--select JOINT] [--size WxH] [--texture PNG] [--timings] --out FRAME.png\n"
+    "         [--select JOINT] [--size WxH] [--texture PNG] [--frame clip|pose] [--timings]\n"
+    "         --out FRAME.png\n"
     "                            offscreen OpenGL image; MODE shaded | wireframe |\n"
     "                            weights:JOINT | dominant | influences | weight-error\n"
     "                            (JOINT: name or index). Needs a display: xvfb-run -a\n"
@@ -44,6 +53,7 @@ int main(int argc, char** argv) {
     if (command == "skin") return cli::runSkin(args);
     if (command == "convert") return cli::runConvert(args);
     if (command == "backends") return cli::runBackends(args);
+    if (command == "bench") return cli::runBench(args);
 #if SKIN_HAVE_RENDER
     if (command == "render") return cli::runRender(args);
 #endif

@@ -1,10 +1,23 @@
-# skinspect_core: std + GLM only. No Qt, no OpenGL (checked by .ci/check-layering).
+# skinspect_core: std + GLM, plus Highway (SIMD with run-time dispatch) and TBB (threads)
+# for the fast CPU skinning kernels. No Qt, no OpenGL (checked by .ci/check-layering).
+find_package(hwy REQUIRED)
+find_package(TBB REQUIRED COMPONENTS tbb)
+
+# The SIMD kernels pick their instruction set at run time (Highway compiles AVX-512, AVX2,
+# SSE4, SSSE3 and a scalar fallback), so the binary stays portable x86-64. -march=native
+# would make the build depend on the compiling machine: off unless asked for.
+option(SKIN_MARCH_NATIVE "Compile the core with -march=native (not portable)" OFF)
+
 file(GLOB SKIN_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/internal/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/internal/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/simd/*.cpp)
 add_library(skinspect_core STATIC ${SKIN_CORE_SOURCES})
 set_target_properties(skinspect_core PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF
                                                 POSITION_INDEPENDENT_CODE ON)
 target_include_directories(skinspect_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(skinspect_core PUBLIC glm::glm)
+target_link_libraries(skinspect_core PUBLIC glm::glm PRIVATE hwy::hwy TBB::tbb)
+if(SKIN_MARCH_NATIVE)
+  target_compile_options(skinspect_core PRIVATE -march=native)
+endif()

@@ -66,8 +66,9 @@ struct BenchMachine {
     double copyBytesPerSecond = 0;            // bytes read + written per second by memcpy
 };
 
-// Progress: (cases done, cases total, result of the case just done). Return false from
-// `cancelled` (polled between frames) to stop: the cases finished so far are returned.
+// Progress: (cases done, cases total, result of the case just done), after every case,
+// failed ones included. Return true from `cancelled` (polled between frames) to stop: the
+// case under way is dropped and the cases finished so far are returned.
 struct BenchCallbacks {
     std::function<void(int done, int total, const BenchResult& last)> progress;
     std::function<bool()> cancelled;
@@ -76,16 +77,37 @@ struct BenchCallbacks {
 // A character with exactly `vertexCount` vertices made of copies of `character`'s mesh
 // (0 or the mesh's own count: an equal copy). Triangles are copied with the vertices they
 // use; the skeleton and bind pose are shared unchanged.
+// Copies are not moved apart: vertex i has vertex (i mod n)'s position, UV and influences,
+// so it deforms exactly like it. The last copy may be partial: it keeps only the polygons
+// whose vertices are all kept. The mesh must not be empty and vertexCount must fit an int
+// (asserted).
 Character replicateCharacter(const Character& character, std::size_t vertexCount);
 
-// `count` poses sampled evenly over `clip` (looping), or the bind pose repeated without one.
+// `count` (>= 1) poses sampled evenly over `clip` (looping, at times i * duration / count),
+// or the bind pose repeated without one. The clip's joint count must be the character's
+// (asserted: check with checkAnimationFits()).
 std::vector<Pose> benchPoses(const Character& character, const Animation* clip, int count);
+
+// Median, fastest and slowest of per-run times (ms per frame). The median of an even
+// count is the mean of the two middle values; all zero for no runs.
+struct BenchStats {
+    double median = 0;
+    double min = 0;
+    double max = 0;
+};
+BenchStats summariseRuns(std::vector<double> msPerFrameOfEachRun);
 
 // Measures memcpy bandwidth over a buffer well beyond the caches (best of a few copies).
 double measureCopyBandwidth();
-BenchMachine describeMachine();
+// CPU model and hardware threads, and measureCopyBandwidth() unless `measureBandwidth` is
+// false (copyBytesPerSecond left 0: the caller knows it, or needs no bound).
+BenchMachine describeMachine(bool measureBandwidth = true);
 
-// Runs every case of `config` on `character` with backends from `registry`.
+// Runs every case of `config` on `character` with backends from `registry`: for each vertex
+// count (outer loop, the character replicated once per count), each backend in order, with
+// kBaselineBackend first when includeBaseline. A baseline missing from the registry is
+// skipped (every ratioToBaseline stays 0). A case that fails (unknown backend, prepare()
+// or deformInPlace() returning false) gets a result with `error` set; the others still run.
 std::vector<BenchResult> runBenchmark(const BenchConfig& config, const Character& character,
                                       const Animation* clip, const BackendRegistry& registry,
                                       const BenchMachine& machine,

@@ -3,6 +3,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/palette_backends.h"
+#include "core/palette_skinning.h"
+#include "core/simd/aligned_vector.h"
+#include "core/simd/skinning_kernels.h"
 #include "core/skinning_job.h"
 
 namespace core {
@@ -12,12 +16,19 @@ const BackendInfo kRigidInfo{"cpu-rigid", "CPU rigid (dominant joint)", Skinning
                              SkinningDevice::Cpu,
                              "Each vertex follows only its largest-weight joint: shows why "
                              "blending is needed."};
-const BackendInfo kSeedInfo{"cpu-lbs-seed", "CPU linear blend (seed formula)",
+const BackendInfo kSeedInfo{"cpu-lbs-seed", "CPU linear blend (seed formula, SIMD)",
                             SkinningMethod::LinearBlend, SkinningDevice::Cpu,
-                            "y = sum w_k (p_jk + q_jk x_k) per vertex, single-threaded "
-                            "scalar code: the reference CPU path."};
+                            "y = sum w_k (p_jk + q_jk x_k) on the seed's own data, each joint "
+                            "turned into a 3x4 matrix per frame and every influence transformed "
+                            "by SIMD code picked for this CPU at run time; single-threaded."};
+const BackendInfo kSeedScalarInfo{"cpu-lbs-seed-scalar", "CPU linear blend (seed formula, scalar)",
+                                  SkinningMethod::LinearBlend, SkinningDevice::Cpu,
+                                  "y = sum w_k (p_jk + q_jk x_k) per vertex with quaternion "
+                                  "rotations, single-threaded scalar code: the seed formula as "
+                                  "written."};
 
-// What both CPU backends keep from the character (copied: the backend outlives nothing).
+// What the seed-form backends (rigid, seed SIMD, seed scalar) keep from the character
+// (copied: the backend keeps no reference to it).
 class SeedFormBackend : public SkinningBackend {
 public:
     bool prepare(const Character& character, Report& report) override {
@@ -103,14 +114,62 @@ public:
     }
 };
 
-class CpuLbsSeedBackend final : public SeedFormBackend {
+class CpuLbsSeedScalarBackend final : public SeedFormBackend {
 public:
-    const BackendInfo& info() const override { return kSeedInfo; }
+    const BackendInfo& info() const override { return kSeedScalarInfo; }
     bool skin(const Pose& pose, std::span<glm::vec3> positions,
               std::span<glm::vec3> normals) override {
         if (!beginFrame(pose, positions, normals)) return false;
         return makeJob<SeedLbsJob>(pose, positions, normals).run();
     }
+};
+
+// The seed formula through the SIMD kernel: per frame each joint's (p, q) becomes the
+// matrix [R(q) | p] (and, for normals, R(q conj(q_bind))), so every influence is one
+// matrix-vector transform of its local position; the data stay the seed's.
+class CpuLbsSeedSimdBackend final : public SeedFormBackend {
+public:
+    const BackendInfo& info() const override { return kSeedInfo; }
+    std::string simdTarget() const override { return simd::dispatchedTargetName(); }
+
+    bool prepare(const Character& character, Report& report) override {
+        if (!SeedFormBackend::prepare(character, report)) return false;
+        const size_t joints = m_bindOrientations.size();
+        m_jointMatrices.assign(joints * kMatrixFloats, 0.0f);
+        m_normalMatrices.assign(joints * kMatrixFloats, 0.0f);
+        m_paddedNormals.assign(3 * m_bindNormals.size() + kNormalPadding, 0.0f);
+        for (size_t v = 0; v < m_bindNormals.size(); ++v)
+            for (int i = 0; i < 3; ++i) m_paddedNormals[3 * v + static_cast<size_t>(i)] = m_bindNormals[v][i];
+        return true;
+    }
+
+    bool skin(const Pose& pose, std::span<glm::vec3> positions,
+              std::span<glm::vec3> normals) override {
+        if (!beginFrame(pose, positions, normals)) return false;
+        const size_t joints = m_bindOrientations.size();
+        for (size_t j = 0; j < joints; ++j) {
+            writeRigidMatrix(pose.orientations[j], pose.positions[j], &m_jointMatrices[j * kMatrixFloats]);
+            if (!normals.empty())
+                writeRigidMatrix(m_normalRotations[j], glm::vec3(0.0f), &m_normalMatrices[j * kMatrixFloats]);
+        }
+        simd::SeedKernelArgs args;
+        args.influences = m_influences.data();
+        args.slotCount = m_influencesPerVertex;
+        args.jointMatrices = m_jointMatrices.data();
+        args.outPositions = &positions.data()->x;
+        if (!normals.empty()) {
+            args.normalMatrices = m_normalMatrices.data();
+            args.bindNormals = m_paddedNormals.data();
+            args.outNormals = &normals.data()->x;
+        }
+        simd::skinSeedRange(args, 0, positions.size());
+        return true;
+    }
+
+private:
+    simd::AlignedVector<float> m_jointMatrices;   // per frame, sized at prepare()
+    simd::AlignedVector<float> m_normalMatrices;  // per frame, sized at prepare()
+    simd::AlignedVector<float> m_paddedNormals;   // bind normals, 3 per vertex + kNormalPadding
 };
 
 }  // namespace
@@ -120,12 +179,19 @@ std::unique_ptr<SkinningBackend> makeCpuRigidBackend() {
 }
 
 std::unique_ptr<SkinningBackend> makeCpuLbsSeedBackend() {
-    return std::make_unique<CpuLbsSeedBackend>();
+    return std::make_unique<CpuLbsSeedSimdBackend>();
+}
+
+std::unique_ptr<SkinningBackend> makeCpuLbsSeedScalarBackend() {
+    return std::make_unique<CpuLbsSeedScalarBackend>();
 }
 
 void registerCpuBackends(BackendRegistry& registry) {
     registry.add(kRigidInfo, makeCpuRigidBackend);
     registry.add(kSeedInfo, makeCpuLbsSeedBackend);
+    registry.add(kSeedScalarInfo, makeCpuLbsSeedScalarBackend);
+    registry.add(kPaletteBackendInfo, makeCpuLbsPaletteBackend);
+    registry.add(kGlmScalarBackendInfo, makeCpuLbsGlmScalarBackend);
 }
 
 }  // namespace core

@@ -101,7 +101,8 @@ private:
     std::vector<Entry> m_entries;
 };
 
-// Registers cpu-rigid and cpu-lbs-seed.
+// Registers, in this order, cpu-rigid, cpu-lbs-seed (SIMD), cpu-lbs-seed-scalar,
+// cpu-lbs-palette and cpu-lbs-glm-scalar (cpu_backends.h, palette_backends.h).
 void registerCpuBackends(BackendRegistry& registry);
 
 }  // namespace core

@@ -3,6 +3,12 @@ add_library(skinspect_import STATIC
     import_scene.cpp
     import_report.cpp
     apply_animation.cpp
+    scene_archive.cpp
+    isolated_import.cpp
+    internal/worker_protocol.cpp
+    export_gltf.cpp
+    internal/texture_source.cpp
+    internal/axis_conversion.cpp
     internal/scene_graph.cpp
     internal/skin_builder.cpp
     internal/clip_sampler.cpp)

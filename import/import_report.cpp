@@ -54,6 +54,7 @@ std::string formatImportReport(const ImportReport& r) {
     else
         s << "not stated";
     s << " (" << r.axisNote << ")\n";
+    if (!r.texture.empty()) s << "texture: " << r.texture << '\n';
     for (const ClipReport& c : r.clips)
         s << "clip '" << c.name << "': " << c.durationSeconds << " s (ticks " << c.startTicks
           << ".." << c.endTicks << " at " << c.ticksPerSecond << "/s"

@@ -84,6 +84,9 @@ struct ImportReport {
     std::optional<int> upAxis;
     std::optional<int> upAxisSign;
     std::optional<double> unitScaleFactor;
+    // The texture: "" when no material names one, else what was found ("embedded '*0'
+    // (png, 4096 bytes)", "'skin.png' beside the file") or why none is used (missing file).
+    std::string texture;
     std::string axisNote;                     // what was done about axes and units, one sentence
     std::vector<std::string> approximations;  // what the import changed, one sentence each
     std::vector<std::string> formatNotes;     // known Assimp 5.2.5 defects for this format

@@ -15,9 +15,11 @@
 #include <unordered_set>
 
 #include "core/mesh_stats.h"
+#include "import/internal/axis_conversion.h"
 #include "import/internal/clip_sampler.h"
 #include "import/internal/scene_graph.h"
 #include "import/internal/skin_builder.h"
+#include "import/internal/texture_source.h"
 
 namespace import {
 namespace {
@@ -293,6 +295,7 @@ std::optional<JointSet> convertSkin(const aiScene& scene, const NodeTable& nodes
     result.character = makeCharacter(*build, path.stem().string(), report, file);
     if (!result.character) return std::nullopt;
     out.bindResidual = core::bindResidual(*result.character);
+    result.texture = internal::findTexture(scene, nodes, path, out, report);
     describeWeights(out, report, file);
     describeJoints(joints, *result.character, out, report, file);
     return joints;
@@ -361,6 +364,15 @@ std::optional<ImportedScene> importScene(const std::filesystem::path& path,
         report.error(file, 0, "no mesh and no usable animation");
         return std::nullopt;
     }
+    if (options.convertToYUp) {
+        std::string why;
+        if (const auto r = internal::yUpRotation(out, why)) {
+            if (!internal::rotateScene(result, *r, report, file)) return std::nullopt;
+            out.axisNote = why + ": rotated to Y up (" + (out.upAxisSign.value_or(1) < 0 ? "+" : "-") +
+                           "90 degrees about X)";
+        }
+    }
+    if (options.progress) options.progress(1.0f);  // also for files without clips
     return result;
 }
 

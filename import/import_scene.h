@@ -8,6 +8,7 @@
 // the result back (conventions §11).
 
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -43,6 +44,11 @@ struct ImportOptions {
     // Hand Assimp aiProcess_Triangulate (ear clipping): right for concave polygons, but
     // the polygons are then lost. Off by default; the report counts non-convex polygons.
     bool triangulate = false;
+    // Turn files whose metadata says Z up (FBX UpAxis = 2) Y up: a rotation of -90 degrees
+    // about X (+90 for Z-), exact (influence local positions do not change). The report's
+    // axisNote says when it was applied. Off by default (the library returns Assimp's
+    // axes); the app and the CLI turn it on.
+    bool convertToYUp = false;
     // Cancellation: when `cancel` becomes true (from any thread), or `progress` returns
     // false, importScene() stops at its next check and returns nullopt with the error
     // "import cancelled". Assimp 5.2.5 ignores cancellation inside ReadFile() (it calls
@@ -52,6 +58,19 @@ struct ImportOptions {
     // called on the importing thread. Neither is owned; both may be null/empty.
     const std::atomic<bool>* cancel = nullptr;
     std::function<bool(float fraction)> progress;
+};
+
+// The colour texture (diffuse, or glTF base colour) of the character's first textured
+// material, as the file gives it: decoding is the caller's (this library has no image
+// codecs). Exactly one of `file`, `encoded` and `rgba` is non-empty.
+struct ImportedTexture {
+    std::string reference;              // what the material names: "*0", "tex/skin.png"
+    std::filesystem::path file;         // an external image that exists (absolute path)
+    std::vector<std::uint8_t> encoded;  // an embedded image file's bytes (PNG, JPEG, ...)
+    std::string formatHint;             // the embedded type Assimp gives ("png", "jpg"), lower case
+    int width = 0;                      // an embedded uncompressed image:
+    int height = 0;                     //   width * height texels,
+    std::vector<std::uint8_t> rgba;     //   4 bytes each (R, G, B, A), top row first
 };
 
 // What importScene() returns: a complete character (or none, for animation-only files)
@@ -68,6 +87,9 @@ struct ImportedScene {
     // One per aiAnimation with node channels, in file order, names made unique. Each has
     // the joint count of the character (or of animationSkeleton); time 0 = its first key.
     std::vector<core::Animation> clips;
+    // The character's texture when its material names one that could be found (the
+    // report's `texture` says what was looked for and what was found).
+    std::optional<ImportedTexture> texture;
     ImportReport report;
 
     // The skeleton the clips drive: the character's, or animationSkeleton.

@@ -1,5 +1,6 @@
 # skinspect_render: core + Qt Gui/OpenGL, no Widgets (checked by .ci/check-layering).
-# OpenGL 3.3 core; the shaders in shaders/ are compiled into the library as resources.
+# OpenGL 3.3 core (4.3 for the compute backend, where available); the shaders in shaders/
+# are compiled into the library as resources.
 file(GLOB SKIN_RENDER_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/internal/*.cpp)
@@ -10,7 +11,8 @@ target_link_libraries(skinspect_render PUBLIC skinspect_core Qt6::Gui Qt6::OpenG
 
 set(SKIN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
 file(GLOB SKIN_SHADERS CONFIGURE_DEPENDS RELATIVE ${SKIN_SHADER_DIR}
-     ${SKIN_SHADER_DIR}/*.vert ${SKIN_SHADER_DIR}/*.frag ${SKIN_SHADER_DIR}/*.geom)
+     ${SKIN_SHADER_DIR}/*.vert ${SKIN_SHADER_DIR}/*.frag ${SKIN_SHADER_DIR}/*.geom
+     ${SKIN_SHADER_DIR}/*.comp)
 list(TRANSFORM SKIN_SHADERS PREPEND ${SKIN_SHADER_DIR}/)
 # ":/shaders/skinner.vert" etc. (BASE strips the source directory).
 qt_add_resources(skinspect_render "skinspect_shaders" PREFIX "/shaders" BASE ${SKIN_SHADER_DIR}

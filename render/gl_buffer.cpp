@@ -65,6 +65,13 @@ void Buffer::write(std::size_t offset, const void* data, std::size_t bytes) {
     f->glBufferSubData(m_target, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
 }
 
+void Buffer::read(std::size_t offset, void* data, std::size_t bytes) const {
+    Q_ASSERT(offset + bytes <= m_size);
+    auto* f = gl();
+    f->glBindBuffer(m_target, m_id);
+    f->glGetBufferSubData(m_target, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
+}
+
 void Buffer::orphan() {
     auto* f = gl();
     f->glBindBuffer(m_target, m_id);

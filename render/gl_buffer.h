@@ -22,7 +22,7 @@ public:
     Buffer& operator=(Buffer&& other) noexcept;
 
     // A new buffer name for `target` (GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER,
-    // GL_UNIFORM_BUFFER, GL_TRANSFORM_FEEDBACK_BUFFER). False without a current context.
+    // GL_UNIFORM_BUFFER, GL_TRANSFORM_FEEDBACK_BUFFER; GL_SHADER_STORAGE_BUFFER in 4.3). False without a current context.
     bool create(GLenum target);
     // Deletes the buffer (context current) and returns to the empty state.
     void release();
@@ -37,6 +37,9 @@ public:
     void allocate(const void* data, std::size_t bytes, GLenum usage);
     // Copies `bytes` bytes to `offset`; the range must lie inside size().
     void write(std::size_t offset, const void* data, std::size_t bytes);
+    // Copies `bytes` bytes from `offset` into `data` (glGetBufferSubData: waits for the
+    // GPU writes ordered before it); the range must lie inside size().
+    void read(std::size_t offset, void* data, std::size_t bytes) const;
     // Start of a streaming update: orphans the old storage with glBufferData(nullptr) of
     // the same size and usage, so the driver can hand out fresh memory while the GPU still
     // reads last frame's (no sync stall); follow with write(). The buffer name and size stay

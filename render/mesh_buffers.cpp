@@ -11,13 +11,14 @@
 namespace render {
 namespace {
 
-// One vertex of the static buffer (112 bytes; layout mirrored by setupAttributes()).
+// One vertex of the static buffer (104 bytes; layout mirrored by setupAttributes()).
 struct GpuVertex {
     std::uint16_t joints[kGpuInfluences];
     float weights[kGpuInfluences];
     float local[kGpuInfluences][3];
     float uv[2];
     float bindNormal[3];
+    float bindPosition[3];
 };
 
 // The vertex's slotList, the largest weights first when there are more than the GPU carries.
@@ -45,9 +46,11 @@ GpuVertex packVertex(const core::SkinnedMesh& mesh, int v) {
     }
     const glm::vec2 uv = mesh.uvs()[static_cast<size_t>(v)];
     const glm::vec3 n = mesh.normals()[static_cast<size_t>(v)];
+    const glm::vec3 p = mesh.positions()[static_cast<size_t>(v)];
     g.uv[0] = uv.x;
     g.uv[1] = uv.y;
     for (int c = 0; c < 3; ++c) g.bindNormal[c] = n[c];
+    for (int c = 0; c < 3; ++c) g.bindPosition[c] = p[c];
     return g;
 }
 
@@ -127,6 +130,7 @@ void MeshBuffers::setupAttributes() {
                                     offsetof(GpuVertex, local) + k * 3 * sizeof(float));
     VertexArray::floatAttribute(attrib::kUv, 2, GL_FLOAT, stride, offsetof(GpuVertex, uv));
     VertexArray::floatAttribute(attrib::kBindNormal, 3, GL_FLOAT, stride, offsetof(GpuVertex, bindNormal));
+    VertexArray::floatAttribute(attrib::kBindPosition, 3, GL_FLOAT, stride, offsetof(GpuVertex, bindPosition));
     m_stream.bind();
     VertexArray::floatAttribute(attrib::kPosition, 3, GL_FLOAT, 0, 0);
     VertexArray::floatAttribute(attrib::kNormal, 3, GL_FLOAT, 0,

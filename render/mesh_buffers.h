@@ -1,9 +1,11 @@
 #pragma once
 // render::MeshBuffers: a skinned mesh on the GPU. One static interleaved vertex buffer with
-// the seed's per-vertex skinning data (4 x (joint, weight, local xyz), uv, bind normal),
+// the seed's per-vertex skinning data (4 x (joint, weight, local xyz), uv, bind normal,
+// bind position),
 // index buffers for the triangles and for the polygon edges (wireframe shows the file's
 // quads, not the triangulation), and one streaming buffer for CPU-deformed positions and
-// normals, all in one vertex array. Move-only; empty state without a context.
+// normals (or positions and normals a compute shader writes: gpu-lbs-compute), all in one
+// vertex array. Move-only; empty state without a context.
 //
 // Attribute locations are fixed here and in shaders/skinner.vert (keep both in sync).
 
@@ -27,8 +29,9 @@ inline constexpr unsigned kWeights = 1;     // vec4
 inline constexpr unsigned kLocal0 = 2;      // vec3 x 4: locations 2..5
 inline constexpr unsigned kUv = 6;          // vec2
 inline constexpr unsigned kBindNormal = 7;  // vec3
-inline constexpr unsigned kPosition = 8;    // vec3, streamed (CPU backends)
-inline constexpr unsigned kNormal = 9;      // vec3, streamed (CPU backends)
+inline constexpr unsigned kPosition = 8;    // vec3, streamed (CPU backends) or computed
+inline constexpr unsigned kNormal = 9;      // vec3, streamed (CPU backends) or computed
+inline constexpr unsigned kBindPosition = 10;  // vec3 (gpu-lbs-palette)
 }  // namespace attrib
 
 class MeshBuffers {
@@ -44,6 +47,11 @@ public:
     // Streams CPU-deformed data (vertexCount() entries each) into the stream buffer:
     // orphan + write, same buffer every frame.
     void uploadDeformed(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals);
+
+    // The deformed-vertex buffer behind attributes kPosition / kNormal: vertexCount()
+    // positions (3 floats each, tightly packed) then vertexCount() normals. A compute
+    // shader may write it as a shader storage buffer instead of uploadDeformed().
+    const Buffer& deformedBuffer() const { return m_stream; }
 
     void bind() const { m_vao.bind(); }
     // Draw calls; the vertex array must be bound.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/cpu_backends.h"
+#include "render/context_format.h"
 #include "render/internal/gl.h"
 #include "render/renderer.h"
 
@@ -19,13 +20,11 @@ QString contextError(const QString& why) {
     return QStringLiteral("cannot create an OpenGL 3.3 context: ") + why;
 }
 
+// 4.3 core where the machine has it (compute shaders), else 3.3 core.
 QSurfaceFormat requestedFormat() {
     QSurfaceFormat format;
-    format.setRenderableType(QSurfaceFormat::OpenGL);
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
     format.setDepthBufferSize(24);
-    return format;
+    return preferredFormat(format);
 }
 
 // Renders options.repeat frames into the bound framebuffer; fills options.stats with

@@ -1,5 +1,6 @@
 #pragma once
-// Offscreen rendering: an OpenGL 3.3 core context on a QOffscreenSurface, and a one-call
+// Offscreen rendering: an OpenGL core context on a QOffscreenSurface (4.3 where the machine
+// has it, else 3.3: render/context_format.h), and a one-call
 // character -> QImage render for the CLI, tests and documentation images. Needs a
 // QGuiApplication (its platform plugin makes the context: xcb under Xvfb, etc.).
 
@@ -23,7 +24,8 @@ public:
     OffscreenContext(const OffscreenContext&) = delete;
     OffscreenContext& operator=(const OffscreenContext&) = delete;
 
-    // Creates the surface and an OpenGL >= 3.3 core context and makes it current. False
+    // Creates the surface and an OpenGL core context (render::preferredFormat(): 4.3 where
+    // available, else 3.3) and makes it current. False
     // with *error = "cannot create an OpenGL 3.3 context: <why>" when there is no
     // QGuiApplication, the platform has no OpenGL, or the version is too old.
     bool create(QString* error);

@@ -29,4 +29,10 @@ std::optional<DisplayMode> displayModeFromString(std::string_view name) {
     return std::nullopt;
 }
 
+int defaultSamplesFor(std::string_view glRenderer) {
+    for (std::string_view software : {"llvmpipe", "softpipe", "SwiftShader"})
+        if (glRenderer.find(software) != std::string_view::npos) return 0;
+    return 4;
+}
+
 }  // namespace render

@@ -27,6 +27,12 @@ const char* toString(DisplayMode mode);
 // The inverse of toString(); nullopt for an unknown name.
 std::optional<DisplayMode> displayModeFromString(std::string_view name);
 
+// The antialiasing (MSAA samples) a viewport uses when the user has not chosen, from the
+// driver's GL_RENDERER string: none on software rasterisers (llvmpipe, softpipe,
+// SwiftShader: every sample is CPU time there, and they are what remote and virtual
+// desktops run), else 4.
+int defaultSamplesFor(std::string_view glRenderer);
+
 struct DrawOptions {
     DisplayMode mode = DisplayMode::Shaded;
     int weightJoint = 0;       // Weights mode: joint index

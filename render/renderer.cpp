@@ -45,9 +45,9 @@ bool Renderer::initialize(QString* error) {
     m_texture.create(checkerImage());
     m_timer.create();
     // Build the default variants now so a broken shader shows at start-up, not mid-session.
-    for (bool gpu : {true, false}) {
+    for (ShaderSkinning skinning : {ShaderSkinning::Seed, ShaderSkinning::Streamed}) {
         SkinnerVariant v;
-        v.gpuSkinning = gpu;
+        v.skinning = skinning;
         if (!program(v)) {
             if (error) *error = m_error;
             m_programs.clear();
@@ -62,7 +62,8 @@ void Renderer::cleanup() {
     m_programs.clear();
     m_skeleton.release();
     m_mesh.release();
-    m_joints.release();
+    m_gpu.release();
+    m_multisample.release();
     m_texture.release();
     m_timer.release();
     m_cpuBackend.reset();  // CPU backends hold no GL state; destroyed with the rest anyway
@@ -72,21 +73,22 @@ void Renderer::cleanup() {
 bool Renderer::setCharacter(const core::Character& character, QString* error) {
     clearCharacter();
     m_jointCount = character.skeleton.jointCount();
-    m_bindOrientations = character.bindPose.orientations;
-    m_normalRotations.assign(m_bindOrientations.size(), glm::quat(1, 0, 0, 0));
     const size_t n = static_cast<size_t>(character.mesh.vertexCount());
     m_positions.assign(n, glm::vec3(0.0f));
     m_normals.assign(n, glm::vec3(0.0f, 1.0f, 0.0f));
-    const bool ok = m_mesh.create(character.mesh, error) && m_joints.create(m_jointCount, error) &&
-                    m_skeleton.create(character.skeleton.parents(), error) &&
-                    setBackend(m_backendName, character, error);
-    if (!ok) clearCharacter();
-    return ok;
+    if (!m_mesh.create(character.mesh, error) || !m_skeleton.create(character.skeleton.parents(), error)) {
+        clearCharacter();
+        return false;
+    }
+    // A backend that cannot deform this character (say, the palette on a mesh whose local
+    // positions disagree with the bind pose) leaves the character loaded: draw() reports
+    // it until setBackend() picks one that can.
+    return setBackend(m_backendName, character, error);
 }
 
 void Renderer::clearCharacter() {
     m_mesh.release();
-    m_joints.release();
+    m_gpu.release();
     m_skeleton.release();
     m_cpuBackend.reset();
     m_jointCount = 0;
@@ -101,24 +103,29 @@ bool Renderer::setBackend(const std::string& name, const core::Character& charac
         if (error) *error = QStringLiteral("unknown backend '%1'").arg(QString::fromStdString(name));
         return false;
     }
-    std::unique_ptr<core::SkinningBackend> cpu;
     if (info->device == core::SkinningDevice::Cpu) {
-        cpu = registry.create(name);
+        std::unique_ptr<core::SkinningBackend> cpu = registry.create(name);
         core::Report report;
         if (!cpu->prepare(character, report)) {
             if (error) *error = QString::fromStdString(report.text());
             return false;
         }
+        m_gpu.release();
+        m_cpuBackend = std::move(cpu);
+        m_backendName = name;
+        return true;
     }
-    // Only gpu-lbs-seed exists on the GPU so far; it is drawn by the GPU_SKINNING variant,
-    // which carries kGpuInfluences slots: refuse rather than drop influences silently.
-    if (!cpu && character.mesh.influencesPerVertex() > kGpuInfluences) {
-        if (error)
-            *error = QStringLiteral("%1 supports up to %2 influences per vertex, the mesh has %3")
-                         .arg(QString::fromStdString(name)).arg(kGpuInfluences).arg(character.mesh.influencesPerVertex());
+    // A GPU backend: the renderer drives its method itself (no read-back), from the same
+    // GpuDeformer the backend's core::SkinningBackend face uses.
+    const std::optional<GpuMethod> method = gpuMethodOf(name);
+    GpuDeformer gpu;
+    QString why;
+    if (!method || !gpu.create(*method, character, &why)) {
+        if (error) *error = QStringLiteral("%1: %2").arg(QString::fromStdString(name), method ? why : QStringLiteral("not drawable"));
         return false;
     }
-    m_cpuBackend = std::move(cpu);
+    m_gpu = std::move(gpu);
+    m_cpuBackend.reset();
     m_backendName = name;
     return true;
 }
@@ -171,9 +178,12 @@ bool Renderer::skinFrame(const core::Pose& pose) {
         m_stats.uploadMs = msSince(t);
         return true;
     }
-    // GPU skinning: the CPU part is the joint block (normal rotations + one buffer write).
-    core::computeNormalRotations(pose.orientations, m_bindOrientations, m_normalRotations);
-    m_joints.update(pose, m_normalRotations);
+    // GPU skinning: the CPU part is the joint block or the matrices (one buffer write);
+    // compute then fills the stream buffer, ordered before the draw reads it.
+    if (!m_gpu.update(pose) || !m_gpu.dispatch(m_mesh.deformedBuffer(), true, GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT)) {
+        m_error = QStringLiteral("backend %1 failed to skin").arg(QString::fromStdString(m_backendName));
+        return false;
+    }
     m_stats.skinMs = msSince(t);
     m_stats.uploadMs = 0.0;
     return true;
@@ -193,14 +203,14 @@ void Renderer::setFrameUniforms(const ShaderProgram& p, const DrawOptions& o, co
 bool Renderer::drawMesh(const DrawOptions& options, const OrbitCamera& camera) {
     auto* f = internal::gl();
     SkinnerVariant variant;
-    variant.gpuSkinning = !m_cpuBackend;
-    variant.maxJoints = m_joints.capacity();
+    variant.skinning = m_cpuBackend ? ShaderSkinning::Streamed : m_gpu.skinnerSkinning();
+    if (variant.skinning != ShaderSkinning::Streamed) variant.maxJoints = m_gpu.maxJoints();
     variant.mode = options.mode;
     ShaderProgram* fill = program(variant);
     if (!fill) return false;  // m_error has the compiler's message
     const bool wire = options.mode == DisplayMode::Wireframe;
     setFrameUniforms(*fill, options, camera);
-    if (variant.gpuSkinning) m_joints.bind();
+    if (variant.skinning != ShaderSkinning::Streamed) m_gpu.bindBlocks();
     m_texture.bind(0);
     m_mesh.bind();
     if (wire) {
@@ -226,19 +236,42 @@ bool Renderer::drawMesh(const DrawOptions& options, const OrbitCamera& camera) {
     return true;
 }
 
+void Renderer::drawSkeleton(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera) {
+    const float aspect = static_cast<float>(m_width) / static_cast<float>(m_height);
+    const float size = options.jointSizePx > 0 ? options.jointSizePx : std::max(7.0f, m_height / 60.0f);
+    m_skeleton.draw(pose, options.selectedJoint, camera.projection(aspect) * camera.view(), glm::vec2(m_width, m_height),
+                    size);
+}
+
 bool Renderer::draw(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera) {
     auto* f = internal::gl();
     if (!f || !m_initialized) return false;
     m_timer.collect(false);
+    // Antialiasing in a framebuffer of our own, resolved into the caller's at the end; if
+    // the driver refuses it, draw without rather than not at all.
+    const bool multisample = m_samples > 1 && m_multisample.ensure(m_width, m_height, m_samples);
+    if (multisample) m_multisample.begin();
     f->glViewport(0, 0, m_width, m_height);
     f->glClearColor(options.background.r, options.background.g, options.background.b, 1.0f);
     f->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const bool drawn = drawCharacter(pose, options, camera);
+    if (multisample) m_multisample.resolve();
+    internal::checkGlError("render::Renderer::draw()");
+    return drawn;
+}
+
+bool Renderer::drawCharacter(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera) {
     if (!hasCharacter()) return true;  // an empty viewport is not an error
     if (pose.jointCount() != m_jointCount) {
         m_error = QStringLiteral("pose has %1 joints, the character %2").arg(pose.jointCount()).arg(m_jointCount);
         return false;
     }
+    if (!m_cpuBackend && !m_gpu.isCreated()) {
+        m_error = QStringLiteral("backend %1 is not prepared for this character").arg(QString::fromStdString(m_backendName));
+        return false;
+    }
     m_error.clear();
+    auto* f = internal::gl();
     f->glEnable(GL_DEPTH_TEST);
     f->glDepthFunc(GL_LESS);
     f->glDisable(GL_CULL_FACE);  // open meshes and inverted windings must still show
@@ -247,17 +280,11 @@ bool Renderer::draw(const core::Pose& pose, const DrawOptions& options, const Or
     t.start();
     m_timer.begin();
     const bool drawn = drawMesh(options, camera);
-    if (options.skeleton) {
-        const float aspect = static_cast<float>(m_width) / static_cast<float>(m_height);
-        const float size = options.jointSizePx > 0 ? options.jointSizePx : std::max(7.0f, m_height / 60.0f);
-        m_skeleton.draw(pose, options.selectedJoint, camera.projection(aspect) * camera.view(),
-                        glm::vec2(m_width, m_height), size);
-    }
+    if (options.skeleton) drawSkeleton(pose, options, camera);
     m_timer.end();
     m_stats.drawMs = msSince(t);
     m_stats.gpuMs = m_timer.lastMs();
     m_stats.frames = 1;
-    internal::checkGlError("render::Renderer::draw()");
     return drawn;
 }
 

@@ -11,8 +11,10 @@
 //
 // Constructing and destroying a Renderer needs no context; every other method except the
 // pure helpers (project...) requires the context it was initialised in to be current.
-// Backends come from render::allBackends() (CPU ones skin on the CPU and stream the result;
-// gpu-lbs-seed deforms in the vertex shader from the same static buffer).
+// Backends come from render::allBackends(): CPU ones skin on the CPU and stream the result;
+// gpu-lbs-seed and gpu-lbs-palette deform in the vertex shader from the same static
+// buffer; gpu-lbs-compute fills the stream buffer with a compute shader (render/
+// gpu_deformer.h). No GPU backend reads anything back to draw.
 
 #include <QImage>
 #include <QMetaObject>
@@ -28,8 +30,9 @@
 #include "core/skinning_backend.h"
 #include "render/camera.h"
 #include "render/gpu_timer.h"
-#include "render/joint_block.h"
+#include "render/gpu_deformer.h"
 #include "render/mesh_buffers.h"
+#include "render/multisample_target.h"
 #include "render/render_options.h"
 #include "render/skeleton_overlay.h"
 #include "render/skinner_program.h"
@@ -65,10 +68,19 @@ public:
     void clearCharacter();
     bool hasCharacter() const { return m_mesh.isCreated(); }
     // Selects a backend by name (render::allBackends()) and prepares it for `character`
-    // (the one given to setCharacter()).
+    // (the one given to setCharacter()). False with *error when the name is unknown or the
+    // backend cannot deform the character here (render::checkGpuMethod(): influences, bind
+    // residual, OpenGL 4.3 for compute); the previous backend then stays selected.
     bool setBackend(const std::string& name, const core::Character& character, QString* error);
     const std::string& backendName() const { return m_backendName; }
     bool backendIsGpu() const { return !m_cpuBackend; }
+
+    // Antialiasing: 0 draws straight into the bound framebuffer; N > 1 draws into an
+    // N-sample framebuffer of the target's size owned by the renderer and resolves it into
+    // the bound one at the end of draw() (N is clamped to GL_MAX_SAMPLES). Takes effect at
+    // the next draw; the storage is made once per size / sample count.
+    void setSamples(int samples) { m_samples = samples > 1 ? samples : 0; }
+    int samples() const { return m_samples; }
 
     // The colour texture (null image: the generated checker). False without a context.
     bool setTexture(const QImage& image);
@@ -101,6 +113,8 @@ private:
     ShaderProgram* program(const SkinnerVariant& variant);
     bool skinFrame(const core::Pose& pose);
     bool drawMesh(const DrawOptions& options, const OrbitCamera& camera);
+    void drawSkeleton(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera);
+    bool drawCharacter(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera);
     void setFrameUniforms(const ShaderProgram& p, const DrawOptions& o, const OrbitCamera& c) const;
 
     bool m_initialized = false;
@@ -112,12 +126,12 @@ private:
     std::unique_ptr<core::SkinningBackend> m_cpuBackend;  // null for a GPU backend
     std::vector<glm::vec3> m_positions;  // CPU backend output, vertexCount
     std::vector<glm::vec3> m_normals;
-    std::vector<glm::quat> m_bindOrientations;
-    std::vector<glm::quat> m_normalRotations;
     int m_jointCount = 0;
+    int m_samples = 0;
 
     MeshBuffers m_mesh;
-    JointBlock m_joints;
+    GpuDeformer m_gpu;  // the GPU backend's state; empty for a CPU backend
+    MultisampleTarget m_multisample;
     Texture m_texture;
     SkeletonOverlay m_skeleton;
     GpuTimer m_timer;

@@ -18,8 +18,8 @@ QString variantLabel(const ShaderSource& source, const QStringList& defines) {
 
 // Adds one stage; on failure fills *error with the file, variant and compiler log.
 bool addStage(QOpenGLShaderProgram& program, QOpenGLShader::ShaderType type,
-              const ShaderSource& source, const QStringList& defines, QString* error) {
-    if (program.addShaderFromSourceCode(type, composeShaderText(source, defines))) return true;
+              const ShaderSource& source, const QStringList& defines, int version, QString* error) {
+    if (program.addShaderFromSourceCode(type, composeShaderText(source, defines, version))) return true;
     if (error) {
         // Mesa writes "0:12(3): error ...", NVIDIA "0(12) : error ...": name the file instead
         // of source string 0 so the message points at shaders/<file>:<line>.
@@ -50,8 +50,8 @@ bool loadShaderFile(const QString& file, ShaderSource& out, QString* error) {
     return true;
 }
 
-QByteArray composeShaderText(const ShaderSource& source, const QStringList& defines) {
-    QByteArray text = "#version 330 core\n";
+QByteArray composeShaderText(const ShaderSource& source, const QStringList& defines, int version) {
+    QByteArray text = "#version " + QByteArray::number(version) + " core\n";
     for (const QString& d : defines) text += "#define " + d.toUtf8() + '\n';
     text += "#line 1\n";  // messages then use the file's own line numbers
     return text + source.text;
@@ -68,12 +68,15 @@ bool ShaderProgram::build(const ProgramDesc& desc, QString* error) {
         return false;
     }
     auto program = std::make_unique<QOpenGLShaderProgram>();
-    if (!addStage(*program, QOpenGLShader::Vertex, desc.vertex, desc.defines, error)) return false;
-    if (desc.geometry &&
-        !addStage(*program, QOpenGLShader::Geometry, *desc.geometry, desc.defines, error))
-        return false;
-    if (!addStage(*program, QOpenGLShader::Fragment, desc.fragment, desc.defines, error))
-        return false;
+    const int version = desc.version;
+    if (desc.compute) {
+        if (!addStage(*program, QOpenGLShader::Compute, *desc.compute, desc.defines, version, error)) return false;
+    } else {
+        if (!addStage(*program, QOpenGLShader::Vertex, desc.vertex, desc.defines, version, error)) return false;
+        if (desc.geometry && !addStage(*program, QOpenGLShader::Geometry, *desc.geometry, desc.defines, version, error))
+            return false;
+        if (!addStage(*program, QOpenGLShader::Fragment, desc.fragment, desc.defines, version, error)) return false;
+    }
     if (!desc.feedbackVaryings.isEmpty()) {
         // Must be declared before linking; the program object exists once a stage is added.
         std::vector<const char*> names;
@@ -84,7 +87,8 @@ bool ShaderProgram::build(const ProgramDesc& desc, QString* error) {
     }
     if (!program->link()) {
         if (error)
-            *error = variantLabel(desc.vertex, desc.defines) + " + " + desc.fragment.name +
+            *error = (desc.compute ? variantLabel(*desc.compute, desc.defines)
+                                   : variantLabel(desc.vertex, desc.defines) + " + " + desc.fragment.name) +
                      QStringLiteral(": link failed:\n") + program->log().trimmed();
         return false;
     }
@@ -118,6 +122,10 @@ void ShaderProgram::setUniform(const char* name, const glm::vec4& v) const {
 void ShaderProgram::setUniform(const char* name, const glm::mat4& m) const {
     const int location = m_program->uniformLocation(name);
     if (location >= 0) internal::gl()->glUniformMatrix4fv(location, 1, GL_FALSE, glm::value_ptr(m));
+}
+
+int ShaderProgram::uniformLocation(const char* name) const {
+    return m_program ? m_program->uniformLocation(name) : -1;
 }
 
 bool ShaderProgram::bindUniformBlock(const char* block, unsigned binding) const {

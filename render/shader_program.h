@@ -2,9 +2,9 @@
 // render::ShaderProgram: a linked GLSL program built from shaders/ files plus #define
 // variants (conventions item 9), move-only RAII around QOpenGLShaderProgram.
 //
-// Sources carry no #version line: build() prepends "#version 330 core", one "#define" line
-// per entry of ProgramDesc::defines and "#line 1", so compiler messages keep the file's own
-// line numbers. Failure returns false with an error naming the file, the variant and the
+// Sources carry no #version line: build() prepends "#version 330 core" (ProgramDesc::version;
+// 430 for compute shaders), one "#define" line per entry of ProgramDesc::defines and
+// "#line 1", so compiler messages keep the file's own line numbers. Failure returns false with an error naming the file, the variant and the
 // driver's log; the previously linked program (if any) is kept, so a hot reload that does
 // not compile leaves the last good shader running.
 
@@ -32,6 +32,10 @@ struct ProgramDesc {
     ShaderSource vertex;
     ShaderSource fragment;
     std::optional<ShaderSource> geometry;
+    // A compute program: only this stage is compiled (vertex / fragment are ignored). Needs
+    // an OpenGL 4.3 context and version >= 430.
+    std::optional<ShaderSource> compute;
+    int version = 330;                    // the #version line, always "core"
     QStringList defines;                  // "MODE_WEIGHTS", "MAX_JOINTS 64", ...
     QList<QByteArray> feedbackVaryings;   // captured interleaved when non-empty
 };
@@ -43,7 +47,7 @@ struct ProgramDesc {
 bool loadShaderFile(const QString& file, ShaderSource& out, QString* error);
 
 // The text actually compiled for `source` with `defines` (exposed for tests and logs).
-QByteArray composeShaderText(const ShaderSource& source, const QStringList& defines);
+QByteArray composeShaderText(const ShaderSource& source, const QStringList& defines, int version = 330);
 
 class ShaderProgram {
 public:
@@ -73,6 +77,9 @@ public:
     // Binds uniform block `block` to binding point `binding` (GLSL 330 has no
     // layout(binding)). Returns false when the program has no such block.
     bool bindUniformBlock(const char* block, unsigned binding) const;
+    // Location of uniform `name`, -1 when it does not exist (for per-frame setters that
+    // should not look names up every call).
+    int uniformLocation(const char* name) const;
 
 private:
     std::unique_ptr<QOpenGLShaderProgram> m_program;

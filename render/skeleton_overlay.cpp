@@ -16,7 +16,10 @@ bool buildPrograms(ShaderProgram& lines, ShaderProgram& points, QString* error) 
     if (!loadShaderFile("lines.vert", vert, error) || !loadShaderFile("lines.geom", geom, error) ||
         !loadShaderFile("lines.frag", frag, error))
         return false;
-    ProgramDesc desc{vert, frag, geom, {}, {}};
+    ProgramDesc desc;
+    desc.vertex = vert;
+    desc.fragment = frag;
+    desc.geometry = geom;
     if (!lines.build(desc, error)) return false;
     desc.geometry.reset();
     desc.defines = {"POINTS"};

@@ -1,14 +1,18 @@
 #include "render/skinner_program.h"
 
 #include "render/joint_block.h"
+#include "render/matrix_palette.h"
 
 namespace render {
 
 QStringList skinnerDefines(const SkinnerVariant& variant) {
     QStringList defines;
-    if (variant.gpuSkinning) {
-        defines << QStringLiteral("GPU_SKINNING") << QStringLiteral("MAX_JOINTS %1").arg(variant.maxJoints);
+    switch (variant.skinning) {
+        case ShaderSkinning::Seed: defines << QStringLiteral("GPU_SKINNING"); break;
+        case ShaderSkinning::Palette: defines << QStringLiteral("PALETTE_SKINNING"); break;
+        case ShaderSkinning::Streamed: break;
     }
+    if (variant.skinning != ShaderSkinning::Streamed) defines << QStringLiteral("MAX_JOINTS %1").arg(variant.maxJoints);
     switch (variant.mode) {
         case DisplayMode::Weights: defines << QStringLiteral("MODE_WEIGHTS"); break;
         case DisplayMode::Dominant: defines << QStringLiteral("MODE_DOMINANT"); break;
@@ -31,7 +35,8 @@ bool buildSkinnerProgram(const SkinnerVariant& variant, ShaderProgram& program, 
     if (!program.build(desc, error)) return false;
     program.bind();
     program.setUniform("u_texture", 0);
-    if (variant.gpuSkinning) program.bindUniformBlock("Joints", kJointBlockBinding);
+    if (variant.skinning == ShaderSkinning::Seed) program.bindUniformBlock("Joints", kJointBlockBinding);
+    if (variant.skinning == ShaderSkinning::Palette) program.bindUniformBlock("Palette", kPaletteBlockBinding);
     return true;
 }
 

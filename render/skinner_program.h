@@ -10,12 +10,19 @@
 
 namespace render {
 
+// Where the vertex shader gets deformed vertices from.
+enum class ShaderSkinning {
+    Streamed,  // attributes 8/9, filled by a CPU backend or the compute skinner
+    Seed,      // GPU_SKINNING: the seed formula from the Joints block (gpu-lbs-seed)
+    Palette,   // PALETTE_SKINNING: blended matrices from the Palette block (gpu-lbs-palette)
+};
+
 struct SkinnerVariant {
-    bool gpuSkinning = true;     // GPU_SKINNING: deform in the shader (else CPU-streamed)
+    ShaderSkinning skinning = ShaderSkinning::Seed;
     DisplayMode mode = DisplayMode::Shaded;
     bool wireframePass = false;  // WIREFRAME_PASS: flat edge colour
     bool feedback = false;       // link with the transform feedback varyings
-    int maxJoints = 64;          // MAX_JOINTS (GPU skinning only)
+    int maxJoints = 64;          // MAX_JOINTS (Seed and Palette only)
 
     friend bool operator==(const SkinnerVariant&, const SkinnerVariant&) = default;
 };
@@ -24,8 +31,9 @@ struct SkinnerVariant {
 QStringList skinnerDefines(const SkinnerVariant& variant);
 
 // Loads skinner.vert/.frag and builds `variant` into `program` (context current). The
-// uniform block, when there is one, is bound to kJointBlockBinding and u_texture to unit 0.
-// False with *error naming the file, the variant and the compiler log.
+// uniform block, when there is one, is bound to kJointBlockBinding (Joints) or
+// kPaletteBlockBinding (Palette) and u_texture to unit 0. False with *error naming the
+// file, the variant and the compiler log.
 bool buildSkinnerProgram(const SkinnerVariant& variant, ShaderProgram& program, QString* error);
 
 }  // namespace render

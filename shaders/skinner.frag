@@ -51,6 +51,16 @@ vec3 baseColor() {
 #endif
 }
 
+// x^48 by multiplications: pow() is exp2(48 log2 x), two polynomial approximations per
+// fragment on software rasterisers (llvmpipe), for the same value.
+float pow48(float x) {
+    float x3 = x * x * x;
+    float x6 = x3 * x3;
+    float x12 = x6 * x6;
+    float x24 = x12 * x12;
+    return x24 * x24;
+}
+
 // Blinn-Phong key light + a dim fill from below-behind + ambient. Two-sided: faces seen
 // from behind (open meshes, inverted windings) are lit with the flipped normal.
 vec3 lighting(vec3 base, float ambient, float diffuse) {
@@ -59,7 +69,7 @@ vec3 lighting(vec3 base, float ambient, float diffuse) {
     vec3 v = normalize(u_eye - tf_position);
     float key = max(dot(n, u_lightDir), 0.0);
     float fill = max(dot(n, -u_lightDir * vec3(1.0, -1.0, 1.0)), 0.0) * 0.25;
-    float spec = pow(max(dot(n, normalize(u_lightDir + v)), 0.0), 48.0) * 0.18;
+    float spec = pow48(max(dot(n, normalize(u_lightDir + v)), 0.0)) * 0.18;
     return base * (ambient + diffuse * (key + fill)) + vec3(spec) * step(0.0, key);
 }
 

@@ -3,9 +3,13 @@
 // render::ShaderProgram prepends "#version 330 core" and the variant's #defines:
 //   GPU_SKINNING     deform here with the seed formula  y = sum_k w_k (p_jk + q_jk x_k),
 //                    normals n = normalize(sum_k w_k (d_jk n_bind)), d_j = q_j conj(q_bind_j)
-//                    (core/skinning_job.h); without it, positions and normals come already
-//                    deformed from a CPU backend (attributes 8 and 9).
-//   MAX_JOINTS N     size of the Joints block (render/joint_block.h); with GPU_SKINNING.
+//                    (core/skinning_job.h).
+//   PALETTE_SKINNING deform here with per-joint matrices M_j = pose_j * inverse(bind_j)
+//                    (render/matrix_palette.h): M = sum_k w_k M_jk, y = M (x_bind, 1),
+//                    n = normalize(mat3(M) n_bind) (gpu-lbs-palette).
+//   neither          positions and normals come already deformed, from a CPU backend or
+//                    the compute skinner (shaders/skinner.comp), as attributes 8 and 9.
+//   MAX_JOINTS N     size of the Joints / Palette block; with GPU_ or PALETTE_SKINNING.
 //   MODE_WEIGHTS, MODE_DOMINANT, MODE_INFLUENCES, MODE_WEIGHT_ERROR  overlay inputs.
 // Attribute locations match render/mesh_buffers.h.
 
@@ -17,9 +21,12 @@ layout(location = 4) in vec3 a_local2;
 layout(location = 5) in vec3 a_local3;
 layout(location = 6) in vec2 a_uv;
 layout(location = 7) in vec3 a_bindNormal;
-#ifndef GPU_SKINNING
+#if !defined(GPU_SKINNING) && !defined(PALETTE_SKINNING)
 layout(location = 8) in vec3 a_position;
 layout(location = 9) in vec3 a_normal;
+#endif
+#ifdef PALETTE_SKINNING
+layout(location = 10) in vec3 a_bindPosition;
 #endif
 
 #ifdef GPU_SKINNING
@@ -27,6 +34,12 @@ layout(std140) uniform Joints {
     vec4 u_jointPos[MAX_JOINTS];   // xyz: posed world position
     vec4 u_jointRot[MAX_JOINTS];   // posed world orientation, (x, y, z, w)
     vec4 u_normalRot[MAX_JOINTS];  // q_j * conj(q_bind_j)
+};
+#endif
+
+#ifdef PALETTE_SKINNING
+layout(std140) uniform Palette {
+    vec4 u_palette[3 * MAX_JOINTS];  // joint j: rows 3j, 3j+1, 3j+2 of its 3x4 matrix
 };
 #endif
 
@@ -54,6 +67,16 @@ void accumulate(uint joint, float w, vec3 local, inout vec3 y, inout vec3 n) {
     int j = int(joint);
     y += w * (u_jointPos[j].xyz + applyRotation(u_jointRot[j], local));
     n += w * applyRotation(u_normalRot[j], a_bindNormal);
+}
+#endif
+
+#ifdef PALETTE_SKINNING
+// Adds w times joint `joint`'s matrix rows to the blend; zero-weight slots add zero.
+void blendRows(uint joint, float w, inout vec4 r0, inout vec4 r1, inout vec4 r2) {
+    int b = 3 * int(joint);
+    r0 += w * u_palette[b];
+    r1 += w * u_palette[b + 1];
+    r2 += w * u_palette[b + 2];
 }
 #endif
 
@@ -97,6 +120,16 @@ void main() {
     // Same fallback as the CPU job: a degenerate blend keeps the bind normal.
     tf_normal = dot(n, n) > 1e-30 ? normalize(n) : a_bindNormal;
     tf_position = y;
+#elif defined(PALETTE_SKINNING)
+    vec4 r0 = vec4(0.0), r1 = vec4(0.0), r2 = vec4(0.0);
+    blendRows(a_joints.x, a_weights.x, r0, r1, r2);
+    blendRows(a_joints.y, a_weights.y, r0, r1, r2);
+    blendRows(a_joints.z, a_weights.z, r0, r1, r2);
+    blendRows(a_joints.w, a_weights.w, r0, r1, r2);
+    vec4 x = vec4(a_bindPosition, 1.0);
+    tf_position = vec3(dot(r0, x), dot(r1, x), dot(r2, x));
+    vec3 n = vec3(dot(r0.xyz, a_bindNormal), dot(r1.xyz, a_bindNormal), dot(r2.xyz, a_bindNormal));
+    tf_normal = dot(n, n) > 1e-30 ? normalize(n) : a_bindNormal;
 #else
     tf_position = a_position;
     tf_normal = a_normal;

@@ -26,11 +26,21 @@ if(TARGET skinspect_import)
                                SKIN_ASSIMP_MODELS_DIR="/usr/share/assimp/models")
 endif()
 
+# skinspect-cli bench end to end; with render/ it also runs a GPU backend (label gl).
+skin_add_test(app ${CMAKE_CURRENT_SOURCE_DIR}/app/tst_cli_bench.cpp Qt6::Core)
+target_compile_definitions(tst_cli_bench PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>")
+add_dependencies(tst_cli_bench skinspect-cli)
+if(TARGET skinspect_render)
+    target_compile_definitions(tst_cli_bench PRIVATE SKIN_HAVE_RENDER=1)
+    set_tests_properties(app.cli_bench PROPERTIES LABELS "app;gl")
+endif()
+
 # render/: the camera is pure math (label render); the OpenGL tests carry the label gl and
 # run in CI under xvfb-run (Mesa llvmpipe), where they must not skip.
 if(TARGET skinspect_render)
     skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_camera.cpp skinspect_render)
-    foreach(unit gpu_skinning render_image shader_program)
+    skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_render_options.cpp skinspect_render)
+    foreach(unit gpu_skinning render_image shader_program gl33_fallback)
         skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_${unit}.cpp skinspect_render)
         set_tests_properties(render.${unit} PROPERTIES LABELS "render;gl")
     endforeach()
@@ -54,10 +64,23 @@ if(TARGET skinspect_ui)
         skin_add_test(ui ${test} skinspect_ui)
         set_tests_properties(ui.${unit} PROPERTIES LABELS "ui;gl")
     endforeach()
+    # The Benchmark dock runs real benchmarks, a GPU one among them, and the main window.
+    skin_add_test(ui ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_benchmark_dock.cpp skinspect_ui)
+    set_tests_properties(ui.benchmark_dock PROPERTIES LABELS "ui;gl")
     if(TARGET skinspect_import)  # SKIN_HAVE_IMPORT comes with skinspect_ui
         foreach(target tst_session tst_main_window)
             target_compile_definitions(${target} PRIVATE SKIN_HAVE_IMPORT=1
-                                       SKIN_ASSIMP_MODELS_DIR="/usr/share/assimp/models")
+                                       SKIN_ASSIMP_MODELS_DIR="/usr/share/assimp/models"
+                                       SKIN_IMPORT_WORKER="$<TARGET_FILE:skinspect-import-worker>")
+            add_dependencies(${target} skinspect-import-worker)
+        endforeach()
+        # Imports run in the worker process, which is not beside the test executables.
+        get_property(skin_ui_tests DIRECTORY PROPERTY TESTS)
+        foreach(test ${skin_ui_tests})
+            if(test MATCHES "^ui\\.")
+                set_tests_properties(${test} PROPERTIES
+                    ENVIRONMENT "SKINSPECT_IMPORT_WORKER=$<TARGET_FILE:skinspect-import-worker>")
+            endif()
         endforeach()
     endif()
 endif()
@@ -83,4 +106,12 @@ if(TARGET skinspect_import)
         skin_add_test(import ${test} skinspect_import assimp::assimp)
         target_compile_definitions(${target} PRIVATE SKIN_ASSIMP_MODELS_DIR="${SKIN_ASSIMP_MODELS_DIR}")
     endforeach()
+    # The import in a child process runs the real worker executable.
+    foreach(target tst_isolated_import tst_import_textures tst_axis_conversion)
+        target_compile_definitions(${target} PRIVATE SKIN_IMPORT_WORKER="$<TARGET_FILE:skinspect-import-worker>")
+        add_dependencies(${target} skinspect-import-worker)
+    endforeach()
+    # skinspect-cli on imported files, end to end.
+    target_compile_definitions(tst_cli_import PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>")
+    add_dependencies(tst_cli_import skinspect-cli)
 endif()

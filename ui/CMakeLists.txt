@@ -14,7 +14,7 @@ add_library(skinspect_ui STATIC ${SKIN_UI_SOURCES} ${SKIN_UI_HEADERS})
 set_target_properties(skinspect_ui PROPERTIES AUTOMOC ON)
 target_include_directories(skinspect_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(skinspect_ui PUBLIC skinspect_core Qt6::Widgets Qt6::OpenGLWidgets
-                                          Qt6::Concurrent)
+                                          Qt6::Concurrent Qt6::Charts)
 if(TARGET skinspect_render)
   target_link_libraries(skinspect_ui PUBLIC skinspect_render)
 endif()

@@ -24,6 +24,7 @@
 
 #include "render/gpu_backends.h"
 #include "ui/docks/backend_dock.h"
+#include "ui/docks/benchmark_dock.h"
 #include "ui/docks/joint_inspector_dock.h"
 #include "ui/docks/skeleton_dock.h"
 #include "ui/docks/timeline_dock.h"
@@ -38,7 +39,7 @@ namespace ui {
 
 namespace {
 
-constexpr int kStateVersion = 1;  // bump when the dock set changes
+constexpr int kStateVersion = 2;  // bump when the dock set changes
 constexpr int kStatusMessageMs = 6000;
 constexpr int kErrorLinesShown = 8;
 
@@ -78,11 +79,13 @@ void MainWindow::createDocks() {
     m_weightsDock = new WeightsDock(this);
     m_timelineDock = new TimelineDock(this);
     m_backendDock = new BackendDock(this);
+    m_benchmarkDock = new BenchmarkDock(this);
     m_skeletonDock->setSession(m_session);
     m_inspectorDock->setSession(m_session);
     m_weightsDock->setSession(m_session);
     m_timelineDock->setSession(m_session);
     m_backendDock->setSession(m_session);
+    m_benchmarkDock->setSession(m_session);
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     placeDocks();
@@ -102,6 +105,13 @@ void MainWindow::placeDocks() {
         addDockWidget(area, dock, Qt::Vertical);
         dock->show();
     }
+    // The benchmark is occasional: under the timeline, closed until View ▸ Benchmark. (Not
+    // a tab beside the timeline: QMainWindow does not restore the height of a tab group
+    // with a closed tab.)
+    removeDockWidget(m_benchmarkDock);
+    m_benchmarkDock->setFloating(false);
+    addDockWidget(Qt::BottomDockWidgetArea, m_benchmarkDock, Qt::Vertical);
+    m_benchmarkDock->hide();
 }
 
 void MainWindow::scheduleDefaultSizes() {
@@ -133,6 +143,9 @@ void MainWindow::createFileMenu() {
     menu->addSeparator();
     m_exportAction = menu->addAction(tr("&Export Deformed Mesh…"), this, &MainWindow::exportDialog);
     m_exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+#if SKIN_HAVE_IMPORT
+    m_exportGltfAction = menu->addAction(tr("Export Character as &glTF…"), this, &MainWindow::exportGltfDialog);
+#endif
     m_screenshotAction = menu->addAction(tr("Save &Screenshot…"), this, &MainWindow::screenshotDialog);
     m_screenshotAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
     menu->addSeparator();
@@ -163,8 +176,17 @@ void MainWindow::createViewMenu() {
     menu->addSeparator();
     for (QDockWidget* dock : {static_cast<QDockWidget*>(m_skeletonDock), static_cast<QDockWidget*>(m_inspectorDock),
                               static_cast<QDockWidget*>(m_weightsDock), static_cast<QDockWidget*>(m_timelineDock),
-                              static_cast<QDockWidget*>(m_backendDock)})
+                              static_cast<QDockWidget*>(m_backendDock), static_cast<QDockWidget*>(m_benchmarkDock)})
         menu->addAction(dock->toggleViewAction());
+    // Shown from the menu, the benchmark gets room for its table and chart.
+    connect(m_benchmarkDock->toggleViewAction(), &QAction::triggered, this, [this](bool shown) {
+        if (!shown) return;
+        QTimer::singleShot(0, this, [this] {
+            m_benchmarkDock->raise();  // to the front when the user made it a tab
+            if (!m_benchmarkDock->isFloating() && m_benchmarkDock->height() < 400)
+                resizeDocks({m_benchmarkDock}, {460}, Qt::Vertical);
+        });
+    });
     menu->addSeparator();
     menu->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
 }
@@ -261,6 +283,7 @@ void MainWindow::updateTitle() {
 void MainWindow::updateActions() {
     const bool has = m_session->hasCharacter();
     for (QAction* action : {m_reloadAction, m_openAnimationAction, m_exportAction, m_frameAction}) action->setEnabled(has);
+    if (m_exportGltfAction) m_exportGltfAction->setEnabled(has);
 }
 
 void MainWindow::resetLayout() {
@@ -277,6 +300,7 @@ void MainWindow::restoreSettings() {
     settings.beginGroup(QStringLiteral("view"));
     m_session->setSkeletonVisible(settings.value(QStringLiteral("skeleton"), true).toBool());
     m_session->setVsync(settings.value(QStringLiteral("vsync"), true).toBool());
+    m_session->setAntialiasing(settings.value(QStringLiteral("antialiasing"), Session::kAutoAntialiasing).toInt());
     m_session->setBackendName(settings.value(QStringLiteral("backend"), m_session->backendName()).toString());
     settings.endGroup();
 }
@@ -290,12 +314,14 @@ void MainWindow::saveSettings() const {
     settings.beginGroup(QStringLiteral("view"));
     settings.setValue(QStringLiteral("skeleton"), m_session->isSkeletonVisible());
     settings.setValue(QStringLiteral("vsync"), m_session->vsync());
+    settings.setValue(QStringLiteral("antialiasing"), m_session->antialiasing());
     settings.setValue(QStringLiteral("backend"), m_session->backendName());
     settings.endGroup();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
     saveSettings();
+    m_benchmarkDock->cancel();  // the dock joins its worker when destroyed
     QMainWindow::closeEvent(event);
 }
 

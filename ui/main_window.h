@@ -1,6 +1,6 @@
 #pragma once
 // The inspector's main window: the viewport in the centre, one dock per panel (skeleton,
-// joint inspector, weights, timeline, backend), the File / View / Playback / Help menus,
+// joint inspector, weights, timeline, backend, benchmark), the File / View / Playback / Help menus,
 // drag and drop of files, and the window geometry and dock layout kept in QSettings.
 //
 // The window owns the Session; docks and viewport only talk to it. Errors while loading
@@ -26,6 +26,7 @@ class QProgressBar;
 namespace ui {
 
 class BackendDock;
+class BenchmarkDock;
 class JointInspectorDock;
 class RecentFiles;
 class Session;
@@ -47,6 +48,7 @@ public:
     WeightsDock* weightsDock() const { return m_weightsDock; }
     TimelineDock* timelineDock() const { return m_timelineDock; }
     BackendDock* backendDock() const { return m_backendDock; }
+    BenchmarkDock* benchmarkDock() const { return m_benchmarkDock; }
     // The dialog of the last load error while it is open, else nullptr.
     QMessageBox* errorDialog() const { return m_errorDialog; }
     // The import report dialog while it is open, else nullptr.
@@ -65,6 +67,10 @@ public:
     bool saveScreenshot(const QString& path, QString* error = nullptr);
     // Writes the deformed mesh at the current time as OBJ. False with *error on failure.
     bool exportDeformedMesh(const QString& path, QString* error = nullptr);
+    // Writes the character and all its clips as glTF 2.0 (.gltf with .bin, or .glb), through
+    // the import library's exporter (builds without it return false). False with *error;
+    // on success *error holds the export's warnings (more than 4 influences), if any.
+    bool exportCharacterGltf(const QString& path, QString* error = nullptr);
     // Puts the docks back where a fresh install has them.
     void resetLayout();
 
@@ -92,6 +98,7 @@ private:
     void openCharacterDialog();
     void openAnimationDialog();
     void exportDialog();
+    void exportGltfDialog();
     void screenshotDialog();
     void showLoadError(const QString& file, const QString& message);
     void showImportReport(const QString& report);
@@ -109,11 +116,13 @@ private:
     WeightsDock* m_weightsDock = nullptr;
     TimelineDock* m_timelineDock = nullptr;
     BackendDock* m_backendDock = nullptr;
+    BenchmarkDock* m_benchmarkDock = nullptr;
     RecentFiles* m_recent = nullptr;
 
     QAction* m_reloadAction = nullptr;
     QAction* m_openAnimationAction = nullptr;
     QAction* m_exportAction = nullptr;
+    QAction* m_exportGltfAction = nullptr;  // only in builds with the import library
     QAction* m_screenshotAction = nullptr;
     QAction* m_skeletonAction = nullptr;
     QAction* m_frameAction = nullptr;

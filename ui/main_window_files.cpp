@@ -13,6 +13,9 @@
 #include <QStatusBar>
 
 #include "core/io/obj_writer.h"
+#if SKIN_HAVE_IMPORT
+#include "import/export_gltf.h"
+#endif
 #include "ui/internal/import_loading.h"
 #include "ui/internal/loading.h"
 #include "ui/main_window.h"
@@ -74,6 +77,21 @@ void MainWindow::exportDialog() {
         QMessageBox::warning(this, tr("Export failed"), error);
 }
 
+void MainWindow::exportGltfDialog() {
+    const auto character = m_session->character();
+    const QString name = character ? QString::fromStdString(character->name) : QStringLiteral("skinspect");
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export Character as glTF"),
+                                                      QDir(dialogDirectory()).filePath(name + ".glb"),
+                                                      tr("glTF 2.0 binary (*.glb);;glTF 2.0 (*.gltf)"));
+    if (path.isEmpty()) return;
+    rememberDirectory(path);
+    QString error;
+    if (exportCharacterGltf(path, &error))  // `error` then holds the warnings, if any
+        statusBar()->showMessage(tr("Exported %1 %2").arg(QDir::toNativeSeparators(path), error).trimmed(), 10000);
+    else
+        QMessageBox::warning(this, tr("Export failed"), error);
+}
+
 void MainWindow::screenshotDialog() {
     const QString path = QFileDialog::getSaveFileName(this, tr("Save Screenshot"), suggestedName(".png"),
                                                       tr("PNG images (*.png)"));
@@ -104,6 +122,29 @@ bool MainWindow::exportDeformedMesh(const QString& path, QString* error) {
                                            m_session->deformedNormals(), comment, report);
     if (!ok) setError(error, QString::fromStdString(report.text()));
     return ok;
+}
+
+bool MainWindow::exportCharacterGltf(const QString& path, QString* error) {
+    const auto character = m_session->character();
+    if (!character) {
+        setError(error, tr("No character is loaded."));
+        return false;
+    }
+#if SKIN_HAVE_IMPORT
+    if (!import::isGltfExportPath(internal::toPath(path))) {
+        setError(error, tr("%1: the file name must end in .gltf or .glb.").arg(QDir::toNativeSeparators(path)));
+        return false;
+    }
+    std::vector<const core::Animation*> clips;
+    for (const Clip& clip : m_session->clips()) clips.push_back(clip.animation.get());
+    core::Report report;
+    const bool ok = import::exportGltf(internal::toPath(path), *character, clips, report);
+    if (!ok || report.hasWarnings()) setError(error, QString::fromStdString(report.text()).trimmed());
+    return ok;
+#else
+    setError(error, tr("This build has no glTF export (it was built without Assimp)."));
+    return false;
+#endif
 }
 
 QImage MainWindow::grabWindow() {

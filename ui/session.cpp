@@ -469,6 +469,13 @@ void Session::setVsync(bool on) {
     emit vsyncChanged(on);
 }
 
+void Session::setAntialiasing(int samples) {
+    samples = samples < 0 ? kAutoAntialiasing : (samples < 2 ? 0 : samples);
+    if (samples == m_antialiasing) return;
+    m_antialiasing = samples;
+    emit antialiasingChanged(samples);
+}
+
 void Session::setFrameStats(const FrameStats& stats) {
     m_frameStats = stats;
     emit frameStatsChanged();

@@ -148,6 +148,10 @@ public:
     const core::BackendRegistry& backends() const { return m_backends; }
     QString backendName() const { return m_backendName; }
     bool vsync() const { return m_vsync; }
+    // Viewport antialiasing: MSAA samples (0 off, 2, 4, 8), or kAutoAntialiasing for the
+    // renderer's default (none on software rasterisers such as llvmpipe, else 4).
+    static constexpr int kAutoAntialiasing = -1;
+    int antialiasing() const { return m_antialiasing; }
     const FrameStats& frameStats() const { return m_frameStats; }
     QString rendererInfo() const { return m_rendererInfo; }
 
@@ -178,6 +182,7 @@ public slots:
     // Unknown names are ignored (returns without a change).
     void setBackendName(const QString& name);
     void setVsync(bool on);
+    void setAntialiasing(int samples);
     void setFrameStats(const ui::FrameStats& stats);
     void setRendererInfo(const QString& info);
 
@@ -198,6 +203,7 @@ signals:
     void skeletonVisibleChanged(bool visible);
     void backendNameChanged(const QString& name);
     void vsyncChanged(bool on);
+    void antialiasingChanged(int samples);
     void frameStatsChanged();
     void rendererInfoChanged(const QString& info);
 
@@ -251,6 +257,7 @@ private:
     bool m_skeletonVisible = true;
     QString m_backendName;
     bool m_vsync = true;
+    int m_antialiasing = kAutoAntialiasing;
     FrameStats m_frameStats;
     QString m_rendererInfo;
 

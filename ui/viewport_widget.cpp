@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QKeyEvent>
+#include <QLoggingCategory>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QPainter>
@@ -11,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/clip_bounds.h"
+#include "render/context_format.h"
 #include "render/offscreen.h"
 #include "render/renderer.h"
 #include "ui/internal/format.h"
@@ -20,6 +23,10 @@
 namespace ui {
 
 namespace {
+
+// QT_LOGGING_RULES="skinspect.frames.debug=true" prints the frame statistics the backend
+// dock shows, every half second while playing (for measuring without reading the screen).
+Q_LOGGING_CATEGORY(lcFrames, "skinspect.frames", QtWarningMsg)
 
 constexpr float kOrbitDegreesPerPixel = 0.4f;
 constexpr float kZoomPerWheelStep = 1.12f;    // one 15° notch
@@ -58,19 +65,24 @@ void drawLabel(QPainter& painter, const QPointF& topLeft, const QString& text, c
 
 QSurfaceFormat ViewportWidget::surfaceFormat() {
     QSurfaceFormat format;
-    format.setRenderableType(QSurfaceFormat::OpenGL);
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
     format.setDepthBufferSize(24);
     format.setStencilBufferSize(8);
-    format.setSamples(4);
+    format.setSamples(0);  // antialiasing is the renderer's (Session::antialiasing())
     format.setSwapInterval(0);
-    return format;
+    return render::preferredFormat(format);  // 4.3 core where available, else 3.3 core
 }
 
 ViewportWidget::ViewportWidget(Session* session, QWidget* parent) : QOpenGLWidget(parent) {
     setObjectName(QStringLiteral("viewport"));
-    setFormat(surfaceFormat());
+    const QSurfaceFormat format = surfaceFormat();
+    // A default format set before the application existed asked for 4.3 untested; on a
+    // 3.3-only machine lower it too, so the window's own contexts match the viewport's.
+    if (QSurfaceFormat::defaultFormat().version() > format.version()) {
+        QSurfaceFormat lowered = QSurfaceFormat::defaultFormat();
+        lowered.setVersion(format.majorVersion(), format.minorVersion());
+        QSurfaceFormat::setDefaultFormat(lowered);
+    }
+    setFormat(format);
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);  // hover feedback over joints and bones
     setMinimumSize(320, 240);
@@ -135,6 +147,7 @@ void ViewportWidget::setSession(Session* session) {
         connect(m_session, &Session::displayModeChanged, this, redraw);
         connect(m_session, &Session::skeletonVisibleChanged, this, redraw);
         connect(m_session, &Session::vsyncChanged, this, redraw);
+        connect(m_session, &Session::antialiasingChanged, this, redraw);
     }
     onCharacterChanged();
 }
@@ -158,12 +171,24 @@ void ViewportWidget::setCamera(const render::OrbitCamera& camera) {
 void ViewportWidget::frameAll() {
     if (!m_session || !m_session->character()) return;
     const float aspect = static_cast<float>(deviceWidth()) / static_cast<float>(std::max(deviceHeight(), 1));
-    const render::OrbitCamera framed =
-        render::frameCharacter(*m_session->character(), m_session->pose(), m_camera.yawDeg, m_camera.pitchDeg, aspect);
-    m_camera.target = framed.target;
-    m_camera.distance = framed.distance;
+    // The whole current clip is framed, so that it stays in view while it plays.
+    const core::Animation* clip = m_session->currentAnimation();
+    if (clip && clip->jointCount() == m_session->character()->skeleton.jointCount()) {
+        const core::Bounds bounds = core::clipBounds(*m_session->character(), *clip);
+        m_camera.frameAll(bounds.min, bounds.max, aspect);
+    } else {
+        const render::OrbitCamera framed = render::frameCharacter(*m_session->character(), m_session->pose(),
+                                                                  m_camera.yawDeg, m_camera.pitchDeg, aspect);
+        m_camera.target = framed.target;
+        m_camera.distance = framed.distance;
+    }
     m_needsFraming = false;
     update();
+}
+
+int ViewportWidget::samples() const {
+    const int chosen = m_session ? m_session->antialiasing() : Session::kAutoAntialiasing;
+    return chosen == Session::kAutoAntialiasing ? render::defaultSamplesFor(m_glRenderer.toStdString()) : chosen;
 }
 
 std::string ViewportWidget::drawnBackend() const { return m_renderer ? m_renderer->backendName() : std::string(); }
@@ -186,10 +211,11 @@ void ViewportWidget::initializeGL() {
     if (!m_renderer->initialize(&m_error)) m_renderer.reset();
     m_characterDirty = true;
     m_backendDirty = true;
+    m_glRenderer = QString::fromLatin1(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
     if (m_session) {
         const QSurfaceFormat f = context()->format();
         m_session->setRendererInfo(tr("%1 (OpenGL %2.%3)")
-                                       .arg(QString::fromLatin1(reinterpret_cast<const char*>(glGetString(GL_RENDERER))))
+                                       .arg(m_glRenderer)
                                        .arg(f.majorVersion())
                                        .arg(f.minorVersion()));
     }
@@ -237,6 +263,7 @@ render::DrawOptions ViewportWidget::drawOptions() const {
 void ViewportWidget::paintGL() {
     QElapsedTimer frame;
     frame.start();
+    m_frameStart.start();  // pacing counts from here
     // The renderer's GL calls go between begin/endNativePainting(), so that QPainter
     // restores its own state afterwards for the overlay (Qt's QOpenGLWidget contract).
     QPainter painter(this);
@@ -253,6 +280,7 @@ void ViewportWidget::paintGL() {
     const bool hasCharacter = ready && m_session && m_session->character();
     if (hasCharacter && m_needsFraming) frameAll();
     m_drawn = m_session ? drawOptions() : render::DrawOptions{};
+    m_renderer->setSamples(samples());
     const core::Pose empty;
     const bool drawn = m_renderer->draw(hasCharacter ? m_session->pose() : empty, m_drawn, m_camera);
     // QPainter re-syncs only the state it owns: the depth test the renderer left on would
@@ -325,6 +353,9 @@ void ViewportWidget::recordFrame(double frameMs) {
     stats.frameMs = m_sumFrame / n;
     stats.gpuTimed = m_sumGpuTimed;
     m_session->setFrameStats(stats);
+    qCDebug(lcFrames, "%.1f fps, frame %.2f ms (skinning %.3f, upload %.3f, draw %.2f%s), %dx%d px, %s, MSAA %d",
+            stats.fps, stats.frameMs, stats.skinningMs, stats.uploadMs, stats.drawMs, stats.gpuTimed ? " gpu" : "",
+            deviceWidth(), deviceHeight(), m_renderer->backendName().c_str(), m_renderer->samples());
     m_statsFrames = 0;
     m_sumSkin = m_sumUpload = m_sumDraw = m_sumFrame = 0.0;
 }
@@ -334,7 +365,10 @@ void ViewportWidget::scheduleNextFrame() {
     int intervalMs = 0;  // vsync off: draw again as soon as the event loop allows
     if (m_session->vsync()) {
         const double hz = screen() ? screen()->refreshRate() : 60.0;
-        intervalMs = static_cast<int>(std::floor(1000.0 / std::max(hz, 1.0)));
+        // One refresh period from the start of this frame, not from its end: otherwise the
+        // frame's own time adds to every period (a 10 ms frame at 60 Hz gave 38 fps).
+        const auto period = static_cast<qint64>(std::floor(1000.0 / std::max(hz, 1.0)));
+        intervalMs = static_cast<int>(std::max<qint64>(0, period - m_frameStart.elapsed()));
     }
     m_frameTimer.start(intervalMs);
 }

@@ -40,8 +40,11 @@ public:
     explicit ViewportWidget(Session* session, QWidget* parent = nullptr);
     ~ViewportWidget() override;
 
-    // The format the viewport asks for (OpenGL 3.3 core, depth, 4x MSAA, swap interval 0:
-    // the viewport paces itself). Set it as the default before creating the QApplication.
+    // The format the viewport asks for (OpenGL 4.3 core where the machine has it, else 3.3
+    // core: render::preferredFormat(); depth, no multisampling: the renderer antialiases;
+    // swap interval 0: the viewport paces itself). Set it as the default before creating
+    // the QApplication (it then asks for 4.3; the constructor lowers the default to 3.3
+    // where 4.3 cannot be made).
     static QSurfaceFormat surfaceFormat();
 
     void setSession(Session* session);
@@ -55,6 +58,9 @@ public:
     // What the last frame drew (for tests and the status line).
     const render::DrawOptions& drawnOptions() const { return m_drawn; }
     std::string drawnBackend() const;
+    // The MSAA samples frames are drawn with: the Session's antialiasing, its automatic
+    // value resolved for this GL_RENDERER (render::defaultSamplesFor()).
+    int samples() const;
     // Empty while the renderer works; else why the viewport shows no character.
     QString errorString() const { return m_error; }
 
@@ -100,6 +106,7 @@ private:
     bool m_backendDirty = true;
     bool m_needsFraming = true;
     QString m_framedPath;  // the character the camera was framed for
+    QString m_glRenderer;  // GL_RENDERER of the context, once initialised
     QString m_error;
 
     QPoint m_pressPosition;
@@ -110,6 +117,7 @@ private:
 
     QFileSystemWatcher* m_shaderWatcher = nullptr;  // debug builds with SKINSPECT_SHADER_DIR
     QTimer m_frameTimer;           // paces continuous redraws
+    QElapsedTimer m_frameStart;    // start of the last paintGL(), for pacing
     QElapsedTimer m_statsClock;    // averaging window for the frame stats
     int m_statsFrames = 0;
     double m_sumSkin = 0.0, m_sumUpload = 0.0, m_sumDraw = 0.0, m_sumFrame = 0.0;

@@ -5,6 +5,10 @@
 // .animation as .animation. An imported file (glTF, FBX, ...) with OUT a .basemesh is
 // exported whole: the mesh, its .skeleton with the bind pose, and one .animation per clip
 // beside OUT (core/io/character_io.h).
+//
+// skinspect-cli convert IN [ANIM.animation...] OUT.gltf|OUT.glb: a character (a seed
+// .basemesh or an imported file) with its clips (an imported file's own, then the seed
+// animations named) written as glTF 2.0 through Assimp's exporter (import/export_gltf.h).
 
 #include <cstdio>
 
@@ -15,6 +19,9 @@
 #include "core/io/basemesh_io.h"
 #include "core/io/character_io.h"
 #include "core/io/skeleton_io.h"
+#if SKIN_HAVE_IMPORT
+#include "import/export_gltf.h"
+#endif
 
 namespace cli {
 namespace {
@@ -42,12 +49,52 @@ int exportImported(const std::string& in, const std::string& out) {
     return 0;
 }
 
+#if SKIN_HAVE_IMPORT
+// A character and its clips (the file's own, then seed animations) as glTF 2.0.
+int exportGltf(const std::vector<std::string>& inputs, const std::string& out) {
+    if (kindOf(inputs.front()) != FileKind::Mesh && kindOf(inputs.front()) != FileKind::Imported) {
+        std::fprintf(stderr, "skinspect-cli convert: %s is not a character (.basemesh or an imported scene)\n",
+                     inputs.front().c_str());
+        return 2;
+    }
+    for (size_t i = 1; i < inputs.size(); ++i)
+        if (kindOf(inputs[i]) != FileKind::Animation) {
+            std::fprintf(stderr, "skinspect-cli convert: %s: only seed .animation files can be added to the export\n",
+                         inputs[i].c_str());
+            return 2;
+        }
+    std::vector<LoadedFile> files = loadFiles(inputs);
+    core::Report report;
+    for (const LoadedFile& f : files) report.append(f.report);
+    LoadedFile& first = files.front();
+    bool ok = first.character.has_value();
+    if (!first.character && first.ok()) report.error(inputs.front(), 0, "the file holds no skinned mesh to export");
+    std::vector<core::Animation> clips = std::move(first.clips);
+    for (size_t i = 1; i < files.size(); ++i) {
+        ok = ok && files[i].animation;
+        if (files[i].animation) clips.push_back(std::move(*files[i].animation));
+    }
+    ok = ok && import::exportGltf(out, *first.character, clips, report);
+    std::fprintf(ok ? stdout : stderr, "%s", report.text().c_str());
+    if (!ok) return 2;
+    std::printf("wrote %s (%d joints, %d vertices, %zu clips)\n", out.c_str(), first.character->skeleton.jointCount(),
+                first.character->mesh.vertexCount(), clips.size());
+    return 0;
+}
+#endif
+
 }  // namespace
 
 int runConvert(const std::vector<std::string>& args) {
     const Options o = parseOptions(args, {}, {});
+#if SKIN_HAVE_IMPORT
+    if (o.error.empty() && o.positional.size() >= 2 && import::isGltfExportPath(o.positional.back()))
+        return exportGltf({o.positional.begin(), o.positional.end() - 1}, o.positional.back());
+#endif
     if (!o.error.empty() || o.positional.size() != 2) {
-        std::fprintf(stderr, "usage: skinspect-cli convert IN OUT\n%s\n", o.error.c_str());
+        std::fprintf(stderr, "usage: skinspect-cli convert IN OUT\n"
+                             "       skinspect-cli convert IN [ANIM.animation...] OUT.gltf|OUT.glb\n%s\n",
+                     o.error.c_str());
         return 2;
     }
     const std::string& in = o.positional[0];

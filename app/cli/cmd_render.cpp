@@ -1,13 +1,16 @@
 // skinspect-cli render --mesh M [--anim A] [--clip C] [--time T] [--backend B] [--mode MODE]
 //                      [--skeleton] [--select JOINT] [--size WxH] [--texture PNG]
 //                      [--yaw DEG] [--pitch DEG] [--samples N] [--repeat N] [--timings]
-//                      [--unlit] [--once] [--nearest] --out frame.png
+//                      [--unlit] [--once] [--nearest] [--frame clip|pose] --out frame.png
 // Renders the character offscreen (OpenGL 3.3 core; under Xvfb on headless machines) and
 // writes the image. MODE: shaded | wireframe | weights:JOINT | dominant | influences |
-// weight-error; JOINT is a joint name or index.
+// weight-error; JOINT is a joint name or index. The camera frames the mesh over the whole
+// clip (the same view at every --time, and a travelling clip stays in frame), or with
+// --frame pose the rendered pose only.
 
 #include <QImage>
 #include <QString>
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -26,7 +29,8 @@ constexpr const char* kUsage =
     "usage: skinspect-cli render --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend NAME]\n"
     "       [--mode shaded|wireframe|weights:JOINT|dominant|influences|weight-error]\n"
     "       [--skeleton] [--select JOINT] [--size WxH] [--texture PNG] [--yaw DEG] [--pitch DEG]\n"
-    "       [--samples N] [--repeat N] [--timings] [--unlit] [--once] [--nearest] --out frame.png\n";
+    "       [--samples N] [--repeat N] [--timings] [--unlit] [--once] [--nearest] [--frame clip|pose]\n"
+    "       --out frame.png\n";
 
 int fail(const std::string& message) {
     std::fprintf(stderr, "skinspect-cli render: %s\n", message.c_str());
@@ -66,10 +70,36 @@ std::string parseMode(const std::string& text, const core::Skeleton& skeleton, r
     return draw.weightJoint < 0 ? "--mode: no joint '" + text.substr(colon + 1) + "'" : "";
 }
 
-// --texture, else data_skinning's layout (mesh/X.basemesh beside texture/texture.png), else
-// a texture.png next to the mesh; a null image means the generated checker.
-QImage findTexture(const Options& o, const std::string& meshPath, std::string& used) {
+#if SKIN_HAVE_IMPORT
+// An imported file's own texture (embedded or beside it); null when Qt cannot decode it.
+QImage importedTexture(const import::ImportedTexture& t, std::string& used) {
+    QImage image;
+    if (!t.file.empty()) {
+        used = t.file.string();
+        image = QImage(QString::fromStdString(used));
+    } else if (!t.encoded.empty()) {
+        used = "embedded " + t.reference;
+        image = QImage::fromData(t.encoded.data(), int(t.encoded.size()));
+    } else if (t.width > 0 && t.height > 0 && t.rgba.size() == size_t(t.width) * size_t(t.height) * 4) {
+        used = "embedded " + t.reference;
+        image = QImage(t.rgba.data(), t.width, t.height, t.width * 4, QImage::Format_RGBA8888).copy();
+    }
+    if (image.isNull()) std::fprintf(stderr, "skinspect-cli render: texture %s: Qt cannot read it\n", used.c_str());
+    return image;
+}
+#endif
+
+// --texture, else an imported file's own texture, else data_skinning's layout
+// (mesh/X.basemesh beside texture/texture.png), else a texture.png next to the mesh; a
+// null image means the generated checker.
+QImage findTexture(const Options& o, const LoadedCharacter& loaded, const std::string& meshPath, std::string& used) {
     namespace fs = std::filesystem;
+#if SKIN_HAVE_IMPORT
+    if (!o.value("texture") && loaded.texture)
+        if (QImage image = importedTexture(*loaded.texture, used); !image.isNull()) return image;
+#else
+    (void)loaded;
+#endif
     std::vector<fs::path> candidates;
     if (const auto t = o.value("texture")) candidates.push_back(*t);
     const fs::path dir = fs::path(meshPath).parent_path();
@@ -119,7 +149,7 @@ void printTimings(const render::FrameStats& s, const render::OffscreenContext& c
 int runRender(const std::vector<std::string>& args) {
     const Options o = parseOptions(args,
                                    {"mesh", "anim", "clip", "time", "backend", "mode", "select", "size", "out",
-                                    "texture", "yaw", "pitch", "samples", "repeat"},
+                                    "texture", "yaw", "pitch", "samples", "repeat", "frame"},
                                    {"skeleton", "timings", "unlit", "once", "nearest"});
     if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
     if (!o.value("mesh") || !o.value("out")) return fail(std::string("--mesh and --out are required\n") + kUsage);
@@ -133,8 +163,19 @@ int runRender(const std::vector<std::string>& args) {
     if (!render::allBackends().find(options.backend)) return fail("unknown backend '" + options.backend + "'");
     core::Pose pose;
     std::string what, textureUsed;
-    if (!choosePose(o, *loaded, pose, what, error)) return fail(error);
-    options.texture = findTexture(o, *o.value("mesh"), textureUsed);
+    std::optional<core::Bounds> clipBounds;
+    const std::string frame = o.value("frame").value_or("clip");
+    if (frame != "clip" && frame != "pose") return fail("--frame: expected clip or pose, got '" + frame + "'");
+    if (!choosePose(o, *loaded, pose, what, error, frame == "clip" ? &clipBounds : nullptr)) return fail(error);
+    if (clipBounds) {
+        render::OrbitCamera camera;
+        camera.yawDeg = options.yawDeg;
+        camera.pitchDeg = options.pitchDeg;
+        camera.frameAll(clipBounds->min, clipBounds->max,
+                        float(options.size.width()) / float(std::max(options.size.height(), 1)));
+        options.camera = camera;
+    }
+    options.texture = findTexture(o, *loaded, *o.value("mesh"), textureUsed);
     render::FrameStats stats;
     options.stats = &stats;
 

@@ -12,6 +12,8 @@ int runCheck(const std::vector<std::string>& args);
 int runSkin(const std::vector<std::string>& args);
 int runConvert(const std::vector<std::string>& args);
 int runBackends(const std::vector<std::string>& args);
+// Times the skinning backends (core/benchmark_runner.h); GPU ones too when built with render/.
+int runBench(const std::vector<std::string>& args);
 // Built only with render/ (SKIN_HAVE_RENDER): offscreen OpenGL render to an image.
 int runRender(const std::vector<std::string>& args);
 

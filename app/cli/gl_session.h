@@ -1,7 +1,8 @@
 #pragma once
 // The OpenGL side of skinspect-cli (built only with render/, i.e. not SKIN_CORE_ONLY):
-// a QGuiApplication made on demand and an offscreen 3.3 core context, for `render` and for
-// `skin --backend gpu-...`. Commands that do not need OpenGL never create either, so they
+// a QGuiApplication made on demand and an offscreen core context (OpenGL 4.3 where the
+// machine has it, for gpu-lbs-compute; else 3.3: render/context_format.h), for `render` and
+// for `skin --backend gpu-...`. Commands that do not need OpenGL never create either, so they
 // keep working without a display.
 
 #include <memory>

@@ -3,6 +3,7 @@
 #include "core/io/animation_io.h"
 #if SKIN_HAVE_IMPORT
 #include "import/import_scene.h"
+#include "import/isolated_import.h"
 #endif
 
 namespace cli {
@@ -33,7 +34,9 @@ namespace {
 
 void importInto(LoadedFile& f) {
 #if SKIN_HAVE_IMPORT
-    std::optional<import::ImportedScene> scene = import::importScene(f.path, {}, f.report);
+    import::ImportOptions options;
+    options.convertToYUp = true;  // as the app shows it (and glTF export expects Y up)
+    std::optional<import::ImportedScene> scene = import::importSceneIsolated(f.path, options, f.report);
     if (!scene) return;
     f.character = std::move(scene->character);
     f.clips = std::move(scene->clips);

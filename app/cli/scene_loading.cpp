@@ -8,14 +8,18 @@
 #if SKIN_HAVE_IMPORT
 #include "import/apply_animation.h"
 #include "import/import_scene.h"
+#include "import/isolated_import.h"
 #endif
 
 namespace cli {
 namespace {
 
 #if SKIN_HAVE_IMPORT
+// In a worker process with memory and time limits: a hostile file gives an error.
 std::optional<import::ImportedScene> importFile(const std::string& path, core::Report& report) {
-    return import::importScene(path, import::ImportOptions{}, report);
+    import::ImportOptions options;
+    options.convertToYUp = true;  // as the app shows it
+    return import::importSceneIsolated(path, options, report);
 }
 #endif
 
@@ -67,7 +71,9 @@ std::optional<LoadedCharacter> loadAnyCharacter(const std::string& meshPath, cor
     if (isSeedFile(meshPath)) {
         std::optional<core::Character> c = core::loadCharacter(meshPath, report);
         if (!c) return std::nullopt;
-        return LoadedCharacter{std::move(*c), {}, {}};
+        LoadedCharacter loaded;
+        loaded.character = std::move(*c);
+        return loaded;
     }
 #if SKIN_HAVE_IMPORT
     std::optional<import::ImportedScene> scene = importFile(meshPath, report);
@@ -78,8 +84,12 @@ std::optional<LoadedCharacter> loadAnyCharacter(const std::string& meshPath, cor
                      "--mesh and this file with --anim");
         return std::nullopt;
     }
-    return LoadedCharacter{std::move(*scene->character), std::move(scene->clips),
-                           import::formatImportReport(scene->report)};
+    LoadedCharacter loaded;
+    loaded.character = std::move(*scene->character);
+    loaded.clips = std::move(scene->clips);
+    loaded.importReport = import::formatImportReport(scene->report);
+    loaded.texture = std::move(scene->texture);
+    return loaded;
 #else
     report.error(meshPath, 0, "unknown file type (expected .basemesh; this build cannot import other formats)");
     return std::nullopt;
@@ -87,7 +97,7 @@ std::optional<LoadedCharacter> loadAnyCharacter(const std::string& meshPath, cor
 }
 
 bool choosePose(const Options& o, LoadedCharacter& loaded, core::Pose& pose, std::string& what,
-                std::string& error) {
+                std::string& error, std::optional<core::Bounds>* clipBounds) {
     pose = loaded.character.bindPose;
     what = "bind pose";
     const double time = o.number("time", error).value_or(0.0);
@@ -118,7 +128,36 @@ bool choosePose(const Options& o, LoadedCharacter& loaded, core::Pose& pose, std
     options.looping = !o.has("once");
     options.interpolation = o.has("nearest") ? core::Interpolation::Nearest : core::Interpolation::Slerp;
     core::sample(anim, time, options, pose);
+    if (clipBounds) *clipBounds = core::clipBounds(loaded.character, anim);
     what = "'" + anim.name() + "' at " + std::to_string(time) + " s";
+    return true;
+}
+
+bool chooseClip(const Options& o, LoadedCharacter& loaded, std::vector<core::Animation>& storage,
+                const core::Animation*& clip, std::string& error) {
+    clip = nullptr;
+    const std::vector<core::Animation>* clips = &loaded.clips;
+    if (const auto animPath = o.value("anim")) {
+        core::Report report;
+        storage.clear();
+        if (!clipsFromFile(*animPath, loaded, storage, report)) {
+            error = report.text();
+            return false;
+        }
+        clips = &storage;
+    }
+    if (clips->empty()) {
+        if (o.value("clip")) error = "--clip: the character has no clips";
+        return error.empty();
+    }
+    const int index = o.value("clip") ? findClip(*clips, *o.value("clip")) : 0;
+    if (index < 0) {
+        error = "--clip: no clip '" + *o.value("clip") + "' (clips:";
+        for (const core::Animation& a : *clips) error += " " + a.name();
+        error += ")";
+        return false;
+    }
+    clip = &(*clips)[static_cast<size_t>(index)];
     return true;
 }
 

@@ -10,8 +10,12 @@
 #include "app/cli/options.h"
 #include "core/animation.h"
 #include "core/character.h"
+#include "core/clip_bounds.h"
 #include "core/pose.h"
 #include "core/report.h"
+#if SKIN_HAVE_IMPORT
+#include "import/import_scene.h"
+#endif
 
 namespace cli {
 
@@ -19,6 +23,9 @@ struct LoadedCharacter {
     core::Character character;
     std::vector<core::Animation> clips;  // the file's own clips (imported files)
     std::string importReport;            // formatted import report, empty for seed files
+#if SKIN_HAVE_IMPORT
+    std::optional<import::ImportedTexture> texture;  // an imported file's own texture
+#endif
 };
 
 // True for the seed formats' extensions (.basemesh, .skeleton, .animation).
@@ -33,8 +40,17 @@ std::optional<LoadedCharacter> loadAnyCharacter(const std::string& meshPath, cor
 //                 character by joint name (BVH motion capture, say);
 //   --clip NAME|INDEX  which of the chosen clips (default: the first);
 //   neither       the character's own first clip if it has one, else the bind pose.
-// `what` describes the result ("'walk' at 0.5 s"). False with `error` set.
+// `what` describes the result ("'walk' at 0.5 s"). `clipBounds` (optional) receives the
+// bounds of the mesh over the chosen clip (core::clipBounds), left empty for the bind pose.
+// False with `error` set.
 bool choosePose(const Options& options, LoadedCharacter& loaded, core::Pose& pose,
-                std::string& what, std::string& error);
+                std::string& what, std::string& error,
+                std::optional<core::Bounds>* clipBounds = nullptr);
+
+// The whole clip --anim / --clip select, as choosePose() picks it, for commands that cycle
+// through a clip (bench): `clip` is null when there is none (bind pose). Clips read from
+// --anim are kept in `storage`, which must outlive `clip`. False with `error` set.
+bool chooseClip(const Options& options, LoadedCharacter& loaded, std::vector<core::Animation>& storage,
+                const core::Animation*& clip, std::string& error);
 
 }  // namespace cli

@@ -18,6 +18,22 @@ QOpenGLFunctions_3_3_Core* gl() {
 
 bool hasCurrentContext() { return gl() != nullptr; }
 
+QOpenGLFunctions_4_3_Core* gl43() {
+    QOpenGLContext* context = QOpenGLContext::currentContext();
+    if (!context || context->isOpenGLES()) return nullptr;
+    const QSurfaceFormat format = context->format();
+    if (format.version() < qMakePair(4, 3)) return nullptr;
+    return QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_3_Core>(context);
+}
+
+QString currentVersionText() {
+    QOpenGLContext* context = QOpenGLContext::currentContext();
+    if (!context) return QStringLiteral("none");
+    const QSurfaceFormat format = context->format();
+    return QStringLiteral("%1.%2%3").arg(format.majorVersion()).arg(format.minorVersion())
+        .arg(context->isOpenGLES() ? QStringLiteral(" ES") : QString());
+}
+
 void checkGlError(const char* where) {
 #ifndef NDEBUG
     QOpenGLFunctions_3_3_Core* f = gl();

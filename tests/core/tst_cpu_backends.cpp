@@ -3,6 +3,7 @@
 
 #include <QtTest>
 
+#include "core/benchmark_runner.h"
 #include "core/cpu_backends.h"
 #include "core/io/animation_io.h"
 #include "core/reference_skinning.h"
@@ -63,12 +64,16 @@ void TestCpuBackends::registryListsCpuBackends() {
     BackendRegistry registry;
     registerCpuBackends(registry);
     const std::vector<BackendInfo> list = registry.list();
-    QCOMPARE(list.size(), size_t(2));
-    QCOMPARE(QString::fromStdString(list[0].name), QString("cpu-rigid"));
-    QCOMPARE(QString::fromStdString(list[1].name), QString("cpu-lbs-seed"));
-    QVERIFY(list[0].method == SkinningMethod::Rigid);
-    QVERIFY(list[1].method == SkinningMethod::LinearBlend);
-    QVERIFY(list[1].device == SkinningDevice::Cpu);
+    const char* const expected[] = {"cpu-rigid", "cpu-lbs-seed", "cpu-lbs-seed-scalar",
+                                    "cpu-lbs-palette", "cpu-lbs-glm-scalar"};
+    QCOMPARE(list.size(), std::size(expected));
+    for (size_t i = 0; i < list.size(); ++i) {
+        QCOMPARE(QString::fromStdString(list[i].name), QString(expected[i]));
+        QVERIFY(list[i].device == SkinningDevice::Cpu);
+        QVERIFY(!list[i].label.empty() && !list[i].description.empty());
+        QVERIFY(list[i].method == (i == 0 ? SkinningMethod::Rigid : SkinningMethod::LinearBlend));
+    }
+    QCOMPARE(QString(kBaselineBackend), QString(expected[4]));
     QVERIFY(registry.find("cpu-lbs-seed") != nullptr);
     std::unique_ptr<SkinningBackend> b = registry.create("cpu-lbs-seed");
     QVERIFY(b);
@@ -112,14 +117,16 @@ void TestCpuBackends::seedMatchesReferenceOnArm() {
     std::optional<Animation> bend = io::readAnimationFile(
         std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation", 3, report);
     QVERIFY2(bend, report.text().c_str());
-    std::unique_ptr<SkinningBackend> b = makeCpuLbsSeedBackend();
-    QVERIFY(b->prepare(arm, report));
-    Pose pose;
-    for (double t : {0.0, 0.11, 0.2, 0.37}) {
-        sample(*bend, t, {}, pose);
-        const auto [dp, dn] = compareWithReference(*b, arm, pose);
-        QVERIFY2(dp <= 1e-5 * arm.mesh.size(), qPrintable(QString("position error %1").arg(dp)));
-        QVERIFY2(dn <= 1e-5, qPrintable(QString("normal error %1").arg(dn)));
+    for (auto make : {makeCpuLbsSeedBackend, makeCpuLbsSeedScalarBackend}) {
+        std::unique_ptr<SkinningBackend> b = make();
+        QVERIFY(b->prepare(arm, report));
+        Pose pose;
+        for (double t : {0.0, 0.11, 0.2, 0.37}) {
+            sample(*bend, t, {}, pose);
+            const auto [dp, dn] = compareWithReference(*b, arm, pose);
+            QVERIFY2(dp <= 1e-5 * arm.mesh.size(), qPrintable(QString("position error %1").arg(dp)));
+            QVERIFY2(dn <= 1e-5, qPrintable(QString("normal error %1").arg(dn)));
+        }
     }
 }
 
@@ -127,13 +134,15 @@ void TestCpuBackends::seedMatchesReferenceOnRandomData() {
     std::mt19937 rng(1234);
     for (int trial = 0; trial < 5; ++trial) {
         const Character c = randomCharacter(rng, 500, 12);
-        std::unique_ptr<SkinningBackend> b = makeCpuLbsSeedBackend();
-        Report report;
-        QVERIFY(b->prepare(c, report));
         const Pose pose = fixtures::randomPose(rng, 12);
-        const auto [dp, dn] = compareWithReference(*b, c, pose);
-        QVERIFY2(dp <= 1e-5 * c.mesh.size(), qPrintable(QString("position error %1").arg(dp)));
-        QVERIFY2(dn <= 1e-5, qPrintable(QString("normal error %1").arg(dn)));
+        for (auto make : {makeCpuLbsSeedBackend, makeCpuLbsSeedScalarBackend}) {
+            std::unique_ptr<SkinningBackend> b = make();
+            Report report;
+            QVERIFY(b->prepare(c, report));
+            const auto [dp, dn] = compareWithReference(*b, c, pose);
+            QVERIFY2(dp <= 1e-5 * c.mesh.size(), qPrintable(QString("position error %1").arg(dp)));
+            QVERIFY2(dn <= 1e-5, qPrintable(QString("normal error %1").arg(dn)));
+        }
     }
 }
 

@@ -9,6 +9,8 @@
 // initTestCase().
 
 #include <QGuiApplication>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QtTest>
 #include <cstdlib>
 
@@ -42,6 +44,18 @@ inline void preparePlatform() {
             if (gltest::displayPromised()) QFAIL(qPrintable(glError_));                       \
             QSKIP(qPrintable("no display (DISPLAY unset; run under xvfb-run -a): " + glError_)); \
         }                                                                                     \
+    } while (0)
+
+// gpu-lbs-compute needs OpenGL 4.3. Mesa llvmpipe (CI under Xvfb) has 4.5, so there a
+// context without it is a failure; on a real 3.3-only driver the compute rows skip, saying so.
+#define SKIN_REQUIRE_COMPUTE_FOR(backend)                                                       \
+    do {                                                                                        \
+        QOpenGLContext* ctx_ = QOpenGLContext::currentContext();                                \
+        if (QString(backend) == "gpu-lbs-compute" && ctx_ && ctx_->format().version() < qMakePair(4, 3)) { \
+            const QByteArray renderer_(reinterpret_cast<const char*>(ctx_->functions()->glGetString(GL_RENDERER))); \
+            if (renderer_.contains("llvmpipe")) QFAIL("llvmpipe without OpenGL 4.3: the 4.3 request failed"); \
+            QSKIP(qPrintable("gpu-lbs-compute needs OpenGL 4.3; this driver (" + renderer_ + ") gives less")); \
+        }                                                                                       \
     } while (0)
 
 #define SKIN_GL_TEST_MAIN(TestClass)                  \

@@ -1,5 +1,6 @@
-// Offscreen images: the GPU and CPU backends draw the same picture (<= 1 % of pixels differ
-// by more than 2/255), the weights heatmap shows the expected ramp colour at vertices of
+// Offscreen images: every GPU backend (gpu-lbs-seed, gpu-lbs-palette, gpu-lbs-compute) and
+// the CPU backend draw the same picture (<= 1 % of pixels differ by more than 2/255) in every
+// display mode, the weights heatmap shows the expected ramp colour at vertices of
 // known weight, every display mode draws, and the skeleton shows through the mesh.
 
 #include <QOffscreenSurface>
@@ -13,6 +14,7 @@
 #include "core/cpu_backends.h"
 #include "core/io/animation_io.h"
 #include "core/sampling.h"
+#include "core/test_fixtures.h"
 #include "gl_test_support.h"
 #include "render/color_ramps.h"
 #include "render/offscreen.h"
@@ -21,6 +23,7 @@
 namespace {
 
 constexpr int kW = 320, kH = 240;
+const char* const kGpuBackends[] = {"gpu-lbs-seed", "gpu-lbs-palette", "gpu-lbs-compute"};
 
 int channelDiff(QRgb a, QRgb b) {
     return std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))});
@@ -72,26 +75,28 @@ private slots:
     }
 
     void gpuMatchesCpu_data() {
+        QTest::addColumn<QString>("backend");
         QTest::addColumn<QString>("mode");
         QTest::addColumn<bool>("skeleton");
-        QTest::newRow("shaded") << "shaded" << false;
-        QTest::newRow("wireframe") << "wireframe" << false;
-        QTest::newRow("weights") << "weights" << false;
-        QTest::newRow("dominant") << "dominant" << false;
-        QTest::newRow("influences") << "influences" << false;
-        QTest::newRow("weight-error") << "weight-error" << false;
-        QTest::newRow("shaded+skeleton") << "shaded" << true;
+        for (const char* backend : kGpuBackends) {
+            for (const char* mode : {"shaded", "wireframe", "weights", "dominant", "influences", "weight-error"})
+                QTest::addRow("%s/%s", backend, mode) << backend << mode << false;
+            QTest::addRow("%s/shaded+skeleton", backend) << backend << "shaded" << true;
+            QTest::addRow("%s/weights+skeleton", backend) << backend << "weights" << true;
+        }
     }
 
     void gpuMatchesCpu() {
+        QFETCH(QString, backend);
         QFETCH(QString, mode);
         QFETCH(bool, skeleton);
+        SKIN_REQUIRE_COMPUTE_FOR(backend);
         render::RenderOptions options = baseOptions();
         options.draw.mode = *render::displayModeFromString(mode.toStdString());
         options.draw.weightJoint = 1;
         options.draw.skeleton = skeleton;
         options.draw.selectedJoint = 1;
-        options.backend = "gpu-lbs-seed";
+        options.backend = backend.toStdString();
         const QImage gpu = render(m_bent, options);
         options.backend = "cpu-lbs-seed";
         const QImage cpu = render(m_bent, options);
@@ -100,8 +105,8 @@ private slots:
         const double covered = differingFraction(gpu, background, 2);
         QVERIFY2(covered > 0.05, qPrintable(QString("the mesh covers only %1 of the image").arg(covered)));
         const double differ = differingFraction(gpu, cpu, 2);
-        qInfo("%s: %.4f %% of pixels differ by > 2/255 (mesh covers %.1f %%)", qPrintable(mode),
-              100.0 * differ, 100.0 * covered);
+        qInfo("%s %s: %.4f %% of pixels differ by > 2/255 (mesh covers %.1f %%)", qPrintable(backend),
+              qPrintable(mode), 100.0 * differ, 100.0 * covered);
         QVERIFY2(differ <= 0.01, qPrintable(QString::number(differ)));
     }
 
@@ -120,14 +125,20 @@ private slots:
             core::sample(*anim, anim->duration(true) * 0.5, {}, pose);
             render::RenderOptions options = baseOptions();
             options.draw.skeleton = true;
-            QImage gpu, cpu;
-            QString error;
-            QVERIFY2(render::renderToImage(*body, pose, options, gpu, &error), qPrintable(error));
             options.backend = "cpu-lbs-seed";
+            QImage cpu;
+            QString error;
             QVERIFY2(render::renderToImage(*body, pose, options, cpu, &error), qPrintable(error));
-            const double differ = differingFraction(gpu, cpu, 2);
-            qInfo("%s: %.4f %% of pixels differ by > 2/255", entry.path().filename().c_str(), 100.0 * differ);
-            QVERIFY(differ <= 0.01);
+            for (const char* backend : kGpuBackends) {
+                SKIN_REQUIRE_COMPUTE_FOR(backend);
+                options.backend = backend;
+                QImage gpu;
+                QVERIFY2(render::renderToImage(*body, pose, options, gpu, &error), qPrintable(error));
+                const double differ = differingFraction(gpu, cpu, 2);
+                qInfo("%s %s: %.4f %% of pixels differ by > 2/255", backend, entry.path().filename().c_str(),
+                      100.0 * differ);
+                QVERIFY(differ <= 0.01);
+            }
         }
     }
 
@@ -225,6 +236,82 @@ private slots:
         QVERIFY(!renderer.isInitialized());
         QVERIFY(!renderer.hasCharacter());
         QVERIFY(m_context.makeCurrent());
+    }
+
+    // The viewport's path: one renderer switching backends between frames draws the same
+    // picture with each (compute included: its buffer is refilled every frame, no read-back).
+    void rendererSwitchesBackends() {
+        QOpenGLFramebufferObject fbo(kW, kH, QOpenGLFramebufferObject::Depth);
+        QVERIFY(fbo.bind());
+        render::Renderer renderer;
+        QString error;
+        QVERIFY2(renderer.initialize(&error), qPrintable(error));
+        QVERIFY2(renderer.setBackend("cpu-lbs-seed", *m_arm, &error), qPrintable(error));
+        QVERIFY2(renderer.setCharacter(*m_arm, &error), qPrintable(error));
+        renderer.resize(kW, kH);
+        const render::OrbitCamera camera = render::frameCharacter(*m_arm, m_bent, 20.0f, 10.0f, float(kW) / kH);
+        render::DrawOptions options;
+        options.mode = render::DisplayMode::Weights;
+        options.weightJoint = 1;
+        QVERIFY(renderer.draw(m_bent, options, camera));
+        const QImage cpu = fbo.toImage();
+        for (const char* backend : kGpuBackends) {
+            SKIN_REQUIRE_COMPUTE_FOR(backend);
+            QVERIFY2(renderer.setBackend(backend, *m_arm, &error), qPrintable(error));
+            QVERIFY(renderer.backendIsGpu());
+            QVERIFY(renderer.draw(m_arm->bindPose, options, camera));
+            const QImage bind = fbo.toImage();
+            QVERIFY2(renderer.draw(m_bent, options, camera), qPrintable(renderer.errorString()));
+            const QImage bent = fbo.toImage();
+            QVERIFY2(differingFraction(bind, bent, 2) > 0.01, backend);  // the pose reached the GPU
+            const double differ = differingFraction(bent, cpu, 2);
+            qInfo("%s: %.4f %% of pixels differ from cpu-lbs-seed", backend, 100.0 * differ);
+            QVERIFY2(differ <= 0.01, backend);
+        }
+        // A backend that cannot take the character leaves the previous one drawing.
+        std::mt19937 rng(3);
+        core::Report report;
+        auto scattered = core::buildCharacter("scattered", core::flatSkeleton(3),
+                                              fixtures::randomMesh(rng, 30, 3, 2), std::nullopt, report);
+        QVERIFY(scattered);
+        QVERIFY(!renderer.setBackend("gpu-lbs-palette", *scattered, &error));
+        QVERIFY2(error.startsWith("gpu-lbs-palette: needs local positions that agree with the bind pose"), qPrintable(error));
+        QCOMPARE(renderer.backendName(), std::string("gpu-lbs-compute"));
+        QVERIFY(renderer.draw(m_bent, options, camera));
+        fbo.release();
+        renderer.cleanup();
+    }
+
+    // Antialiasing inside the renderer (what the viewport uses) matches a multisampled
+    // framebuffer (what offscreen renders use), and smooths edges compared with none.
+    void rendererMultisamples() {
+        QOpenGLFramebufferObject fbo(kW, kH, QOpenGLFramebufferObject::Depth);
+        QVERIFY(fbo.bind());
+        render::Renderer renderer;
+        QString error;
+        QVERIFY2(renderer.initialize(&error) && renderer.setCharacter(*m_arm, &error), qPrintable(error));
+        renderer.resize(kW, kH);
+        const render::OrbitCamera camera = render::frameCharacter(*m_arm, m_bent, 30.0f, 15.0f, float(kW) / kH);
+        QVERIFY(renderer.draw(m_bent, {}, camera));
+        const QImage aliased = fbo.toImage();
+        renderer.setSamples(4);
+        QCOMPARE(renderer.samples(), 4);
+        QVERIFY(renderer.draw(m_bent, {}, camera));
+        const QImage smooth = fbo.toImage();
+        fbo.release();
+        renderer.cleanup();
+        render::RenderOptions options = baseOptions();
+        options.camera = camera;
+        options.samples = 4;
+        const QImage reference = render(m_bent, options);
+        const double edges = differingFraction(aliased, smooth, 2);
+        const double differ = differingFraction(smooth, reference, 2);
+        qInfo("4x: %.3f %% of pixels change against none, %.4f %% differ from a 4x framebuffer", 100.0 * edges,
+              100.0 * differ);
+        QVERIFY(edges > 0.0005);
+        QVERIFY(differ <= 0.01);
+        renderer.setSamples(1);
+        QCOMPARE(renderer.samples(), 0);
     }
 
     void badOptionsFail() {

@@ -49,6 +49,8 @@ private slots:
     void brokenImportKeepsCharacter();
     void cancelledImportKeepsCharacter();
     void motionAppliedByJointName();
+    void hostileImportIsAnError();
+    void importedTexture();
 #endif
     // Playback.
     void seekShowsKey();
@@ -355,6 +357,36 @@ void TestSession::motionAppliedByJointName() {
     QCOMPARE(ok.count(), 1);
     QCOMPARE(int(session.clips().size()), clips);
     QCOMPARE(session.clips().front().animation->jointCount(), session.character()->skeleton.jointCount());
+}
+
+// invalid/OutOfMemory.off makes Assimp ask for ~16 GB: the import worker process hits its
+// memory limit and the load fails with that message; the character stays.
+void TestSession::hostileImportIsAnError() {
+    qputenv("SKINSPECT_IMPORT_WORKER", SKIN_IMPORT_WORKER);  // not beside the test executable
+    ui::Session session;
+    QVERIFY(openArm(session));
+    const auto before = session.character();
+    QSignalSpy failed(&session, &ui::Session::loadFailed);
+    session.openCharacter(model("invalid/OutOfMemory.off"));
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(failed.count(), 1);
+    const QString message = failed.front().at(1).toString();
+    QVERIFY2(message.contains("the importer ran out of memory (limit ") && message.contains("reading OutOfMemory.off"),
+             qPrintable(message));
+    QCOMPARE(session.character(), before);
+}
+
+// An imported model's own texture replaces the checker (man.mdl embeds its texels).
+void TestSession::importedTexture() {
+    qputenv("SKINSPECT_IMPORT_WORKER", SKIN_IMPORT_WORKER);
+    ui::Session session;
+    QSignalSpy ok(&session, &ui::Session::loadSucceeded);
+    session.openCharacter(model("MDL/MDL (HL1)/man.mdl"));
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(ok.count(), 1);
+    QVERIFY(!session.texture().isNull());
+    QCOMPARE(session.texture().size(), QSize(28, 32));
+    QVERIFY2(session.texturePath().contains("Material2.bmp"), qPrintable(session.texturePath()));
 }
 #endif
 

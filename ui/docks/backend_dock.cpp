@@ -7,8 +7,10 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <utility>
 
+#include "render/render_options.h"
 #include "ui/internal/sized_widget.h"
 #include "ui/session.h"
 
@@ -29,19 +31,30 @@ QString ms(double value) {
 BackendDock::BackendDock(QWidget* parent)
     : QDockWidget(tr("Backend"), parent),
       m_backends(new QComboBox),
-      m_vsync(new QCheckBox(tr("Sync to display refresh (vsync)"))) {
+      m_vsync(new QCheckBox(tr("Sync to display refresh (vsync)"))),
+      m_antialiasing(new QComboBox) {
     setObjectName(QStringLiteral("backendDock"));
     m_backends->setObjectName(QStringLiteral("backendCombo"));
     m_vsync->setObjectName(QStringLiteral("vsyncCheck"));
     m_vsync->setToolTip(tr("On: at most one frame per display refresh. Off: frames are drawn as fast "
                            "as possible, for measuring"));
 
-    auto* content = new SizedWidget({320, 170});
+    auto* content = new SizedWidget({320, 195});
     auto* layout = new QVBoxLayout(content);
     layout->setContentsMargins(6, 6, 6, 6);
     layout->addWidget(m_backends);
     layout->addWidget(createStats());
     layout->addWidget(m_vsync);
+    m_antialiasing->setObjectName(QStringLiteral("antialiasingCombo"));
+    m_antialiasing->setToolTip(tr("Multisample antialiasing of the viewport. Every sample costs time on a "
+                                  "software renderer (llvmpipe): automatic turns it off there"));
+    for (const auto& [label, samples] : {std::pair{tr("Automatic"), int(Session::kAutoAntialiasing)},
+                                         {tr("Off"), 0}, {tr("2× MSAA"), 2}, {tr("4× MSAA"), 4}, {tr("8× MSAA"), 8}})
+        m_antialiasing->addItem(label, samples);
+    auto* aaRow = new QHBoxLayout;
+    aaRow->addWidget(new QLabel(tr("Antialiasing")));
+    aaRow->addWidget(m_antialiasing, 1);
+    layout->addLayout(aaRow);
     layout->addStretch(1);
     setWidget(content);
 
@@ -50,6 +63,9 @@ BackendDock::BackendDock(QWidget* parent)
     });
     connect(m_vsync, &QCheckBox::toggled, this, [this](bool on) {
         if (m_session) m_session->setVsync(on);
+    });
+    connect(m_antialiasing, &QComboBox::currentIndexChanged, this, [this](int index) {
+        if (m_session && index >= 0) m_session->setAntialiasing(m_antialiasing->itemData(index).toInt());
     });
     m_statsTimer.setInterval(kStatsRefreshMs);
     connect(&m_statsTimer, &QTimer::timeout, this, &BackendDock::refreshStats);
@@ -100,6 +116,8 @@ void BackendDock::setSession(Session* session) {
         connect(m_session, &Session::vsyncChanged, m_vsync, &QCheckBox::setChecked);
         connect(m_session, &Session::rendererInfoChanged, this, &BackendDock::onRendererChanged);
         m_vsync->setChecked(m_session->vsync());
+        connect(m_session, &Session::antialiasingChanged, this, &BackendDock::onAntialiasingChanged);
+        onAntialiasingChanged(m_session->antialiasing());
     }
     refreshBackends();
     onRendererChanged();
@@ -131,12 +149,22 @@ void BackendDock::onBackendChanged() {
     m_backends->setToolTip(row >= 0 ? m_backends->itemData(row, Qt::ToolTipRole).toString() : QString());
 }
 
+void BackendDock::onAntialiasingChanged(int samples) {
+    const QSignalBlocker block(m_antialiasing);
+    m_antialiasing->setCurrentIndex(std::max(m_antialiasing->findData(samples), 0));
+}
+
 void BackendDock::onRendererChanged() {
     // The numbers only mean something with the device they were measured on.
     const QString info = m_session ? m_session->rendererInfo() : QString();
     const QString title = info.isEmpty() ? tr("Per frame, while playing") : tr("Per frame on %1").arg(info);
     m_stats->setTitle(fontMetrics().elidedText(title, Qt::ElideRight, 300));
     m_stats->setToolTip(info);
+    // Say what "Automatic" means on this renderer.
+    const int automatic = render::defaultSamplesFor(info.toStdString());
+    m_antialiasing->setItemText(0, info.isEmpty()  ? tr("Automatic")
+                                   : automatic > 0 ? tr("Automatic (%1× MSAA)").arg(automatic)
+                                                   : tr("Automatic (off)"));
 }
 
 void BackendDock::refreshStats() {

@@ -1,7 +1,8 @@
 #pragma once
 // The skinning backends: every registered one (CPU rigid, CPU LBS, the GPU ones, …) in a
 // chooser, the live frame rate and per-frame times (skinning, upload, draw, whole frame)
-// the viewport measures on the OpenGL renderer named in the group title, and vsync.
+// the viewport measures on the OpenGL renderer named in the group title, vsync and the
+// viewport's antialiasing (MSAA samples; automatic: none on llvmpipe, else 4x).
 // Switching backends keeps the pose.
 
 #include <QDockWidget>
@@ -32,6 +33,7 @@ private:
     void onBackendChanged();
     void onRendererChanged();
     void refreshStats();
+    void onAntialiasingChanged(int samples);
     QLabel* statLabel(const QString& name);
 
     QPointer<Session> m_session;
@@ -43,6 +45,7 @@ private:
     QLabel* m_upload = nullptr;
     QLabel* m_draw = nullptr;
     QCheckBox* m_vsync;
+    QComboBox* m_antialiasing;
     QTimer m_statsTimer;
 };
 

@@ -2,6 +2,8 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
+#include <QImage>
+#include <QImageReader>
 
 #include "ui/internal/loading.h"
 
@@ -9,6 +11,7 @@
 #include "import/apply_animation.h"
 #include "import/import_report.h"
 #include "import/import_scene.h"
+#include "import/isolated_import.h"
 #endif
 
 namespace ui::internal {
@@ -27,6 +30,7 @@ QString patterns(const QStringList& extensions) {
 std::optional<import::ImportedScene> importFile(const QString& path, LoadControl* control,
                                                 core::Report& report) {
     import::ImportOptions options;
+    options.convertToYUp = true;  // Z-up files (FBX UpAxis, MDL, MD5, SMD) shown Y up
     if (control) {
         options.cancel = &control->cancel;
         options.progress = [control](float fraction) {
@@ -34,9 +38,37 @@ std::optional<import::ImportedScene> importFile(const QString& path, LoadControl
             return !control->cancel.load();
         };
     }
-    auto scene = import::importScene(toPath(path), options, report);
+    // In a worker process: a file that makes Assimp exhaust memory or crash gives an
+    // error, and a cancel stops the parse itself.
+    auto scene = import::importSceneIsolated(toPath(path), options, report);
     if (control) control->progress.store(-1);
     return scene;
+}
+
+// The imported texture as an image; a null image with `error` set when Qt cannot decode it
+// (no image plugin for TGA or DDS, say).
+QImage decodeTexture(const import::ImportedTexture& t, QString& source, QString& error) {
+    QImage image;
+    QString format;
+    if (!t.file.empty()) {
+        source = QString::fromStdString(t.file.string());
+        QImageReader reader(source);
+        format = QFileInfo(source).suffix().toLower();
+        image = reader.read();
+    } else if (!t.encoded.empty()) {
+        source = QStringLiteral("embedded %1").arg(QString::fromStdString(t.reference));
+        format = QString::fromStdString(t.formatHint);
+        image = QImage::fromData(t.encoded.data(), int(t.encoded.size()));
+    } else if (t.width > 0 && t.height > 0 && t.rgba.size() == size_t(t.width) * size_t(t.height) * 4) {
+        source = QStringLiteral("embedded %1").arg(QString::fromStdString(t.reference));
+        image = QImage(t.rgba.data(), t.width, t.height, t.width * 4, QImage::Format_RGBA8888).copy();
+    }
+    if (image.isNull())
+        error = tr("texture %1: Qt cannot read this image (%2 is not among the image formats it reads: %3); "
+                   "the checker is shown")
+                    .arg(source, format.isEmpty() ? tr("its format") : format,
+                         QString::fromLatin1(QImageReader::supportedImageFormats().join(' ')));
+    return image;
 }
 
 void appendReport(LoadOutcome& outcome, const QString& path, const import::ImportReport& report) {
@@ -119,6 +151,12 @@ bool importCharacterFile(const QString& path, LoadControl* control, LoadOutcome&
     const QString absolute = QFileInfo(path).absoluteFilePath();
     for (core::Animation& clip : scene->clips)
         outcome.clips.push_back({std::make_shared<const core::Animation>(std::move(clip)), absolute});
+    if (scene->texture) {
+        QString source, error;
+        outcome.texture = decodeTexture(*scene->texture, source, error);
+        outcome.texturePath = outcome.texture.isNull() ? QString() : source;
+        if (!error.isEmpty()) outcome.warnings += (outcome.warnings.isEmpty() ? QString() : QStringLiteral("\n")) + error;
+    }
     outcome.character = std::make_shared<const core::Character>(std::move(*scene->character));
     outcome.characterPath = absolute;
     return true;

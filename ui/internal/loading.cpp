@@ -99,8 +99,8 @@ LoadOutcome loadCharacterFiles(const QString& meshPath, const QStringList& anima
     if (!readClips(*shared, others, control, outcome)) return outcome;
     outcome.character = std::move(shared);
     outcome.characterPath = absolute;
-    outcome.texturePath = findTexture(meshPath);
-    if (!outcome.texturePath.isEmpty() && !outcome.texture.load(outcome.texturePath)) {
+    if (outcome.texture.isNull()) outcome.texturePath = findTexture(meshPath);  // imports bring their own
+    if (outcome.texture.isNull() && !outcome.texturePath.isEmpty() && !outcome.texture.load(outcome.texturePath)) {
         outcome.warnings = (outcome.warnings + '\n' + QStringLiteral("%1: not a readable image, drawing a checker")
                                                           .arg(outcome.texturePath)).trimmed();
         outcome.texturePath.clear();

@@ -1,0 +1,46 @@
+#pragma once
+// Splits a per-vertex kernel over worker threads (TBB): one contiguous vertex range per
+// thread (static partition, boundaries on multiples of kRangeAlignment vertices), run in a
+// task arena of the requested size. One thread runs the kernel inline on the calling thread
+// without touching TBB. Nothing is allocated per run by this class (TBB's task pool serves
+// its own small task objects).
+
+#include <cstddef>
+#include <memory>
+
+namespace core::simd {
+
+// Range boundaries are multiples of this many vertices (a whole number of cache lines of
+// 12-byte outputs and 32-byte palette vertices).
+inline constexpr std::size_t kRangeAlignment = 64;
+// Below this many vertices per extra thread, fewer threads are used (the handoff would
+// cost more than it saves).
+inline constexpr std::size_t kMinVerticesPerThread = 4096;
+
+class VertexParallel {
+public:
+    using RangeFunction = void (*)(const void* context, std::size_t begin, std::size_t end);
+
+    VertexParallel();
+    ~VertexParallel();
+    VertexParallel(const VertexParallel&) = delete;
+    VertexParallel& operator=(const VertexParallel&) = delete;
+
+    // 1 = the calling thread only, 0 = every hardware thread, n = n threads (the calling
+    // thread included). Negative counts are treated as 1.
+    void setThreadCount(int threads);
+    // The resolved count (0 already replaced by the hardware thread count).
+    int threadCount() const { return m_threads; }
+
+    // Calls function(context, begin, end) on disjoint, non-empty ranges covering
+    // [0, count) (none for count 0), at most threadCount() of them and in parallel when
+    // more than one thread is set; returns when all are done.
+    void run(std::size_t count, RangeFunction function, const void* context);
+
+private:
+    struct Arena;
+    int m_threads = 1;
+    std::unique_ptr<Arena> m_arena;  // only with more than one thread
+};
+
+}  // namespace core::simd
