@@ -312,6 +312,30 @@ std::vector<BenchResult> runBenchmark(const BenchConfig& config, const Character
     return results;
 }
 
+std::vector<BenchConfig> benchPasses(const BenchConfig& base, const std::vector<int>& threadCounts,
+                                     const BackendRegistry& registry) {
+    std::vector<std::string> threaded;
+    for (const std::string& name : base.backends) {
+        const BackendInfo* info = registry.find(name);
+        if (!info || info->device != SkinningDevice::Cpu) continue;
+        const std::unique_ptr<SkinningBackend> backend = registry.create(name);
+        if (!backend) continue;
+        backend->setThreadCount(2);  // cheap on an unprepared backend
+        if (backend->threadCount() > 1) threaded.push_back(name);
+    }
+    std::vector<BenchConfig> passes;
+    for (const int threads : threadCounts) {
+        BenchConfig config = base;
+        config.threads = threads;
+        if (!passes.empty()) {
+            if (threaded.empty()) continue;
+            config.backends = threaded;
+        }
+        passes.push_back(std::move(config));
+    }
+    return passes;
+}
+
 std::string benchResultsToCsv(const BenchMachine& machine, const std::vector<BenchResult>& results) {
     std::string csv =
         "backend,device,simd_target,vertices,threads,normals,runs,frames,ms_per_frame_median,"

@@ -113,6 +113,15 @@ std::vector<BenchResult> runBenchmark(const BenchConfig& config, const Character
                                       const BenchMachine& machine,
                                       const BenchCallbacks& callbacks = {});
 
+// One BenchConfig per entry of `threadCounts` (in order), copies of `base` with its thread
+// count set: the first runs every backend of `base`, the later ones only the CPU backends
+// that really use more than one thread (asked of fresh instances), since single-threaded
+// ones would only repeat their figures; the baseline is re-measured in each pass (when
+// base.includeBaseline). A later pass with no such backend is left out. The CLI's
+// --threads list and the Benchmark dock both run these passes.
+std::vector<BenchConfig> benchPasses(const BenchConfig& base, const std::vector<int>& threadCounts,
+                                     const BackendRegistry& registry);
+
 // CSV with a header row, one row per result (the CLI's --csv and the dock's export).
 std::string benchResultsToCsv(const BenchMachine& machine, const std::vector<BenchResult>& results);
 

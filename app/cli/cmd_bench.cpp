@@ -7,6 +7,7 @@
 // Progress goes to stderr, one line per case. Exit 0, 1 when a case failed, 2 on bad
 // arguments or files.
 
+#include <algorithm>
 #include <charconv>
 #include <climits>
 #include <cmath>
@@ -202,19 +203,25 @@ std::string loadInputs(const Options& options, std::optional<LoadedCharacter>& l
 // case on stderr.
 void runAllCases(core::BenchConfig config, const std::vector<int>& threadCounts, const LoadedCharacter& loaded,
                  const core::Animation* clip, const core::BackendRegistry& registry, BenchReport& report) {
-    const int passes = static_cast<int>(threadCounts.size());
+    const std::vector<core::BenchConfig> passes = core::benchPasses(config, threadCounts, registry);
+    int total = 0;
+    for (const core::BenchConfig& pass : passes) {
+        const bool addsBaseline = pass.includeBaseline && registry.find(core::kBaselineBackend) &&
+                                  std::find(pass.backends.begin(), pass.backends.end(),
+                                            core::kBaselineBackend) == pass.backends.end();
+        total += static_cast<int>((pass.backends.size() + (addsBaseline ? 1 : 0)) * pass.vertexCounts.size());
+    }
     int finished = 0;  // cases of the earlier passes
-    for (const int threads : threadCounts) {
-        config.threads = threads;
+    for (const core::BenchConfig& pass : passes) {
         core::BenchCallbacks callbacks;
-        callbacks.progress = [&](int done, int total, const core::BenchResult& r) {
+        callbacks.progress = [&](int done, int, const core::BenchResult& r) {
             std::string outcome = r.error.empty() ? formatMs(r.msPerFrame) + " ms/frame" : "error: " + r.error;
             std::fprintf(stderr, "bench [%d/%d] %s, %zu vertices, %d thread%s: %s\n", finished + done,
-                         total * passes, r.backend.c_str(), r.vertices, r.threads, r.threads == 1 ? "" : "s",
+                         total, r.backend.c_str(), r.vertices, r.threads, r.threads == 1 ? "" : "s",
                          outcome.c_str());
         };
         std::vector<core::BenchResult> results =
-            core::runBenchmark(config, loaded.character, clip, registry, report.machine, callbacks);
+            core::runBenchmark(pass, loaded.character, clip, registry, report.machine, callbacks);
         finished += static_cast<int>(results.size());
         report.results.insert(report.results.end(), results.begin(), results.end());
     }

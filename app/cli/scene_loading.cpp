@@ -103,27 +103,10 @@ bool choosePose(const Options& o, LoadedCharacter& loaded, core::Pose& pose, std
     const double time = o.number("time", error).value_or(0.0);
     if (!error.empty()) return false;
     std::vector<core::Animation> fromFile;
-    const std::vector<core::Animation>* clips = &loaded.clips;
-    if (const auto animPath = o.value("anim")) {
-        core::Report report;
-        if (!clipsFromFile(*animPath, loaded, fromFile, report)) {
-            error = report.text();
-            return false;
-        }
-        clips = &fromFile;
-    }
-    if (clips->empty()) {
-        if (o.value("clip")) error = "--clip: the character has no clips";
-        return error.empty();
-    }
-    const int index = o.value("clip") ? findClip(*clips, *o.value("clip")) : 0;
-    if (index < 0) {
-        error = "--clip: no clip '" + *o.value("clip") + "' (clips:";
-        for (const core::Animation& a : *clips) error += " " + a.name();
-        error += ")";
-        return false;
-    }
-    const core::Animation& anim = (*clips)[static_cast<size_t>(index)];
+    const core::Animation* clip = nullptr;
+    if (!chooseClip(o, loaded, fromFile, clip, error)) return false;
+    if (!clip) return true;  // no clips: the bind pose
+    const core::Animation& anim = *clip;
     core::SampleOptions options;
     options.looping = !o.has("once");
     options.interpolation = o.has("nearest") ? core::Interpolation::Nearest : core::Interpolation::Slerp;

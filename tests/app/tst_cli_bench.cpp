@@ -10,6 +10,7 @@
 
 #include "cli_runner.h"
 #include "test_config.h"
+#include "csv_fields.h"
 
 namespace {
 
@@ -26,25 +27,6 @@ QStringList tinyBench(const QStringList& extra, bool measureBandwidth = false) {
     return args + extra;
 }
 
-// Splits one CSV line (RFC 4180 quoting) into fields.
-QStringList csvFields(const QString& line) {
-    QStringList fields{QString()};
-    bool quoted = false;
-    for (qsizetype i = 0; i < line.size(); ++i) {
-        const QChar c = line[i];
-        if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-            fields.back() += '"';
-            ++i;
-        } else if (c == '"') {
-            quoted = !quoted;
-        } else if (c == ',' && !quoted) {
-            fields.append(QString());
-        } else {
-            fields.back() += c;
-        }
-    }
-    return fields;
-}
 
 QJsonObject parseJson(const Result& r) {
     QJsonParseError error;
@@ -161,11 +143,18 @@ void TestCliBench::tableOnTheShippedCharacter() {
 }
 
 void TestCliBench::threadListRunsOncePerCount() {
-    const Result r = runCli(tinyBench({"--vertices", "200", "--backends", "cpu-lbs-seed", "--threads", "1,2", "--json"}));
+    // The later passes rerun only backends that use threads (and the baseline).
+    const Result r = runCli(tinyBench({"--vertices", "200", "--backends", "cpu-lbs-seed,cpu-lbs-palette",
+                                       "--threads", "1,2", "--json"}));
     QCOMPARE(r.exitCode, 0);
     const QJsonObject root = parseJson(r);
     QCOMPARE(root["config"].toObject()["threads"].toArray(), (QJsonArray{1, 2}));
-    QCOMPARE(resultsOf(root, "cpu-lbs-seed").size(), 2);
+    QCOMPARE(resultsOf(root, "cpu-lbs-seed").size(), 1);
+    const QList<QJsonObject> palette = resultsOf(root, "cpu-lbs-palette");
+    QCOMPARE(palette.size(), 2);
+    QCOMPARE(palette[0]["threads"].toInt(), 1);
+    QCOMPARE(palette[1]["threads"].toInt(), 2);
+    QCOMPARE(resultsOf(root, "cpu-lbs-glm-scalar").size(), 2);
 }
 
 void TestCliBench::badArguments_data() {

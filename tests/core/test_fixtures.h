@@ -12,6 +12,8 @@
 #include <random>
 
 #include "core/character.h"
+#include "core/quaternion.h"
+#include "core/skeleton.h"
 #include "core/skinned_mesh.h"
 #include "test_config.h"
 
@@ -86,6 +88,35 @@ inline core::SkinnedMesh randomMesh(std::mt19937& rng, int vertices, int joints,
     std::optional<core::SkinnedMesh> mesh = core::buildMesh(std::move(raw), joints, report);
     if (!mesh) qFatal("random mesh did not build: %s", report.text().c_str());
     return std::move(*mesh);
+}
+
+// A chain of `joints` joints named j0, j1, ... (joint j's parent is j - 1).
+inline core::Skeleton chainSkeleton(int joints) {
+    core::RawSkeleton raw;
+    for (int j = 0; j < joints; ++j) {
+        raw.names.push_back("j" + std::to_string(j));
+        raw.parents.push_back(j - 1);
+    }
+    core::Report report;
+    return std::move(*core::buildSkeleton(raw, report));
+}
+
+// A random character whose influences' local positions agree with its bind positions
+// (per-influence bind residual ~0, what the palette form needs): random bind pose, random
+// bind positions, locals derived from them.
+inline core::Character consistentCharacter(std::mt19937& rng, int vertices, int joints, int influences) {
+    const core::Pose bind = randomPose(rng, joints);
+    core::RawMesh raw = randomMesh(rng, vertices, joints, influences).toRaw();
+    for (size_t v = 0; v < raw.positions.size(); ++v) {
+        for (int k = 0; k < influences; ++k) {
+            core::Influence& in = raw.influences[v * static_cast<size_t>(influences) + static_cast<size_t>(k)];
+            in.local = core::applyRotation(glm::conjugate(bind.orientations[in.joint]),
+                                           raw.positions[v] - bind.positions[in.joint]);
+        }
+    }
+    core::Report report;
+    std::optional<core::SkinnedMesh> mesh = core::buildMesh(std::move(raw), joints, report);
+    return std::move(*core::buildCharacter("consistent", chainSkeleton(joints), std::move(*mesh), bind, report));
 }
 
 }  // namespace fixtures

@@ -11,6 +11,7 @@
 #include "core/reference_skinning.h"
 #include "core/skinning_backend.h"
 #include "test_fixtures.h"
+#include "csv_fields.h"
 
 using namespace core;
 
@@ -83,25 +84,6 @@ BenchConfig smallConfig(std::vector<std::string> backends) {
     return config;
 }
 
-// Splits one CSV line (RFC 4180 quoting) into fields.
-QStringList csvFields(const QString& line) {
-    QStringList fields{QString()};
-    bool quoted = false;
-    for (qsizetype i = 0; i < line.size(); ++i) {
-        const QChar c = line[i];
-        if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-            fields.back() += '"';
-            ++i;
-        } else if (c == '"') {
-            quoted = !quoted;
-        } else if (c == ',' && !quoted) {
-            fields.append(QString());
-        } else {
-            fields.back() += c;
-        }
-    }
-    return fields;
-}
 
 }  // namespace
 
@@ -122,6 +104,7 @@ private slots:
     void realCpuBackendsRun();
     void csvHasHeaderAndOneRowPerResult();
     void describeMachineFillsEveryField();
+    void laterThreadPassesRunOnlyThreadedBackends();
 };
 
 void TestBenchmarkRunner::summariseRunsTakesMedianAndSpread() {
@@ -418,6 +401,31 @@ void TestBenchmarkRunner::describeMachineFillsEveryField() {
     QVERIFY(!machine.cpuModel.empty());
     QVERIFY(machine.hardwareThreads >= 1);
     QVERIFY(machine.copyBytesPerSecond > 0);
+}
+
+void TestBenchmarkRunner::laterThreadPassesRunOnlyThreadedBackends() {
+    BackendRegistry registry;
+    registerCpuBackends(registry);
+    BenchConfig base;
+    base.backends = {"cpu-lbs-seed", "cpu-lbs-palette", "cpu-lbs-glm-scalar"};
+    base.frames = 3;
+
+    const std::vector<BenchConfig> passes = benchPasses(base, {1, 2, 0}, registry);
+    QCOMPARE(passes.size(), size_t(3));
+    QCOMPARE(passes[0].threads, 1);
+    QCOMPARE(passes[0].backends, base.backends);
+    QCOMPARE(passes[0].frames, 3);
+    for (size_t i = 1; i < passes.size(); ++i)
+        QCOMPARE(passes[i].backends, std::vector<std::string>{"cpu-lbs-palette"});
+    QCOMPARE(passes[1].threads, 2);
+    QCOMPARE(passes[2].threads, 0);
+
+    // Nothing multi-threaded: only the first pass remains.
+    base.backends = {"cpu-lbs-seed", "cpu-rigid"};
+    const std::vector<BenchConfig> single = benchPasses(base, {2, 1}, registry);
+    QCOMPARE(single.size(), size_t(1));
+    QCOMPARE(single[0].threads, 2);
+    QVERIFY(benchPasses(base, {}, registry).empty());
 }
 
 QTEST_APPLESS_MAIN(TestBenchmarkRunner)

@@ -24,35 +24,7 @@ namespace {
 const char* const kFastBackends[] = {"cpu-lbs-seed", "cpu-lbs-palette", "cpu-lbs-glm-scalar"};
 const char* const kClips[] = {"bind_pose", "walk", "run", "wave", "jump", "idle", "twist"};
 
-Skeleton chainSkeleton(int joints) {
-    RawSkeleton raw;
-    for (int j = 0; j < joints; ++j) {
-        raw.names.push_back("j" + std::to_string(j));
-        raw.parents.push_back(j - 1);
-    }
-    Report report;
-    return std::move(*buildSkeleton(raw, report));
-}
 
-// A character whose influences' local positions agree with its bind positions (what the
-// palette form needs): random bind pose, random bind positions, locals derived from them.
-Character consistentCharacter(std::mt19937& rng, int vertices, int joints, int influences) {
-    const Pose bind = fixtures::randomPose(rng, joints);
-    SkinnedMesh seed = fixtures::randomMesh(rng, vertices, joints, influences);
-    RawMesh raw = seed.toRaw();
-    for (size_t v = 0; v < raw.positions.size(); ++v) {
-        for (int k = 0; k < influences; ++k) {
-            Influence& in = raw.influences[v * static_cast<size_t>(influences) + static_cast<size_t>(k)];
-            in.local = applyRotation(glm::conjugate(bind.orientations[in.joint]),
-                                     raw.positions[v] - bind.positions[in.joint]);
-        }
-    }
-    Report report;
-    std::optional<SkinnedMesh> mesh = buildMesh(std::move(raw), joints, report);
-    std::optional<Character> c =
-        buildCharacter("consistent", chainSkeleton(joints), std::move(*mesh), bind, report);
-    return std::move(*c);
-}
 
 struct Errors {
     double position = 1e30;
@@ -263,7 +235,7 @@ void TestPaletteSkinning::skinWritesNothingPastItsSpan() {
     // Outputs are sub-spans of larger buffers: the kernels' last vertex of a range must not
     // spill its 4th lane into the guard (or, with threads, into another range).
     std::mt19937 rng(7);
-    const Character c = consistentCharacter(rng, 8192 + 13, 9, 4);
+    const Character c = fixtures::consistentCharacter(rng, 8192 + 13, 9, 4);
     const size_t n = static_cast<size_t>(c.mesh.vertexCount());
     const Pose pose = fixtures::randomPose(rng, 9);
     for (const char* name : kFastBackends) {
@@ -312,10 +284,10 @@ void TestPaletteSkinning::packedLayoutForTheShippedCharacter() {
 void TestPaletteSkinning::wideLayoutForManyInfluencesOrJoints() {
     std::mt19937 rng(11);
     Report report;
-    std::optional<PaletteMesh> six = buildPaletteMesh(consistentCharacter(rng, 50, 12, 6), report);
+    std::optional<PaletteMesh> six = buildPaletteMesh(fixtures::consistentCharacter(rng, 50, 12, 6), report);
     QVERIFY(six && six->layout == PaletteLayout::Wide && six->slotCount == 6);
     QCOMPARE(six->bytesPerVertex(false), size_t(12 + 6 * (2 + 4) + 12));
-    std::optional<PaletteMesh> many = buildPaletteMesh(consistentCharacter(rng, 50, 300, 4), report);
+    std::optional<PaletteMesh> many = buildPaletteMesh(fixtures::consistentCharacter(rng, 50, 300, 4), report);
     QVERIFY(many && many->layout == PaletteLayout::Wide && many->slotCount == 4);
 }
 
@@ -372,7 +344,7 @@ void TestPaletteSkinning::shippedAnimationsUnderEveryTarget() {
 void TestPaletteSkinning::oddVertexCounts() {
     std::mt19937 rng(3);
     for (int vertices : {1, 2, 3, 5, 7, 15, 17, 33, 101}) {
-        const Character c = consistentCharacter(rng, vertices, 5, std::min(vertices, 3));
+        const Character c = fixtures::consistentCharacter(rng, vertices, 5, std::min(vertices, 3));
         checkEveryTarget(c, fixtures::randomPose(rng, 5), QString("%1 vertices").arg(vertices));
         if (QTest::currentTestFailed()) return;
     }
@@ -387,13 +359,13 @@ void TestPaletteSkinning::influenceCounts() {
     QFETCH(int, influences);
     std::mt19937 rng(100 + influences);
     // Enough vertices for two thread ranges (kMinVerticesPerThread), and an odd count.
-    const Character c = consistentCharacter(rng, 8192 + 3, 12, influences);
+    const Character c = fixtures::consistentCharacter(rng, 8192 + 3, 12, influences);
     checkEveryTarget(c, fixtures::randomPose(rng, 12), QString("%1 influences").arg(influences));
 }
 
 void TestPaletteSkinning::moreThan256Joints() {
     std::mt19937 rng(5);
-    const Character c = consistentCharacter(rng, 2000 + 1, 300, 4);
+    const Character c = fixtures::consistentCharacter(rng, 2000 + 1, 300, 4);
     checkEveryTarget(c, fixtures::randomPose(rng, 300), "300 joints");
 }
 

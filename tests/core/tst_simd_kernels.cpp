@@ -17,30 +17,7 @@ namespace {
 
 constexpr float kSentinel = -12345.0f;
 
-Skeleton chainSkeleton(int joints) {
-    RawSkeleton raw;
-    for (int j = 0; j < joints; ++j) {
-        raw.names.push_back("j" + std::to_string(j));
-        raw.parents.push_back(j - 1);
-    }
-    Report report;
-    return std::move(*buildSkeleton(raw, report));
-}
 
-// Random mesh whose local positions agree with a random bind pose (palette-compatible).
-Character consistentCharacter(std::mt19937& rng, int vertices, int joints, int influences) {
-    const Pose bind = fixtures::randomPose(rng, joints);
-    RawMesh raw = fixtures::randomMesh(rng, vertices, joints, influences).toRaw();
-    for (size_t v = 0; v < raw.positions.size(); ++v)
-        for (int k = 0; k < influences; ++k) {
-            Influence& in = raw.influences[v * size_t(influences) + size_t(k)];
-            in.local = applyRotation(glm::conjugate(bind.orientations[in.joint]),
-                                     raw.positions[v] - bind.positions[in.joint]);
-        }
-    Report report;
-    std::optional<SkinnedMesh> mesh = buildMesh(std::move(raw), joints, report);
-    return std::move(*buildCharacter("kernels", chainSkeleton(joints), std::move(*mesh), bind, report));
-}
 
 struct Outputs {
     std::vector<float> positions, normals;
@@ -110,7 +87,7 @@ void TestSimdKernels::paletteRangesWriteOnlyTheirVertices() {
     QFETCH(int, influences);
     QFETCH(int, joints);
     std::mt19937 rng(21);
-    const Character c = consistentCharacter(rng, 61, joints, influences);
+    const Character c = fixtures::consistentCharacter(rng, 61, joints, influences);
     Report report;
     std::optional<PaletteMesh> mesh = buildPaletteMesh(c, report);
     QVERIFY2(mesh, report.text().c_str());
@@ -146,7 +123,7 @@ void TestSimdKernels::paletteRangesWriteOnlyTheirVertices() {
 
 void TestSimdKernels::seedRangesWriteOnlyTheirVertices() {
     std::mt19937 rng(33);
-    const Character c = consistentCharacter(rng, 37, 10, 3);
+    const Character c = fixtures::consistentCharacter(rng, 37, 10, 3);
     const Pose pose = fixtures::randomPose(rng, 10);
     simd::AlignedVector<float> jointMatrices(10 * kMatrixFloats), normalMatrices(10 * kMatrixFloats);
     for (size_t j = 0; j < 10; ++j) {

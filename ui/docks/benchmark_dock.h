@@ -96,7 +96,6 @@ private:
     void updateGpuAvailability();
     void updateEnabled();
     std::vector<core::BenchConfig> makeConfigs() const;
-    std::vector<std::string> multiThreadedBackends(const std::vector<std::string>& names) const;
     void onCaseFinished(int done, int total, const core::BenchResult& result);
     void onFinished(bool cancelled, const QString& error);
     void showMachine();

@@ -79,22 +79,6 @@ QString gigabytesPerSecond(double bytesPerSecond) {
 
 }  // namespace
 
-std::vector<std::string> BenchmarkDock::multiThreadedBackends(
-    const std::vector<std::string>& names) const {
-    // Asked of fresh CPU instances (cheap, nothing prepared): single-threaded backends would
-    // only repeat their one-thread figures at the other thread counts.
-    std::vector<std::string> result;
-    for (const std::string& name : names) {
-        const core::BackendInfo* info = m_session->backends().find(name);
-        if (!info || info->device != core::SkinningDevice::Cpu) continue;
-        const std::unique_ptr<core::SkinningBackend> backend = m_session->backends().create(name);
-        if (!backend) continue;
-        backend->setThreadCount(2);
-        if (backend->threadCount() > 1) result.push_back(name);
-    }
-    return result;
-}
-
 std::vector<core::BenchConfig> BenchmarkDock::makeConfigs() const {
     const auto character = m_session->character();
     core::BenchConfig base;  // warm-up, pose cycle and baseline stay the runner's defaults
@@ -104,20 +88,9 @@ std::vector<core::BenchConfig> BenchmarkDock::makeConfigs() const {
     base.normals = !m_positionsOnly->isChecked();
     base.frames = m_frames->value();
     base.runs = m_runs->value();
-    std::vector<core::BenchConfig> configs;
-    if (base.backends.empty() || base.vertexCounts.empty()) return configs;
-    // The first thread count runs every backend; the others only those that use threads.
-    const std::vector<std::string> threaded = multiThreadedBackends(base.backends);
-    for (int threads : checkedThreads(m_threads)) {
-        core::BenchConfig config = base;
-        config.threads = threads;
-        if (!configs.empty()) {
-            if (threaded.empty()) continue;
-            config.backends = threaded;
-        }
-        configs.push_back(std::move(config));
-    }
-    return configs;
+    if (base.backends.empty() || base.vertexCounts.empty()) return {};
+    // The same passes as the CLI's --threads list.
+    return core::benchPasses(base, checkedThreads(m_threads), m_session->backends());
 }
 
 bool BenchmarkDock::run() {
