@@ -43,11 +43,14 @@ QList<QJsonObject> resultsOf(const QJsonObject& root, const QString& name) {
     return out;
 }
 
+#if SKIN_HAVE_RENDER
+// The environment of a run with no display, where no OpenGL context can be made.
 QProcessEnvironment withoutDisplay() {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"}) env.remove(name);
     return env;
 }
+#endif
 
 }  // namespace
 
