@@ -31,6 +31,7 @@
 
 #include "core/benchmark_runner.h"
 #include "test_config.h"
+#include "ui/window_test_setup.h"
 #include "ui/docks/benchmark_dock.h"
 #include "ui/internal/benchmark_chart.h"
 #include "ui/internal/benchmark_table_model.h"
@@ -121,11 +122,7 @@ private:
 
 void TestBenchmarkDock::initTestCase() {
     QVERIFY(m_settingsDir.isValid());
-    QCoreApplication::setOrganizationName(QStringLiteral("SkinspectTests"));
-    QCoreApplication::setApplicationName(QStringLiteral("tst_benchmark_dock"));
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_settingsDir.path());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, m_settingsDir.path());
+    isolateWindowSettings(m_settingsDir, QStringLiteral("tst_benchmark_dock"));
     if (QGuiApplication::platformName() == QLatin1String("offscreen"))
         QSKIP("needs a display with OpenGL 3.3: run under xvfb-run (as CI does)");
 }

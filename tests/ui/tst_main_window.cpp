@@ -28,6 +28,7 @@
 #include "core/io/basemesh_io.h"
 #include "core/sampling.h"
 #include "test_config.h"
+#include "ui/window_test_setup.h"
 #include "ui/docks/backend_dock.h"
 #include "ui/docks/joint_inspector_dock.h"
 #include "ui/docks/skeleton_dock.h"
@@ -103,11 +104,7 @@ private:
 
 void TestMainWindow::initTestCase() {
     QVERIFY(m_settingsDir.isValid());
-    QCoreApplication::setOrganizationName(QStringLiteral("SkinspectTests"));
-    QCoreApplication::setApplicationName(QStringLiteral("tst_main_window"));
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_settingsDir.path());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, m_settingsDir.path());
+    isolateWindowSettings(m_settingsDir, QStringLiteral("tst_main_window"));
     if (QGuiApplication::platformName() == QLatin1String("offscreen"))
         QSKIP("needs a display with OpenGL 3.3: run under xvfb-run (as CI does)");
 }
