@@ -6,13 +6,15 @@
 // (core::benchPoses, as skinspect-cli bench) and reports
 // vertices per second (items/s). Cases: the plain scalar GLM loop (cpu-lbs-glm-scalar, the
 // baseline), the palette SIMD kernel (cpu-lbs-palette) positions only / with normals, on 1
-// and 2 threads, and the seed formula scalar (cpu-lbs-seed-scalar) / SIMD (cpu-lbs-seed).
+// and 2 threads, the seed formula scalar (cpu-lbs-seed-scalar) / SIMD (cpu-lbs-seed), and
+// dual quaternion skinning (cpu-dqs) on 1 and 2 threads.
 // After the runs a summary gives M vertices/s, the ratio to the baseline, the ratio to the
 // memory-bandwidth bound (memcpy bytes/s / bytesPerVertex) and the 2-thread scaling.
 //
 // Goals (single thread unless said, 4 influences): palette positions >= 2.6x the baseline,
 // with normals >= 2.2x, >= 50 % of the bandwidth bound; 2 threads >= 1.8x 1 thread from
-// 100k vertices; seed SIMD >= 2x seed scalar.
+// 100k vertices; seed SIMD >= 2x seed scalar; cpu-dqs with normals >= 60 % of cpu-lbs-palette
+// with normals (the "x palette" column), 2 threads >= 1.8x 1 thread.
 // Usage: skinspect-kernel-bench [--sizes=N,N,...] [--simd=TARGET] [Google Benchmark flags,
 //        e.g. --benchmark_filter=palette]
 // --simd runs the SIMD kernels on another target this CPU supports (AVX2, SSE4, SSSE3,
@@ -29,7 +31,7 @@
 
 #include "core/benchmark_runner.h"
 #include "core/character.h"
-#include "core/cpu_backends.h"
+#include "core/skinning/seed_form.h"
 #include "core/io/animation_io.h"
 #include "core/simd/skinning_kernels.h"
 #include "core/skinning_backend.h"
@@ -147,7 +149,7 @@ void printSummary(const SummaryReporter& r, const std::vector<Case>& cases) {
     };
     std::printf("\nmemcpy bandwidth %.1f GB/s (read + written); kernels: %s\n", copyBandwidth() / 1e9,
                 core::simd::dispatchedTargetName().c_str());
-    std::printf("%-44s %9s %8s %8s %8s\n", "case", "Mvert/s", "x base", "x bound", "x 1thr");
+    std::printf("%-44s %9s %8s %8s %8s %9s\n", "case", "Mvert/s", "x base", "x bound", "x 1thr", "x palette");
     for (const Case& c : cases) {
         for (std::size_t n : g_sizes) {
             const std::string name = nameOf(c, n);
@@ -158,7 +160,12 @@ void printSummary(const SummaryReporter& r, const std::vector<Case>& cases) {
             const double one = get(r.rate, nameOf({c.backend, c.normals, 1}, n));
             std::printf("%-44s %9.1f %8.2f %8.2f", name.c_str(), v / 1e6, base > 0 ? v / base : 0.0,
                         bound > 0 ? v / bound : 0.0);
-            if (c.threads > 1 && one > 0) std::printf(" %8.2f", v / one);
+            if (c.threads > 1 && one > 0)
+                std::printf(" %8.2f", v / one);
+            else
+                std::printf(" %8s", "");
+            const double palette = get(r.rate, nameOf({"cpu-lbs-palette", c.normals, c.threads}, n));
+            if (c.backend == std::string("cpu-dqs") && palette > 0) std::printf(" %9.2f", v / palette);
             std::printf("\n");
         }
     }
@@ -214,6 +221,8 @@ int main(int argc, char** argv) {
         {"cpu-lbs-palette", false, 2},      {"cpu-lbs-palette", true, 2},
         {"cpu-lbs-seed-scalar", false, 1},  {"cpu-lbs-seed", false, 1},
         {"cpu-lbs-seed-scalar", true, 1},   {"cpu-lbs-seed", true, 1},
+        {"cpu-dqs", false, 1},              {"cpu-dqs", true, 1},
+        {"cpu-dqs", false, 2},              {"cpu-dqs", true, 2},
     };
     for (const Case& c : cases)
         for (std::size_t n : g_sizes)

@@ -12,7 +12,8 @@ file(GLOB SKIN_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/internal/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/simd/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/simd/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/skinning/*.cpp)
 add_library(skinspect_core STATIC ${SKIN_CORE_SOURCES})
 set_target_properties(skinspect_core PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF
                                                 POSITION_INDEPENDENT_CODE ON)

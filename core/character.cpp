@@ -6,7 +6,7 @@
 #include "core/bind_pose_fit.h"
 #include "core/io/basemesh_io.h"
 #include "core/io/skeleton_io.h"
-#include "core/reference_skinning.h"
+#include "core/skinning/reference_skinning.h"
 
 namespace core {
 

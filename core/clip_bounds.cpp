@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/assert.h"
-#include "core/cpu_backends.h"
+#include "core/skinning/seed_form.h"
 
 namespace core {
 

@@ -1,17 +1,11 @@
 #include "core/skinning_backend.h"
 
 #include "core/assert.h"
+#include "core/skinning/dqs.h"
+#include "core/skinning/lbs_palette.h"
+#include "core/skinning/seed_form.h"
 
 namespace core {
-
-const char* toString(SkinningMethod method) {
-    switch (method) {
-        case SkinningMethod::Rigid: return "rigid";
-        case SkinningMethod::LinearBlend: return "linear-blend";
-        case SkinningMethod::DualQuaternion: return "dual-quaternion";
-    }
-    return "unknown";
-}
 
 const char* toString(SkinningDevice device) {
     return device == SkinningDevice::Cpu ? "cpu" : "gpu";
@@ -19,6 +13,7 @@ const char* toString(SkinningDevice device) {
 
 void BackendRegistry::add(BackendInfo info, Factory factory) {
     SKIN_ASSERT(!info.name.empty() && factory, "core::BackendRegistry::add(): empty backend");
+    SKIN_ASSERT(info.module, "core::BackendRegistry::add(): backend without a method module");
     SKIN_ASSERT(find(info.name) == nullptr, "core::BackendRegistry::add(): duplicate name");
     m_entries.push_back({std::move(info), std::move(factory)});
 }
@@ -40,6 +35,15 @@ std::unique_ptr<SkinningBackend> BackendRegistry::create(std::string_view name) 
     for (const Entry& e : m_entries)
         if (e.info.name == name) return e.factory();
     return nullptr;
+}
+
+void registerCpuBackends(BackendRegistry& registry) {
+    registry.add(kRigidBackendInfo, makeCpuRigidBackend);
+    registry.add(kSeedBackendInfo, makeCpuLbsSeedBackend);
+    registry.add(kSeedScalarBackendInfo, makeCpuLbsSeedScalarBackend);
+    registry.add(kPaletteBackendInfo, makeCpuLbsPaletteBackend);
+    registry.add(kGlmScalarBackendInfo, makeCpuLbsGlmScalarBackend);
+    registry.add(kDqsBackendInfo, makeCpuDqsBackend);
 }
 
 }  // namespace core

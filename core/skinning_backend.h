@@ -1,7 +1,10 @@
 #pragma once
-// One interface for every way of deforming a character: method (rigid, linear blend, dual
-// quaternion) x device (CPU, GPU). Backends are created by name from a BackendRegistry;
-// the core registers its CPU backends, render/ adds the GPU ones to the same registry.
+// One interface for every way of deforming a character: method (a module of
+// core/skinning/, method_module.h) x device (CPU, GPU). Backends are created by name from a
+// BackendRegistry; the core registers its CPU backends, render/ adds the GPU ones to the
+// same registry (render::allBackends() is the application's one registry). Each backend
+// names its method module: its precondition, per-joint data and double-precision
+// reference, which the conformance test compares every registered backend with.
 //
 // Lifecycle: prepare() once per character (load-time conversion; may allocate), then
 // skin() per frame (no allocation). Every backend, GPU ones included, can write deformed
@@ -21,21 +24,22 @@
 #include "core/character.h"
 #include "core/pose.h"
 #include "core/report.h"
+#include "core/skinning/method_module.h"
 
 namespace core {
 
-enum class SkinningMethod { Rigid, LinearBlend, DualQuaternion };
 enum class SkinningDevice { Cpu, Gpu };
 
-const char* toString(SkinningMethod method);
 const char* toString(SkinningDevice device);
 
 struct BackendInfo {
     std::string name;         // stable identifier used on command lines, e.g. "cpu-lbs-seed"
     std::string label;        // for menus, e.g. "CPU linear blend (seed formula)"
-    SkinningMethod method = SkinningMethod::LinearBlend;
+    const MethodModule* module = nullptr;  // the method it computes (never null once registered)
     SkinningDevice device = SkinningDevice::Cpu;
     std::string description;  // one sentence for tooltips and `skinspect-cli backends`
+
+    SkinningMethod method() const { return module->family; }
 };
 
 class SkinningBackend {
@@ -75,6 +79,11 @@ public:
         return 0;
     }
 
+    // Vertices of the last skin() / deformInPlace() whose method fell back to a simpler
+    // one (dual quaternion skinning: a blend with a near-zero real part, done by linear
+    // blend instead). 0 for methods without a fallback and for backends that cannot count.
+    virtual std::size_t lastFallbackCount() const { return 0; }
+
     // The SIMD instruction set the backend's kernel runs with on this machine, e.g.
     // "AVX3", "AVX2", "SSE4", "SSE2", "scalar"; "" for GPU backends.
     virtual std::string simdTarget() const { return "scalar"; }
@@ -84,7 +93,7 @@ class BackendRegistry {
 public:
     using Factory = std::function<std::unique_ptr<SkinningBackend>()>;
 
-    // Adds a backend; a name already present is a programmer error.
+    // Adds a backend; a name already present or a missing module is a programmer error.
     void add(BackendInfo info, Factory factory);
     // In registration order.
     std::vector<BackendInfo> list() const;
@@ -101,8 +110,9 @@ private:
     std::vector<Entry> m_entries;
 };
 
-// Registers, in this order, cpu-rigid, cpu-lbs-seed (SIMD), cpu-lbs-seed-scalar,
-// cpu-lbs-palette and cpu-lbs-glm-scalar (cpu_backends.h, palette_backends.h).
+// Registers, in this order, cpu-rigid, cpu-lbs-seed (SIMD), cpu-lbs-seed-scalar
+// (skinning/seed_form.h), cpu-lbs-palette, cpu-lbs-glm-scalar (skinning/lbs_palette.h) and
+// cpu-dqs (skinning/dqs.h): the one list of CPU backends.
 void registerCpuBackends(BackendRegistry& registry);
 
 }  // namespace core

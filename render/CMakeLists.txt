@@ -12,7 +12,7 @@ target_link_libraries(skinspect_render PUBLIC skinspect_core Qt6::Gui Qt6::OpenG
 set(SKIN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
 file(GLOB SKIN_SHADERS CONFIGURE_DEPENDS RELATIVE ${SKIN_SHADER_DIR}
      ${SKIN_SHADER_DIR}/*.vert ${SKIN_SHADER_DIR}/*.frag ${SKIN_SHADER_DIR}/*.geom
-     ${SKIN_SHADER_DIR}/*.comp)
+     ${SKIN_SHADER_DIR}/*.comp ${SKIN_SHADER_DIR}/*.glsl)
 list(TRANSFORM SKIN_SHADERS PREPEND ${SKIN_SHADER_DIR}/)
 # ":/shaders/skinner.vert" etc. (BASE strips the source directory).
 qt_add_resources(skinspect_render "skinspect_shaders" PREFIX "/shaders" BASE ${SKIN_SHADER_DIR}

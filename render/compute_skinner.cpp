@@ -4,8 +4,9 @@
 #include <vector>
 
 #include "render/internal/gl.h"
-#include "render/matrix_palette.h"
+#include "render/joint_block.h"
 #include "render/mesh_buffers.h"
+#include "render/skinner_program.h"
 
 namespace render {
 namespace {
@@ -43,7 +44,7 @@ BindVertex packVertex(const core::SkinnedMesh& mesh, int v) {
 
 }  // namespace
 
-bool ComputeSkinner::create(const core::SkinnedMesh& mesh, int maxJoints, QString* error) {
+bool ComputeSkinner::create(const core::SkinnedMesh& mesh, const QStringList& methodDefines, QString* error) {
     release();
     if (!internal::gl43()) {
         if (error)
@@ -53,10 +54,13 @@ bool ComputeSkinner::create(const core::SkinnedMesh& mesh, int maxJoints, QStrin
     }
     ProgramDesc desc;
     desc.compute.emplace();
-    if (!loadShaderFile(QStringLiteral("skinner.comp"), *desc.compute, error)) return false;
+    if (!loadSkinningShader(QStringLiteral("skinner.comp"), *desc.compute, error)) return false;
     desc.version = 430;
-    desc.defines = {QStringLiteral("MAX_JOINTS %1").arg(maxJoints), QStringLiteral("LOCAL_SIZE %1").arg(kLocalSize)};
+    desc.defines = methodDefines;
+    desc.defines << QStringLiteral("LOCAL_SIZE %1").arg(kLocalSize);
     if (!m_program.build(desc, error)) return false;
+    m_program.bind();
+    m_program.bindUniformBlock("Joints", kJointBlockBinding);
     m_vertexCountLocation = m_program.uniformLocation("u_vertexCount");
     m_withNormalsLocation = m_program.uniformLocation("u_withNormals");
     m_vertexCount = mesh.vertexCount();

@@ -1,7 +1,8 @@
 #pragma once
-// render::ComputeSkinner: gpu-lbs-compute's pass. shaders/skinner.comp reads the bind
-// positions, normals, joints and weights from a shader storage buffer this class owns, the
-// matrices from a MatrixPalette bound at kPaletteBlockBinding, and writes the deformed
+// render::ComputeSkinner: the pass of the compute backends (render/gpu_methods.h).
+// shaders/skinner.comp reads the bind positions, normals, joints and weights from a shader
+// storage buffer this class owns, the method's per-joint data from a JointBlock bound at
+// kJointBlockBinding, runs the method of shaders/skinning.glsl and writes the deformed
 // positions and normals into a caller's buffer laid out like MeshBuffers::deformedBuffer()
 // (vertexCount positions, then vertexCount normals, 3 floats each), which the draw then
 // reads as vertex attributes: no CPU round trip.
@@ -24,15 +25,16 @@ public:
     static constexpr int kLocalSize = 64;
 
     // Uploads `mesh` (its kGpuInfluences largest slots, like MeshBuffers) and builds the
-    // compute program for a palette of `maxJoints` (MatrixPalette::capacity()). False with
-    // *error ("needs OpenGL 4.3 compute shaders; this context is 3.3", a compile log, ...).
-    bool create(const core::SkinnedMesh& mesh, int maxJoints, QString* error);
+    // compute program with `methodDefines` (the method's #define plus JointBlock::defines()).
+    // False with *error ("needs OpenGL 4.3 compute shaders; this context is 3.3", a compile
+    // log, ...).
+    bool create(const core::SkinnedMesh& mesh, const QStringList& methodDefines, QString* error);
     void release();
     bool isCreated() const { return m_input.isCreated() && m_program.isLinked(); }
     int vertexCount() const { return m_vertexCount; }
 
     // Deforms every vertex into `output` (at least 6 * vertexCount() floats; positions only
-    // when withNormals is false) with the palette bound at kPaletteBlockBinding, then
+    // when withNormals is false) with the joint data bound at kJointBlockBinding, then
     // issues glMemoryBarrier(barriers): GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT before a draw
     // reads it, GL_BUFFER_UPDATE_BARRIER_BIT before reading it back. Returns immediately
     // (the GPU runs asynchronously). False when not created or no 4.3 context is current.

@@ -1,43 +1,76 @@
 #pragma once
-// The GPU skinning backends, registered in the same core::BackendRegistry as the CPU ones:
-//   gpu-lbs-seed     the lab's vertex shader (shaders/skinner.vert, GPU_SKINNING): linear
-//                    blend with the seed formula, normals deformed on the GPU (question 10).
-//   gpu-lbs-palette  the same vertex shader with PALETTE_SKINNING: per-joint matrices
-//                    pose * inverse(bind) blended by weight, applied to the bind position
-//                    and normal (render/matrix_palette.h). Needs a bind residual ~0.
-//   gpu-lbs-compute  shaders/skinner.comp: the palette formula in a compute shader writing
-//                    the buffer the draw reads as vertex attributes. Needs OpenGL 4.3 and a
-//                    bind residual ~0.
+// The GPU skinning backends (one per row of render/gpu_methods.h), registered in the same
+// core::BackendRegistry as the CPU ones. render::allBackends() is that one registry: what
+// the application, the command line and the tests create every backend from.
 //
 // As core::SkinningBackend (export, picking, tests, benchmarks) these backends need a
-// CURRENT OpenGL context (3.3; 4.3 for compute), on the thread that calls them: prepare()
-// creates their GL objects in it and fails with a clear message without one (or when the
-// method cannot deform the character: render/gpu_deformer.h, checkGpuMethod()); skin()
-// deforms and reads the result back (waiting for the GPU: transform feedback for the
-// vertex-shader backends, the output buffer for compute); deformInPlace() runs the
-// skinning pass only and waits with glFinish (what benchmarks time). Both return false
-// when no context, or one not sharing with prepare()'s, is current. Destroy them with that
-// context current. render::Renderer draws GPU backends itself from its own buffers (no
-// read-back).
+// CURRENT OpenGL context (3.3; 4.3 for compute rows), on the thread that calls them:
+// prepare() creates their GL objects in it and fails with a clear message without one (or
+// when the method cannot deform the character: checkGpuMethod()); skin() deforms and reads
+// the result back (waiting for the GPU: transform feedback for the vertex-shader rows, the
+// output buffer for compute rows); deformInPlace() runs the skinning pass only and waits
+// with glFinish (what benchmarks time). Both return false when no context, or one not
+// sharing with prepare()'s, is current. Destroy them with that context current.
+// render::Renderer draws them from its own buffers, through prepareForDrawing() and
+// deformer() (no read-back).
 
+#include <QPointer>
+#include <QString>
 #include <memory>
 
 #include "core/skinning_backend.h"
+#include "render/feedback_readback.h"
+#include "render/gpu_deformer.h"
+#include "render/gpu_methods.h"
+#include "render/mesh_buffers.h"
+#include "render/shader_program.h"
+
+class QOpenGLContext;
 
 namespace render {
 
-inline constexpr const char* kGpuLbsSeed = "gpu-lbs-seed";
-inline constexpr const char* kGpuLbsPalette = "gpu-lbs-palette";
-inline constexpr const char* kGpuLbsCompute = "gpu-lbs-compute";
+class GpuSkinningBackend final : public core::SkinningBackend {
+public:
+    explicit GpuSkinningBackend(const GpuMethodRow& row) : m_row(row) {}
+    ~GpuSkinningBackend() override;
 
-std::unique_ptr<core::SkinningBackend> makeGpuLbsSeedBackend();
-std::unique_ptr<core::SkinningBackend> makeGpuLbsPaletteBackend();
-std::unique_ptr<core::SkinningBackend> makeGpuLbsComputeBackend();
+    const core::BackendInfo& info() const override { return m_row.info; }
+    const GpuMethodRow& row() const { return m_row; }
+    std::string simdTarget() const override { return ""; }
 
-// Adds gpu-lbs-seed, gpu-lbs-palette and gpu-lbs-compute to `registry`, in that order.
+    bool prepare(const core::Character& character, core::Report& report) override;
+    bool skin(const core::Pose& pose, std::span<glm::vec3> positions,
+              std::span<glm::vec3> normals) override;
+    bool deformInPlace(const core::Pose& pose, bool withNormals) override;
+
+    // Prepares only the deformer (no read-back objects): what a renderer that draws this
+    // backend from its own mesh buffers needs. False with *error as prepare().
+    bool prepareForDrawing(const core::Character& character, QString* error);
+    const GpuDeformer& deformer() const { return m_deformer; }
+    GpuDeformer& deformer() { return m_deformer; }
+
+private:
+    bool prepareGl(const core::Character& character, bool withReadback, QString* error);
+    bool contextUsable() const;
+    void releaseGl();
+
+    const GpuMethodRow& m_row;
+    QPointer<QOpenGLContext> m_context;
+    GpuDeformer m_deformer;
+    int m_vertexCount = 0;
+    bool m_readbackReady = false;
+    // Vertex-shader rows: the mesh, the skinner's feedback variant and the capture buffer.
+    MeshBuffers m_mesh;
+    ShaderProgram m_program;
+    FeedbackReadback m_readback;
+    // Compute rows: the output buffer (positions, then normals).
+    Buffer m_output;
+};
+
+// Adds one backend per row of gpuMethodRows() to `registry`, in that order.
 void registerGpuBackends(core::BackendRegistry& registry);
 
-// A registry with the core's CPU backends then the GPU ones.
-core::BackendRegistry allBackends();
+// The application's one registry: the core's CPU backends, then the GPU ones. Built once.
+const core::BackendRegistry& allBackends();
 
 }  // namespace render

@@ -1,20 +1,18 @@
 #pragma once
-// render::JointBlock: the per-frame joint data of the GPU skinner as one std140 uniform
-// block (shaders/skinner.vert, block "Joints"):
-//     vec4 u_jointPos[MAX_JOINTS];   xyz = posed world position p_j
-//     vec4 u_jointRot[MAX_JOINTS];   posed world orientation q_j (x, y, z, w)
-//     vec4 u_normalRot[MAX_JOINTS];  q_j * conj(q_bind_j), rotates bind normals
-// A uniform block is one glBufferSubData per frame instead of three glUniform4fv calls, and
-// it is what GL 3.3 guarantees (16 KiB: 341 joints). MAX_JOINTS is the capacity rounded up
-// to a multiple of 64, passed to the shader as a #define.
+// render::JointBlock: a skinning method's per-joint data on the GPU, as one std140 uniform
+// block ("Joints" in shaders/skinning.glsl):
+//     vec4 u_joints[JOINT_VEC4S * MAX_JOINTS];
+// JOINT_VEC4S = the module's floatsPerJoint / 4. update() copies the module's array
+// (core::MethodModule::computeJointData) into it as it is: the core layouts are vec4-aligned,
+// so std140 packing is a plain copy, never a rebuild. One glBufferSubData per frame, and
+// what GL 3.3 guarantees (16 KiB: 256 joints of 64-byte matrices). MAX_JOINTS is the joint
+// count rounded up to a multiple of 64; the slots past the joint count stay zero, so a stray
+// index on a zero-weight slot adds nothing.
 
 #include <QString>
-#include <glm/gtc/quaternion.hpp>
-#include <glm/vec4.hpp>
+#include <QStringList>
 #include <span>
-#include <vector>
 
-#include "core/pose.h"
 #include "render/gl_buffer.h"
 
 namespace render {
@@ -26,26 +24,27 @@ public:
     // Capacity used for `jointCount` joints (a multiple of 64, >= 64).
     static int capacityFor(int jointCount);
 
-    // Creates the buffer for `jointCount` joints (context current). False with *error when
-    // the block would exceed GL_MAX_UNIFORM_BLOCK_SIZE.
-    bool create(int jointCount, QString* error);
+    // Creates the zeroed buffer for `jointCount` joints of `floatsPerJoint` floats (a
+    // multiple of 4) with the context current. False with *error when the block would exceed
+    // GL_MAX_UNIFORM_BLOCK_SIZE or no context is current.
+    bool create(int jointCount, int floatsPerJoint, QString* error);
     void release();
     bool isCreated() const { return m_buffer.isCreated(); }
     int capacity() const { return m_capacity; }
-    // "MAX_JOINTS <capacity>", the define the skinner must be compiled with.
-    QString define() const;
+    // {"MAX_JOINTS <capacity>", "JOINT_VEC4S <floatsPerJoint / 4>"}: what the shaders need.
+    QStringList defines() const;
 
-    // Writes the pose and the normal rotations (both jointCount entries) and uploads them.
-    // Allocates nothing.
-    void update(const core::Pose& pose, std::span<const glm::quat> normalRotations);
+    // Uploads `jointData` (jointCount * floatsPerJoint floats) at the start of the block.
+    // False, uploading nothing, for another size. Allocates nothing.
+    bool update(std::span<const float> jointData);
     // Binds the buffer to kJointBlockBinding.
     void bind() const;
 
 private:
     Buffer m_buffer;
-    std::vector<glm::vec4> m_data;  // 3 * capacity, reused every frame
     int m_capacity = 0;
     int m_jointCount = 0;
+    int m_floatsPerJoint = 0;
 };
 
 }  // namespace render

@@ -8,7 +8,7 @@
 #include <QOpenGLFramebufferObject>
 #include <vector>
 
-#include "core/cpu_backends.h"
+#include "core/skinning/seed_form.h"
 #include "render/context_format.h"
 #include "render/internal/gl.h"
 #include "render/renderer.h"

@@ -5,7 +5,6 @@
 #include <QSurface>
 #include <algorithm>
 
-#include "core/skinning_job.h"
 #include "render/gpu_backends.h"
 #include "render/internal/gl.h"
 
@@ -44,15 +43,12 @@ bool Renderer::initialize(QString* error) {
     cleanup();
     m_texture.create(checkerImage());
     m_timer.create();
-    // Build the default variants now so a broken shader shows at start-up, not mid-session.
-    for (ShaderSkinning skinning : {ShaderSkinning::Seed, ShaderSkinning::Streamed}) {
-        SkinnerVariant v;
-        v.skinning = skinning;
-        if (!program(v)) {
-            if (error) *error = m_error;
-            m_programs.clear();
-            return false;
-        }
+    // Build the streamed variant now so a broken shader shows at start-up, not mid-session
+    // (a GPU backend's variant is built when it is selected).
+    if (!program(SkinnerVariant{})) {
+        if (error) *error = m_error;
+        m_programs.clear();
+        return false;
     }
     m_initialized = true;
     return true;
@@ -62,11 +58,12 @@ void Renderer::cleanup() {
     m_programs.clear();
     m_skeleton.release();
     m_mesh.release();
-    m_gpu.release();
     m_multisample.release();
     m_texture.release();
     m_timer.release();
-    m_cpuBackend.reset();  // CPU backends hold no GL state; destroyed with the rest anyway
+    m_gpuBackend = nullptr;
+    m_backend.reset();  // a GPU backend releases its GL objects in this context
+    m_backendPrepared = false;
     m_initialized = false;
 }
 
@@ -83,51 +80,58 @@ bool Renderer::setCharacter(const core::Character& character, QString* error) {
     // A backend that cannot deform this character (say, the palette on a mesh whose local
     // positions disagree with the bind pose) leaves the character loaded: draw() reports
     // it until setBackend() picks one that can.
-    return setBackend(m_backendName, character, error);
+    if (!m_backend) return true;
+    m_backendPrepared = prepareBackend(*m_backend, character, error);
+    return m_backendPrepared;
 }
 
 void Renderer::clearCharacter() {
     m_mesh.release();
-    m_gpu.release();
     m_skeleton.release();
-    m_cpuBackend.reset();
+    m_backendPrepared = false;
     m_jointCount = 0;
     // Cached programs stay: GPU variants are keyed by MAX_JOINTS, so one built for another
     // joint count is never picked for this character by mistake.
 }
 
+bool Renderer::prepareBackend(core::SkinningBackend& backend, const core::Character& character, QString* error) {
+    if (backend.info().device == core::SkinningDevice::Gpu) {
+        // Drawn from the renderer's own buffers: the deformer only, no read-back objects.
+        auto* gpu = dynamic_cast<GpuSkinningBackend*>(&backend);
+        if (!gpu) {
+            if (error) *error = QStringLiteral("%1: not a drawable GPU backend").arg(QString::fromStdString(backend.info().name));
+            return false;
+        }
+        return gpu->prepareForDrawing(character, error);
+    }
+    core::Report report;
+    if (backend.prepare(character, report)) return true;
+    if (error) *error = QString::fromStdString(report.text());
+    return false;
+}
+
+bool Renderer::setBackend(std::unique_ptr<core::SkinningBackend> backend, const core::Character& character,
+                          QString* error) {
+    if (!backend) {
+        if (error) *error = QStringLiteral("no backend");
+        return false;
+    }
+    if (!prepareBackend(*backend, character, error)) return false;
+    m_backend = std::move(backend);
+    m_gpuBackend = m_backend->info().device == core::SkinningDevice::Gpu
+                       ? static_cast<GpuSkinningBackend*>(m_backend.get())
+                       : nullptr;
+    m_backendPrepared = true;
+    return true;
+}
+
 bool Renderer::setBackend(const std::string& name, const core::Character& character, QString* error) {
-    const core::BackendRegistry registry = allBackends();
-    const core::BackendInfo* info = registry.find(name);
-    if (!info) {
+    std::unique_ptr<core::SkinningBackend> backend = allBackends().create(name);
+    if (!backend) {
         if (error) *error = QStringLiteral("unknown backend '%1'").arg(QString::fromStdString(name));
         return false;
     }
-    if (info->device == core::SkinningDevice::Cpu) {
-        std::unique_ptr<core::SkinningBackend> cpu = registry.create(name);
-        core::Report report;
-        if (!cpu->prepare(character, report)) {
-            if (error) *error = QString::fromStdString(report.text());
-            return false;
-        }
-        m_gpu.release();
-        m_cpuBackend = std::move(cpu);
-        m_backendName = name;
-        return true;
-    }
-    // A GPU backend: the renderer drives its method itself (no read-back), from the same
-    // GpuDeformer the backend's core::SkinningBackend face uses.
-    const std::optional<GpuMethod> method = gpuMethodOf(name);
-    GpuDeformer gpu;
-    QString why;
-    if (!method || !gpu.create(*method, character, &why)) {
-        if (error) *error = QStringLiteral("%1: %2").arg(QString::fromStdString(name), method ? why : QStringLiteral("not drawable"));
-        return false;
-    }
-    m_gpu = std::move(gpu);
-    m_cpuBackend.reset();
-    m_backendName = name;
-    return true;
+    return setBackend(std::move(backend), character, error);
 }
 
 bool Renderer::setTexture(const QImage& image) {
@@ -167,9 +171,9 @@ ShaderProgram* Renderer::program(const SkinnerVariant& variant) {
 bool Renderer::skinFrame(const core::Pose& pose) {
     QElapsedTimer t;
     t.start();
-    if (m_cpuBackend) {
-        if (!m_cpuBackend->skin(pose, m_positions, m_normals)) {
-            m_error = QStringLiteral("backend %1 failed to skin").arg(QString::fromStdString(m_backendName));
+    if (!m_gpuBackend) {
+        if (!m_backend->skin(pose, m_positions, m_normals)) {
+            m_error = QStringLiteral("backend %1 failed to skin").arg(QString::fromStdString(backendName()));
             return false;
         }
         m_stats.skinMs = msSince(t);
@@ -180,8 +184,9 @@ bool Renderer::skinFrame(const core::Pose& pose) {
     }
     // GPU skinning: the CPU part is the joint block or the matrices (one buffer write);
     // compute then fills the stream buffer, ordered before the draw reads it.
-    if (!m_gpu.update(pose) || !m_gpu.dispatch(m_mesh.deformedBuffer(), true, GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT)) {
-        m_error = QStringLiteral("backend %1 failed to skin").arg(QString::fromStdString(m_backendName));
+    GpuDeformer& gpu = m_gpuBackend->deformer();
+    if (!gpu.update(pose) || !gpu.dispatch(m_mesh.deformedBuffer(), true, GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT)) {
+        m_error = QStringLiteral("backend %1 failed to skin").arg(QString::fromStdString(backendName()));
         return false;
     }
     m_stats.skinMs = msSince(t);
@@ -203,14 +208,13 @@ void Renderer::setFrameUniforms(const ShaderProgram& p, const DrawOptions& o, co
 bool Renderer::drawMesh(const DrawOptions& options, const OrbitCamera& camera) {
     auto* f = internal::gl();
     SkinnerVariant variant;
-    variant.skinning = m_cpuBackend ? ShaderSkinning::Streamed : m_gpu.skinnerSkinning();
-    if (variant.skinning != ShaderSkinning::Streamed) variant.maxJoints = m_gpu.maxJoints();
+    if (m_gpuBackend) variant.skinning = m_gpuBackend->deformer().shaderDefines();
     variant.mode = options.mode;
     ShaderProgram* fill = program(variant);
     if (!fill) return false;  // m_error has the compiler's message
     const bool wire = options.mode == DisplayMode::Wireframe;
     setFrameUniforms(*fill, options, camera);
-    if (variant.skinning != ShaderSkinning::Streamed) m_gpu.bindBlocks();
+    if (variant.skinsInShader()) m_gpuBackend->deformer().bindBlocks();
     m_texture.bind(0);
     m_mesh.bind();
     if (wire) {
@@ -266,8 +270,10 @@ bool Renderer::drawCharacter(const core::Pose& pose, const DrawOptions& options,
         m_error = QStringLiteral("pose has %1 joints, the character %2").arg(pose.jointCount()).arg(m_jointCount);
         return false;
     }
-    if (!m_cpuBackend && !m_gpu.isCreated()) {
-        m_error = QStringLiteral("backend %1 is not prepared for this character").arg(QString::fromStdString(m_backendName));
+    if (!m_backend || !m_backendPrepared) {
+        m_error = m_backend ? QStringLiteral("backend %1 is not prepared for this character")
+                                  .arg(QString::fromStdString(backendName()))
+                            : QStringLiteral("no skinning backend selected");
         return false;
     }
     m_error.clear();

@@ -11,10 +11,11 @@
 //
 // Constructing and destroying a Renderer needs no context; every other method except the
 // pure helpers (project...) requires the context it was initialised in to be current.
-// Backends come from render::allBackends(): CPU ones skin on the CPU and stream the result;
-// gpu-lbs-seed and gpu-lbs-palette deform in the vertex shader from the same static
-// buffer; gpu-lbs-compute fills the stream buffer with a compute shader (render/
-// gpu_deformer.h). No GPU backend reads anything back to draw.
+// The renderer takes backend objects (created from a core::BackendRegistry, in practice
+// render::allBackends()) and never looks at their names: CPU backends skin on the CPU and
+// stream the result; GPU backends (render::GpuSkinningBackend) deform in the vertex shader
+// from the same static buffer, or fill the stream buffer with a compute shader, through
+// their GpuDeformer (render/gpu_deformer.h). No GPU backend reads anything back to draw.
 
 #include <QImage>
 #include <QMetaObject>
@@ -30,7 +31,7 @@
 #include "core/skinning_backend.h"
 #include "render/camera.h"
 #include "render/gpu_timer.h"
-#include "render/gpu_deformer.h"
+#include "render/gpu_backends.h"
 #include "render/mesh_buffers.h"
 #include "render/multisample_target.h"
 #include "render/render_options.h"
@@ -67,13 +68,19 @@ public:
     bool setCharacter(const core::Character& character, QString* error);
     void clearCharacter();
     bool hasCharacter() const { return m_mesh.isCreated(); }
-    // Selects a backend by name (render::allBackends()) and prepares it for `character`
-    // (the one given to setCharacter()). False with *error when the name is unknown or the
-    // backend cannot deform the character here (render::checkGpuMethod(): influences, bind
-    // residual, OpenGL 4.3 for compute); the previous backend then stays selected.
+    // Takes `backend` (a new, unprepared one) and prepares it for `character` (the one given
+    // to setCharacter()); setCharacter() prepares it again for a new character. False with
+    // *error when it is null or cannot deform the character here (its method's
+    // precondition, or for a GPU backend checkGpuMethod(): influences, OpenGL 4.3 for
+    // compute); the previous backend then stays selected.
+    bool setBackend(std::unique_ptr<core::SkinningBackend> backend, const core::Character& character,
+                    QString* error);
+    // The same with a new backend of that name from render::allBackends(); false with
+    // *error for an unknown name.
     bool setBackend(const std::string& name, const core::Character& character, QString* error);
-    const std::string& backendName() const { return m_backendName; }
-    bool backendIsGpu() const { return !m_cpuBackend; }
+    // The selected backend's name ("" before the first setBackend()).
+    std::string backendName() const { return m_backend ? m_backend->info().name : std::string(); }
+    bool backendIsGpu() const { return m_gpuBackend != nullptr; }
 
     // Antialiasing: 0 draws straight into the bound framebuffer; N > 1 draws into an
     // N-sample framebuffer of the target's size owned by the renderer and resolves it into
@@ -122,15 +129,17 @@ private:
     QString m_error;
     int m_width = 1, m_height = 1;
 
-    std::string m_backendName = "gpu-lbs-seed";
-    std::unique_ptr<core::SkinningBackend> m_cpuBackend;  // null for a GPU backend
+    bool prepareBackend(core::SkinningBackend& backend, const core::Character& character, QString* error);
+
+    std::unique_ptr<core::SkinningBackend> m_backend;
+    GpuSkinningBackend* m_gpuBackend = nullptr;  // m_backend when it is a GPU one
+    bool m_backendPrepared = false;               // for the current character
     std::vector<glm::vec3> m_positions;  // CPU backend output, vertexCount
     std::vector<glm::vec3> m_normals;
     int m_jointCount = 0;
     int m_samples = 0;
 
     MeshBuffers m_mesh;
-    GpuDeformer m_gpu;  // the GPU backend's state; empty for a CPU backend
     MultisampleTarget m_multisample;
     Texture m_texture;
     SkeletonOverlay m_skeleton;

@@ -1,42 +1,56 @@
 #include "render/skinner_program.h"
 
 #include "render/joint_block.h"
-#include "render/matrix_palette.h"
 
 namespace render {
 
 QStringList skinnerDefines(const SkinnerVariant& variant) {
     QStringList defines;
-    switch (variant.skinning) {
-        case ShaderSkinning::Seed: defines << QStringLiteral("GPU_SKINNING"); break;
-        case ShaderSkinning::Palette: defines << QStringLiteral("PALETTE_SKINNING"); break;
-        case ShaderSkinning::Streamed: break;
-    }
-    if (variant.skinning != ShaderSkinning::Streamed) defines << QStringLiteral("MAX_JOINTS %1").arg(variant.maxJoints);
+    if (variant.skinsInShader()) defines << QStringLiteral("SKIN_IN_SHADER") << variant.skinning;
     switch (variant.mode) {
-        case DisplayMode::Weights: defines << QStringLiteral("MODE_WEIGHTS"); break;
-        case DisplayMode::Dominant: defines << QStringLiteral("MODE_DOMINANT"); break;
-        case DisplayMode::Influences: defines << QStringLiteral("MODE_INFLUENCES"); break;
-        case DisplayMode::WeightError: defines << QStringLiteral("MODE_WEIGHT_ERROR"); break;
+        case DisplayMode::Weights:
+            defines << QStringLiteral("MODE_WEIGHTS");
+            break;
+        case DisplayMode::Dominant:
+            defines << QStringLiteral("MODE_DOMINANT");
+            break;
+        case DisplayMode::Influences:
+            defines << QStringLiteral("MODE_INFLUENCES");
+            break;
+        case DisplayMode::WeightError:
+            defines << QStringLiteral("MODE_WEIGHT_ERROR");
+            break;
         case DisplayMode::Shaded:
-        case DisplayMode::Wireframe: break;  // wireframe = shaded + a WIREFRAME_PASS variant
+        case DisplayMode::Wireframe:
+            break;  // wireframe = shaded + a WIREFRAME_PASS variant
     }
     if (variant.wireframePass) defines << QStringLiteral("WIREFRAME_PASS");
     return defines;
 }
 
+bool loadSkinningShader(const QString& file, ShaderSource& out, QString* error) {
+    ShaderSource library;
+    if (!loadShaderFile(QStringLiteral("skinning.glsl"), library, error) ||
+        !loadShaderFile(file, out, error))
+        return false;
+    out.name = library.name + QStringLiteral(" + ") + out.name;
+    out.text = library.text + QByteArrayLiteral("\n#line 1\n") + out.text;
+    return true;
+}
+
 bool buildSkinnerProgram(const SkinnerVariant& variant, ShaderProgram& program, QString* error) {
     ProgramDesc desc;
-    if (!loadShaderFile(QStringLiteral("skinner.vert"), desc.vertex, error) ||
-        !loadShaderFile(QStringLiteral("skinner.frag"), desc.fragment, error))
+    const bool loaded = variant.skinsInShader()
+                            ? loadSkinningShader(QStringLiteral("skinner.vert"), desc.vertex, error)
+                            : loadShaderFile(QStringLiteral("skinner.vert"), desc.vertex, error);
+    if (!loaded || !loadShaderFile(QStringLiteral("skinner.frag"), desc.fragment, error))
         return false;
     desc.defines = skinnerDefines(variant);
     if (variant.feedback) desc.feedbackVaryings = {"tf_position", "tf_normal"};
     if (!program.build(desc, error)) return false;
     program.bind();
     program.setUniform("u_texture", 0);
-    if (variant.skinning == ShaderSkinning::Seed) program.bindUniformBlock("Joints", kJointBlockBinding);
-    if (variant.skinning == ShaderSkinning::Palette) program.bindUniformBlock("Palette", kPaletteBlockBinding);
+    if (variant.skinsInShader()) program.bindUniformBlock("Joints", kJointBlockBinding);
     return true;
 }
 

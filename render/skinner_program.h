@@ -10,30 +10,31 @@
 
 namespace render {
 
-// Where the vertex shader gets deformed vertices from.
-enum class ShaderSkinning {
-    Streamed,  // attributes 8/9, filled by a CPU backend or the compute skinner
-    Seed,      // GPU_SKINNING: the seed formula from the Joints block (gpu-lbs-seed)
-    Palette,   // PALETTE_SKINNING: blended matrices from the Palette block (gpu-lbs-palette)
-};
-
 struct SkinnerVariant {
-    ShaderSkinning skinning = ShaderSkinning::Seed;
+    // Where the vertex shader gets deformed vertices from: empty for attributes 8/9 (filled
+    // by a CPU backend or a compute skinner), else the method's #defines
+    // (GpuDeformer::shaderDefines(): the method's define, MAX_JOINTS, JOINT_VEC4S), which
+    // make it deform in the shader with shaders/skinning.glsl.
+    QStringList skinning;
     DisplayMode mode = DisplayMode::Shaded;
     bool wireframePass = false;  // WIREFRAME_PASS: flat edge colour
     bool feedback = false;       // link with the transform feedback varyings
-    int maxJoints = 64;          // MAX_JOINTS (Seed and Palette only)
 
+    bool skinsInShader() const { return !skinning.isEmpty(); }
     friend bool operator==(const SkinnerVariant&, const SkinnerVariant&) = default;
 };
 
-// The #define lines of `variant`, e.g. {"GPU_SKINNING", "MAX_JOINTS 64", "MODE_WEIGHTS"}.
+// The #define lines of `variant`, e.g. {"SKIN_IN_SHADER", "SEED_SKINNING", "MAX_JOINTS 64",
+// "JOINT_VEC4S 3", "MODE_WEIGHTS"}.
 QStringList skinnerDefines(const SkinnerVariant& variant);
 
+// Loads shaders/skinning.glsl followed by `file` (skinner.vert or skinner.comp) as one
+// source; "#line 1" between them keeps compiler messages on `file`'s own line numbers.
+bool loadSkinningShader(const QString& file, ShaderSource& out, QString* error);
+
 // Loads skinner.vert/.frag and builds `variant` into `program` (context current). The
-// uniform block, when there is one, is bound to kJointBlockBinding (Joints) or
-// kPaletteBlockBinding (Palette) and u_texture to unit 0. False with *error naming the
-// file, the variant and the compiler log.
+// Joints block, when there is one, is bound to kJointBlockBinding and u_texture to unit 0.
+// False with *error naming the file, the variant and the compiler log.
 bool buildSkinnerProgram(const SkinnerVariant& variant, ShaderProgram& program, QString* error);
 
 }  // namespace render

@@ -51,6 +51,20 @@ if(TARGET skinspect_render)
     set_tests_properties(render.cli_render PROPERTIES LABELS "render;gl")
 endif()
 
+# The conformance test: every registered backend against its method's reference, on the
+# shipped clips and (with import/) on assimp-testmodels.
+if(TARGET skinspect_render)
+    skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_backend_conformance.cpp skinspect_render)
+    set_tests_properties(render.backend_conformance PROPERTIES LABELS "render;gl")
+    if(TARGET skinspect_import)
+        target_link_libraries(tst_backend_conformance PRIVATE skinspect_import)
+        target_compile_definitions(tst_backend_conformance PRIVATE SKIN_HAVE_IMPORT=1
+                                   SKIN_ASSIMP_MODELS_DIR="/usr/share/assimp/models")
+    else()
+        target_compile_definitions(tst_backend_conformance PRIVATE SKIN_HAVE_IMPORT=0)
+    endif()
+endif()
+
 # ui: the Session and the models need no display (label ui); the main window tests drive
 # the real window with QTest input events and need one (labels ui;gl, xvfb-run in CI).
 if(TARGET skinspect_ui)

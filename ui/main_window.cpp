@@ -57,8 +57,7 @@ bool isKnownFile(const QString& path) {
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), m_session(new Session(this)), m_viewport(new ViewportWidget(m_session)) {
     setObjectName(QStringLiteral("mainWindow"));
-    render::registerGpuBackends(m_session->backends());
-    if (m_session->backends().find(render::kGpuLbsSeed)) m_session->setBackendName(render::kGpuLbsSeed);
+    m_session->setBackendName(QStringLiteral("gpu-lbs-seed"));
     setCentralWidget(m_viewport);
     setAcceptDrops(true);
     setDockNestingEnabled(true);

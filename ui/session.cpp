@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/gpu_backends.h"
 #include "ui/internal/format.h"
 #include "ui/internal/import_loading.h"
 #include "ui/internal/loading.h"
@@ -29,7 +30,6 @@ QString describeCharacter(const core::Character& character) {
 }
 
 Session::Session(QObject* parent) : QObject(parent) {
-    core::registerCpuBackends(m_backends);
     m_backendName = QStringLiteral("cpu-lbs-seed");
     m_clock.start();
     m_playTimer.setInterval(kPlayTimerMs);
@@ -41,6 +41,8 @@ Session::~Session() {
     // Let running imports stop early; their results are dropped with the watchers.
     for (const auto& control : m_controls) control->cancel.store(true);
 }
+
+const core::BackendRegistry& Session::backends() const { return render::allBackends(); }
 
 double Session::now() const {
     if (m_wallClock) return m_wallClock();
@@ -379,14 +381,14 @@ void Session::prepareCpuBackend() {
     m_deformedDirty = true;
     if (!m_character) return;
     // The CPU twin of the chosen backend: same method, so picking and export match the image.
-    const core::BackendInfo* chosen = m_backends.find(m_backendName.toStdString());
+    const core::BackendInfo* chosen = backends().find(m_backendName.toStdString());
     std::string name = "cpu-lbs-seed";
-    for (const core::BackendInfo& info : m_backends.list())
-        if (chosen && info.device == core::SkinningDevice::Cpu && info.method == chosen->method) {
+    for (const core::BackendInfo& info : backends().list())
+        if (chosen && info.device == core::SkinningDevice::Cpu && info.module == chosen->module) {
             name = info.name;
             break;
         }
-    m_cpuBackend = m_backends.create(name);
+    m_cpuBackend = backends().create(name);
     core::Report report;
     if (m_cpuBackend && !m_cpuBackend->prepare(*m_character, report)) m_cpuBackend.reset();
 }
@@ -457,7 +459,7 @@ void Session::setSkeletonVisible(bool visible) {
 }
 
 void Session::setBackendName(const QString& name) {
-    if (name == m_backendName || !m_backends.find(name.toStdString())) return;
+    if (name == m_backendName || !backends().find(name.toStdString())) return;
     m_backendName = name;
     prepareCpuBackend();
     emit backendNameChanged(name);

@@ -128,8 +128,8 @@ public:
 
     // --- Deformed mesh (CPU, the current backend's method) ---------------------------
     // Vertex positions / normals of the character at the current pose, computed on first
-    // use after a change by the CPU backend of the chosen backend's method (cpu-lbs-seed
-    // for gpu-lbs-seed), so export, picking and the weights panel match the image without
+    // use after a change by the CPU backend of the chosen backend's method module
+    // (cpu-lbs-seed for gpu-lbs-seed, cpu-dqs for gpu-dqs), so export, picking and the weights panel match the image without
     // a GL context. Empty without a character.
     std::span<const glm::vec3> deformedPositions();
     std::span<const glm::vec3> deformedNormals();
@@ -142,10 +142,9 @@ public:
     bool isSkeletonVisible() const { return m_skeletonVisible; }
 
     // --- Backends -------------------------------------------------------------------
-    // The registry every backend is created from: the core's CPU backends are registered
-    // by the constructor; the application adds the GPU ones (render::).
-    core::BackendRegistry& backends() { return m_backends; }
-    const core::BackendRegistry& backends() const { return m_backends; }
+    // The registry every backend is created from: render::allBackends(), the application's
+    // one registry (CPU and GPU backends).
+    const core::BackendRegistry& backends() const;
     QString backendName() const { return m_backendName; }
     bool vsync() const { return m_vsync; }
     // Viewport antialiasing: MSAA samples (0 off, 2, 4, 8), or kAutoAntialiasing for the
@@ -230,7 +229,6 @@ private:
     void ensureDeformed();
     double now() const;
 
-    core::BackendRegistry m_backends;
     std::shared_ptr<const core::Character> m_character;
     QString m_characterPath;
     QImage m_texture;

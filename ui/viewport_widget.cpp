@@ -246,7 +246,8 @@ bool ViewportWidget::syncRenderer() {
     }
     if (m_backendDirty && character) {
         m_backendDirty = false;
-        if (!m_renderer->setBackend(m_session->backendName().toStdString(), *character, &m_error)) return false;
+        const std::string name = m_session->backendName().toStdString();
+        if (!m_renderer->setBackend(m_session->backends().create(name), *character, &m_error)) return false;
     }
     return true;
 }

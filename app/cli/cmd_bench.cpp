@@ -169,16 +169,6 @@ std::string chooseBackends(const core::BackendRegistry& registry, BenchRequest& 
     return {};
 }
 
-core::BackendRegistry backendRegistry() {
-#if SKIN_HAVE_RENDER
-    return render::allBackends();
-#else
-    core::BackendRegistry registry;
-    core::registerCpuBackends(registry);
-    return registry;
-#endif
-}
-
 // Loads the character (default: the shipped one, walking) and its clip.
 std::string loadInputs(const Options& options, std::optional<LoadedCharacter>& loaded,
                        std::vector<core::Animation>& storage, const core::Animation*& clip) {
@@ -244,7 +234,7 @@ int runBench(const std::vector<std::string>& args) {
     const core::Animation* clip = nullptr;
     if (const std::string error = loadInputs(o, loaded, clipStorage, clip); !error.empty()) return fail(error);
 
-    const core::BackendRegistry registry = backendRegistry();
+    const core::BackendRegistry& registry = backendRegistry();
     if (const std::string error = chooseBackends(registry, request); !error.empty()) return fail(error);
 
     BenchReport report;

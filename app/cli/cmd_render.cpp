@@ -120,7 +120,7 @@ QImage findTexture(const Options& o, const LoadedCharacter& loaded, const std::s
 // Everything of RenderOptions that comes straight from the flags. Empty string on success.
 std::string readRenderOptions(const Options& o, const core::Skeleton& skeleton, render::RenderOptions& r) {
     std::string error;
-    r.backend = o.value("backend").value_or(render::kGpuLbsSeed);
+    r.backend = o.value("backend").value_or("gpu-lbs-seed");
     if (const auto m = o.value("mode")) error = parseMode(*m, skeleton, r.draw);
     if (!error.empty()) return error;
     r.draw.skeleton = o.has("skeleton");

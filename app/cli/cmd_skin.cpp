@@ -30,17 +30,20 @@ int fail(const std::string& message) {
     return 2;
 }
 
-// The CPU backends, plus the GPU ones when the CLI is built with render/.
-core::BackendRegistry backendRegistry() {
-    core::BackendRegistry registry;
-    core::registerCpuBackends(registry);
-#if SKIN_HAVE_RENDER
-    render::registerGpuBackends(registry);
-#endif
-    return registry;
-}
-
 }  // namespace
+
+const core::BackendRegistry& backendRegistry() {
+#if SKIN_HAVE_RENDER
+    return render::allBackends();
+#else
+    static const core::BackendRegistry registry = [] {
+        core::BackendRegistry r;
+        core::registerCpuBackends(r);
+        return r;
+    }();
+    return registry;
+#endif
+}
 
 int runSkin(const std::vector<std::string>& args) {
     const Options o = parseOptions(args, {"mesh", "anim", "clip", "time", "backend", "out"}, {"once", "nearest"});
@@ -56,7 +59,7 @@ int runSkin(const std::vector<std::string>& args) {
     std::string what;
     if (!choosePose(o, *loaded, pose, what, error)) return fail(error);
 
-    const core::BackendRegistry registry = backendRegistry();
+    const core::BackendRegistry& registry = backendRegistry();
     const std::string backendName = o.value("backend").value_or("cpu-lbs-seed");
 #if SKIN_HAVE_RENDER
     // GPU backends skin in the current OpenGL context: make one first (it must outlive the
@@ -83,14 +86,17 @@ int runSkin(const std::vector<std::string>& args) {
         return fail(report.text());
     std::printf("wrote %s: %zu vertices, %s, backend %s\n", o.value("out")->c_str(), count,
                 what.c_str(), backendName.c_str());
+    if (const std::size_t fallbacks = backend->lastFallbackCount())
+        std::printf("note: %zu vertices fell back to linear blend (their %s blend was degenerate)\n", fallbacks,
+                    backend->info().module->label);
     return 0;
 }
 
 int runBackends(const std::vector<std::string>&) {
-    const core::BackendRegistry registry = backendRegistry();
+    const core::BackendRegistry& registry = backendRegistry();
     for (const core::BackendInfo& info : registry.list())
         std::printf("%-16s %-4s %-16s %s\n", info.name.c_str(), core::toString(info.device),
-                    core::toString(info.method), info.description.c_str());
+                    core::toString(info.method()), info.description.c_str());
     return 0;
 }
 

@@ -5,7 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "core/skinning_backend.h"
+
 namespace cli {
+
+// Every backend the CLI can run: render::allBackends() when built with render/, else the
+// core's CPU backends.
+const core::BackendRegistry& backendRegistry();
 
 int runInfo(const std::vector<std::string>& args);
 int runCheck(const std::vector<std::string>& args);

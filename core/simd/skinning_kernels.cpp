@@ -4,7 +4,7 @@
 // broadcast weights) follows the classic matrix-palette CPU skinners such as ozz-animation's
 // SkinningJob. Highway: https://github.com/google/highway (1.0.3).
 //
-// One skinning matrix is 16 floats [c0 | c1 | c2 | t] (palette_skinning.h). On a target of
+// One skinning matrix is 16 floats [c0 | c1 | c2 | t] (skinning/palette_mesh.h). On a target of
 // L float lanes a matrix fills kRegs = 16 / L registers (AVX-512: 1, AVX2: 2, SSE: 4). Per
 // vertex:
 //   B  = sum_k w_k M[j_k]                     (kRegs multiplies / FMAs per influence)

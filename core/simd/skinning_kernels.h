@@ -4,7 +4,7 @@
 // SSSE3, and SCALAR, the portable fallback for SSE2-only machines) and the best one the
 // CPU supports runs. The build never uses -march=native: the binary stays portable x86-64.
 //
-// All matrices use the kMatrixFloats layout of palette_skinning.h (four padded columns,
+// All matrices use the kMatrixFloats layout of skinning/palette_mesh.h (four padded columns,
 // 64 bytes, 64-byte aligned). Kernels deform one vertex range [begin, end) so callers can
 // split a mesh over threads; they write exactly the 3 floats of each output vertex in the
 // range (never past `end`), allocate nothing and keep no state.
@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "core/palette_skinning.h"
+#include "core/skinning/palette_mesh.h"
 #include "core/skinned_mesh.h"
 
 namespace core::simd {
 
-// Inputs and outputs of the palette kernel (palette_skinning.h layouts). Sizes are the
+// Inputs and outputs of the palette kernel (skinning/palette_mesh.h layouts). Sizes are the
 // PaletteMesh's; outputs hold 3 floats per vertex.
 struct PaletteKernelArgs {
     PaletteLayout layout = PaletteLayout::Packed4;

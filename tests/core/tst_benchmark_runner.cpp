@@ -8,7 +8,8 @@
 
 #include "core/benchmark_runner.h"
 #include "core/io/animation_io.h"
-#include "core/reference_skinning.h"
+#include "core/skinning/reference_skinning.h"
+#include "core/skinning/seed_form.h"
 #include "core/skinning_backend.h"
 #include "test_fixtures.h"
 #include "csv_fields.h"
@@ -65,7 +66,7 @@ private:
 
 void addFake(BackendRegistry& registry, const std::string& name, FakeLog& log,
              FakeBackend::Fail fail = FakeBackend::Fail::Never) {
-    BackendInfo info{name, name, SkinningMethod::LinearBlend, SkinningDevice::Cpu, "fake"};
+    BackendInfo info{name, name, &kLbsSeedMethod, SkinningDevice::Cpu, "fake"};
     registry.add(info, [info, &log, fail] { return std::make_unique<FakeBackend>(info, log, fail); });
 }
 

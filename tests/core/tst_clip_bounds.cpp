@@ -4,7 +4,7 @@
 
 #include "core/clip_bounds.h"
 #include "core/io/animation_io.h"
-#include "core/reference_skinning.h"
+#include "core/skinning/reference_skinning.h"
 #include "test_config.h"
 
 namespace {

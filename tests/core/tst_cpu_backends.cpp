@@ -4,9 +4,9 @@
 #include <QtTest>
 
 #include "core/benchmark_runner.h"
-#include "core/cpu_backends.h"
+#include "core/skinning/seed_form.h"
 #include "core/io/animation_io.h"
-#include "core/reference_skinning.h"
+#include "core/skinning/reference_skinning.h"
 #include "core/sampling.h"
 #include "core/skinning_backend.h"
 #include "test_fixtures.h"
@@ -65,13 +65,13 @@ void TestCpuBackends::registryListsCpuBackends() {
     registerCpuBackends(registry);
     const std::vector<BackendInfo> list = registry.list();
     const char* const expected[] = {"cpu-rigid", "cpu-lbs-seed", "cpu-lbs-seed-scalar",
-                                    "cpu-lbs-palette", "cpu-lbs-glm-scalar"};
+                                    "cpu-lbs-palette", "cpu-lbs-glm-scalar", "cpu-dqs"};
     QCOMPARE(list.size(), std::size(expected));
     for (size_t i = 0; i < list.size(); ++i) {
         QCOMPARE(QString::fromStdString(list[i].name), QString(expected[i]));
         QVERIFY(list[i].device == SkinningDevice::Cpu);
         QVERIFY(!list[i].label.empty() && !list[i].description.empty());
-        QVERIFY(list[i].method == (i == 0 ? SkinningMethod::Rigid : SkinningMethod::LinearBlend));
+        QVERIFY(list[i].method() == (i == 0 ? SkinningMethod::Rigid : i == 5 ? SkinningMethod::DualQuaternion : SkinningMethod::LinearBlend));
     }
     QCOMPARE(QString(kBaselineBackend), QString(expected[4]));
     QVERIFY(registry.find("cpu-lbs-seed") != nullptr);

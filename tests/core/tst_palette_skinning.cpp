@@ -1,4 +1,4 @@
-// The palette form (palette_skinning.h) and the fast CPU backends on it and on the seed
+// The palette form (skinning/palette_mesh.h) and the fast CPU backends on it and on the seed
 // data: validity first (prepare refuses characters the palette form cannot represent, skin
 // refuses bad calls), then agreement with the double-precision reference on every shipped
 // animation under every SIMD target this machine runs, on odd vertex counts, 1..8
@@ -8,11 +8,11 @@
 
 #include <thread>
 
-#include "core/cpu_backends.h"
+#include "core/skinning/seed_form.h"
 #include "core/io/animation_io.h"
-#include "core/palette_skinning.h"
+#include "core/skinning/palette_mesh.h"
 #include "core/quaternion.h"
-#include "core/reference_skinning.h"
+#include "core/skinning/reference_skinning.h"
 #include "core/sampling.h"
 #include "core/simd/skinning_kernels.h"
 #include "test_fixtures.h"
@@ -186,7 +186,7 @@ void TestPaletteSkinning::prepareRefusesLargeBindResidual() {
     QVERIFY(report.hasErrors());
     QVERIFY2(QString::fromStdString(report.firstError()).contains("bind residual"),
              report.text().c_str());
-    QVERIFY(perInfluenceBindResidual(arm) > 0.04);
+    QVERIFY(perInfluenceBindResidual(arm.mesh, arm.bindPose) > 0.04);
     // The seed backends do not need the bind positions and still prepare.
     Report seedReport;
     QVERIFY(create("cpu-lbs-seed")->prepare(arm, seedReport));

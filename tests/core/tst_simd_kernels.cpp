@@ -5,9 +5,11 @@
 
 #include <QtTest>
 
-#include "core/palette_skinning.h"
+#include "core/skinning/lbs_palette.h"
+#include "core/skinning/palette_mesh.h"
+#include "core/skinning/seed_form.h"
 #include "core/quaternion.h"
-#include "core/reference_skinning.h"
+#include "core/skinning/reference_skinning.h"
 #include "core/simd/skinning_kernels.h"
 #include "test_fixtures.h"
 
@@ -93,7 +95,7 @@ void TestSimdKernels::paletteRangesWriteOnlyTheirVertices() {
     QVERIFY2(mesh, report.text().c_str());
     const Pose pose = fixtures::randomPose(rng, joints);
     simd::AlignedVector<float> matrices(size_t(joints) * kMatrixFloats);
-    QVERIFY(computeSkinningMatrices(*mesh, pose, matrices));
+    QVERIFY(computePaletteJointData(c.bindPose, pose, matrices));
     const size_t n = size_t(mesh->vertexCount);
     const std::pair<size_t, size_t> ranges[] = {{0, n}, {0, 1}, {3, 4}, {1, 6}, {5, 22}, {7, 60}, {13, n}};
     for (const simd::KernelTarget& t : simd::availableKernelTargets()) {

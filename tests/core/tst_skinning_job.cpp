@@ -6,7 +6,9 @@
 #include <glm/gtc/quaternion.hpp>
 #include <random>
 
-#include "core/skinning_job.h"
+#include "core/pose.h"
+#include "core/skinning/seed_form.h"
+#include "core/skinning/skinning_job.h"
 
 using namespace core;
 
@@ -17,11 +19,21 @@ const glm::quat kRotZ90 = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 0, 1)
 
 // One vertex on two joints (hand-computed expectations in the tests below):
 // joint 0 at (1,0,0) unrotated, joint 1 at (0,2,0) rotated 90 deg about +Z.
+// One seed joint record [p 1 | q | d] written out by hand (seed_form.h layout).
+void appendJoint(std::vector<float>& out, const glm::vec3& p, const glm::quat& q, const glm::quat& d) {
+    out.insert(out.end(), {p.x, p.y, p.z, 1.0f, q.x, q.y, q.z, q.w, d.x, d.y, d.z, d.w});
+}
+
+std::vector<float> twoJoints() {
+    std::vector<float> joints;
+    appendJoint(joints, {1, 0, 0}, kIdentity, kIdentity);  // the bind pose is the identity,
+    appendJoint(joints, {0, 2, 0}, kRotZ90, kRotZ90);      // so d = q
+    return joints;
+}
+
 struct TwoJointCase {
     std::vector<Influence> influences{{0, 0.25f, {0, 1, 0}}, {1, 0.75f, {1, 0, 0}}};
-    std::vector<glm::vec3> jointPositions{{1, 0, 0}, {0, 2, 0}};
-    std::vector<glm::quat> jointOrientations{kIdentity, kRotZ90};
-    std::vector<glm::quat> normalRotations{kIdentity, kRotZ90};  // bind pose is identity
+    std::vector<float> joints = twoJoints();
     std::vector<glm::vec3> bindNormals{{1, 0, 0}};
     std::vector<glm::vec3> positions{glm::vec3(0)};
     std::vector<glm::vec3> normals{glm::vec3(0)};
@@ -30,9 +42,7 @@ struct TwoJointCase {
         SeedLbsJob job;
         job.influencesPerVertex = 2;
         job.influences = influences;
-        job.jointPositions = jointPositions;
-        job.jointOrientations = jointOrientations;
-        job.normalRotations = normalRotations;
+        job.joints = joints;
         job.bindNormals = bindNormals;
         job.outPositions = positions;
         job.outNormals = normals;
@@ -55,7 +65,7 @@ private slots:
     void seedWithoutNormals();
     void paddingSlotsIgnored();
     void rigidUsesDominantSlot();
-    void normalRotations();
+    void seedJointRecords();
 };
 
 void TestSkinningJob::validate_data() {
@@ -63,7 +73,7 @@ void TestSkinningJob::validate_data() {
     QTest::addColumn<bool>("valid");
     QTest::newRow("complete") << 0 << true;
     QTest::newRow("influences-short") << 1 << false;
-    QTest::newRow("joint-spans-differ") << 2 << false;
+    QTest::newRow("joints-not-whole-records") << 2 << false;
     QTest::newRow("normals-without-bind-normals") << 3 << false;
     QTest::newRow("no-normals-is-fine") << 4 << true;
     QTest::newRow("zero-influences-per-vertex") << 5 << false;
@@ -76,7 +86,7 @@ void TestSkinningJob::validate() {
     SeedLbsJob job = c.seedJob();
     switch (breakage) {
         case 1: job.influences = job.influences.first(1); break;
-        case 2: job.jointOrientations = job.jointOrientations.first(1); break;
+        case 2: job.joints = job.joints.first(kSeedJointFloats + 5); break;
         case 3: job.bindNormals = {}; break;
         case 4: job.outNormals = {}; break;
         case 5: job.influencesPerVertex = 0; break;
@@ -124,9 +134,7 @@ void TestSkinningJob::rigidUsesDominantSlot() {
     job.influencesPerVertex = 2;
     job.influences = c.influences;
     job.dominantSlots = dominant;
-    job.jointPositions = c.jointPositions;
-    job.jointOrientations = c.jointOrientations;
-    job.normalRotations = c.normalRotations;
+    job.joints = c.joints;
     job.bindNormals = c.bindNormals;
     job.outPositions = c.positions;
     job.outNormals = c.normals;
@@ -137,17 +145,25 @@ void TestSkinningJob::rigidUsesDominantSlot() {
     QVERIFY(!job.validate());
 }
 
-void TestSkinningJob::normalRotations() {
-    const std::vector<glm::quat> pose{kRotZ90, kRotZ90};
-    const std::vector<glm::quat> bind{kIdentity, kRotZ90};
-    std::vector<glm::quat> out(2);
-    QVERIFY(computeNormalRotations(pose, bind, out));
-    // Joint 0 moved by 90 deg about Z from its bind; joint 1 did not move.
-    const glm::vec3 x0 = out[0] * glm::vec3(1, 0, 0), x1 = out[1] * glm::vec3(1, 0, 0);
-    QVERIFY(near(x0, {0, 1, 0}));
-    QVERIFY(near(x1, {1, 0, 0}));
-    std::vector<glm::quat> tooSmall(1);
-    QVERIFY(!computeNormalRotations(pose, bind, tooSmall));
+void TestSkinningJob::seedJointRecords() {
+    Pose pose(2), bind(2);
+    pose.orientations = {kRotZ90, kRotZ90};
+    pose.positions = {{1, 2, 3}, {4, 5, 6}};
+    bind.orientations = {kIdentity, kRotZ90};
+    std::vector<float> out(2 * kSeedJointFloats);
+    QVERIFY(computeSeedJointData(bind, pose, out));
+    // Positions with w = 1, then the orientations as they are.
+    QCOMPARE(out[0], 1.0f);
+    QCOMPARE(out[kSeedJointFloats + 2], 6.0f);
+    QCOMPARE(out[3], 1.0f);
+    QCOMPARE(out[kSeedOrientationOffset + 3], kRotZ90.w);
+    // d: joint 0 moved by 90 deg about Z from its bind (d = Rz90), joint 1 did not (d = 1).
+    const float* d0 = &out[kSeedNormalRotationOffset];
+    const float* d1 = &out[kSeedJointFloats + kSeedNormalRotationOffset];
+    QVERIFY(near(glm::quat(d0[3], d0[0], d0[1], d0[2]) * glm::vec3(1, 0, 0), {0, 1, 0}));
+    QVERIFY(near(glm::quat(d1[3], d1[0], d1[1], d1[2]) * glm::vec3(1, 0, 0), {1, 0, 0}));
+    std::vector<float> tooSmall(kSeedJointFloats);
+    QVERIFY(!computeSeedJointData(bind, pose, tooSmall));
 }
 
 QTEST_APPLESS_MAIN(TestSkinningJob)

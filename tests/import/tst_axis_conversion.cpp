@@ -8,7 +8,7 @@
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 
-#include "core/reference_skinning.h"
+#include "core/skinning/reference_skinning.h"
 #include "import/import_scene.h"
 #include "import/isolated_import.h"
 

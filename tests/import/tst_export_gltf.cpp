@@ -6,7 +6,7 @@
 #include <map>
 
 #include "core/io/animation_io.h"
-#include "core/reference_skinning.h"
+#include "core/skinning/reference_skinning.h"
 #include "core/sampling.h"
 #include "import/export_gltf.h"
 #include "import/import_scene.h"

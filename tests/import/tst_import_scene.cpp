@@ -10,7 +10,7 @@
 #include <cmath>
 #include <set>
 
-#include "core/reference_skinning.h"
+#include "core/skinning/reference_skinning.h"
 #include "import/assimp_reference.h"
 #include "import/import_scene.h"
 

@@ -12,6 +12,8 @@
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QtTest>
+
+#include "render/gpu_methods.h"
 #include <cstdlib>
 
 #include "render/offscreen.h"
@@ -51,10 +53,11 @@ inline void preparePlatform() {
 #define SKIN_REQUIRE_COMPUTE_FOR(backend)                                                       \
     do {                                                                                        \
         QOpenGLContext* ctx_ = QOpenGLContext::currentContext();                                \
-        if (QString(backend) == "gpu-lbs-compute" && ctx_ && ctx_->format().version() < qMakePair(4, 3)) { \
+        const render::GpuMethodRow* row_ = render::findGpuMethodRow(QString(backend).toStdString()); \
+        if (row_ && row_->glVersion >= 43 && ctx_ && ctx_->format().version() < qMakePair(4, 3)) { \
             const QByteArray renderer_(reinterpret_cast<const char*>(ctx_->functions()->glGetString(GL_RENDERER))); \
             if (renderer_.contains("llvmpipe")) QFAIL("llvmpipe without OpenGL 4.3: the 4.3 request failed"); \
-            QSKIP(qPrintable("gpu-lbs-compute needs OpenGL 4.3; this driver (" + renderer_ + ") gives less")); \
+            QSKIP(qPrintable(QString(backend) + " needs OpenGL 4.3; this driver (" + renderer_ + ") gives less")); \
         }                                                                                       \
     } while (0)
 

@@ -8,12 +8,13 @@
 #include <QtTest>
 
 #include "core/io/animation_io.h"
-#include "core/reference_skinning.h"
+#include "core/skinning/reference_skinning.h"
 #include "core/sampling.h"
 #include "core/test_fixtures.h"
 #include "gl_test_support.h"
 #include "render/context_format.h"
 #include "render/gpu_backends.h"
+#include "render/gpu_methods.h"
 #include "render/renderer.h"
 #include "test_config.h"
 
@@ -46,23 +47,21 @@ private slots:
         QCOMPARE(got.profile(), QSurfaceFormat::CoreProfile);
     }
 
+    void computeIsRefused_data() { rows(true); }
     void computeIsRefused() {
-        auto compute = render::makeGpuLbsComputeBackend();
+        QFETCH(QString, backend);
+        auto compute = render::allBackends().create(backend.toStdString());
         core::Report report;
         QVERIFY(!compute->prepare(*m_arm, report));
-        QVERIFY2(report.text().find("gpu-lbs-compute: needs OpenGL 4.3 compute shaders; this context is 3.3") !=
-                     std::string::npos,
+        QVERIFY2(report.text().find(backend.toStdString() +
+                                    ": needs OpenGL 4.3 compute shaders; this context is 3.3") != std::string::npos,
                  report.text().c_str());
         std::vector<glm::vec3> p(static_cast<size_t>(m_arm->mesh.vertexCount()));
         QVERIFY(!compute->skin(m_bent, p, {}));
         QVERIFY(!compute->deformInPlace(m_bent, true));
     }
 
-    void vertexShaderBackendsStillWork_data() {
-        QTest::addColumn<QString>("backend");
-        QTest::newRow("gpu-lbs-seed") << "gpu-lbs-seed";
-        QTest::newRow("gpu-lbs-palette") << "gpu-lbs-palette";
-    }
+    void vertexShaderBackendsStillWork_data() { rows(false); }
 
     void vertexShaderBackendsStillWork() {
         QFETCH(QString, backend);
@@ -74,7 +73,7 @@ private slots:
         QVERIFY(gpu->skin(m_bent, p, normals));
         QVERIFY(gpu->deformInPlace(m_bent, true));
         std::vector<glm::dvec3> rp, rn;
-        core::referenceSkinLbs(m_arm->mesh, m_bent, rp, &m_arm->bindPose, &rn);
+        gpu->info().module->reference(*m_arm, m_bent, rp, &rn);
         for (size_t v = 0; v < n; ++v) {
             QVERIFY(glm::length(glm::dvec3(p[v]) - rp[v]) <= 1e-5 * m_arm->mesh.size());
             QVERIFY(glm::length(glm::dvec3(normals[v]) - rn[v]) <= 1e-5);
@@ -86,7 +85,7 @@ private slots:
         QImage image, cpu;
         QString error;
         QVERIFY2(render::renderToImage(*m_arm, m_bent, options, image, &error), qPrintable(error));
-        options.backend = "cpu-lbs-seed";
+        options.backend = cpuTwin(backend.toStdString());
         QVERIFY2(render::renderToImage(*m_arm, m_bent, options, cpu, &error), qPrintable(error));
         QCOMPARE(image.size(), cpu.size());
         int differing = 0;
@@ -103,7 +102,8 @@ private slots:
         render::Renderer renderer;
         QString error;
         QVERIFY2(renderer.initialize(&error), qPrintable(error));
-        QVERIFY2(renderer.setCharacter(*m_arm, &error), qPrintable(error));  // gpu-lbs-seed
+        QVERIFY2(renderer.setBackend("gpu-lbs-seed", *m_arm, &error), qPrintable(error));
+        QVERIFY2(renderer.setCharacter(*m_arm, &error), qPrintable(error));
         QVERIFY(!renderer.setBackend("gpu-lbs-compute", *m_arm, &error));
         QVERIFY2(error.contains("needs OpenGL 4.3 compute shaders; this context is 3.3"), qPrintable(error));
         QCOMPARE(renderer.backendName(), std::string("gpu-lbs-seed"));
@@ -113,6 +113,22 @@ private slots:
     void cleanupTestCase() { m_context.doneCurrent(); }
 
 private:
+    // The GPU backends that need compute shaders (or those that do not).
+    static void rows(bool compute) {
+        QTest::addColumn<QString>("backend");
+        for (const render::GpuMethodRow& row : render::gpuMethodRows())
+            if ((row.stage == render::GpuStage::Compute) == compute)
+                QTest::newRow(row.info.name.c_str()) << QString::fromStdString(row.info.name);
+    }
+
+    // The first CPU backend of the same method as GPU backend `name`.
+    static std::string cpuTwin(const std::string& name) {
+        const core::BackendRegistry& registry = render::allBackends();
+        for (const core::BackendInfo& info : registry.list())
+            if (info.device == core::SkinningDevice::Cpu && info.module == registry.find(name)->module) return info.name;
+        return {};
+    }
+
     render::OffscreenContext m_context;
     std::optional<core::Character> m_arm;
     core::Pose m_bent;

@@ -1,63 +1,24 @@
-// Every GPU backend (gpu-lbs-seed, gpu-lbs-palette, gpu-lbs-compute) against the
-// double-precision reference (core/reference_skinning.h): positions and normals read back
-// from the GPU agree within 1e-5 x the model's size (normals 1e-5), at several times of
-// every animation found (the arm fixture, and data_skinning/anim/*.animation when present).
-// Also: what prepare() refuses, and that deformInPlace() runs without a read-back.
+// The GPU backends' contract, for every row of render/gpu_methods.h: registration, what
+// prepare() refuses (no context, more than 4 influences, a bind residual the method does not
+// accept), and skin() / deformInPlace() without a context. Agreement with each method's
+// double-precision reference is tst_backend_conformance's.
 
 #include <QDir>
 #include <QOpenGLContext>
 #include <QtTest>
 #include <filesystem>
 
-#include "core/cpu_backends.h"
+#include "core/skinning/seed_form.h"
 #include "core/io/animation_io.h"
-#include "core/reference_skinning.h"
+#include "core/skinning/reference_skinning.h"
 #include "core/sampling.h"
 #include "core/test_fixtures.h"
 #include "gl_test_support.h"
 #include "render/gpu_backends.h"
+#include "render/gpu_methods.h"
 #include "test_config.h"
 
 namespace {
-
-const char* const kGpuBackends[] = {"gpu-lbs-seed", "gpu-lbs-palette", "gpu-lbs-compute"};
-
-struct Case {
-    std::string mesh;
-    std::string animation;
-};
-
-// The arm fixture with its clips, then the shipped character with every shipped clip.
-std::vector<Case> cases() {
-    const std::string data = SKIN_TEST_DATA_DIR;
-    std::vector<Case> out{{data + "/arm.basemesh", data + "/arm_bend.animation"},
-                          {data + "/arm.basemesh", data + "/arm_bind.animation"}};
-    // SKINSPECT_DATA_DIR points at another data_skinning-shaped tree (e.g. fresh generator
-    // output) without touching the shipped one.
-    const QByteArray overridden = qgetenv("SKINSPECT_DATA_DIR");
-    const std::filesystem::path shipped = overridden.isEmpty() ? SKIN_SHIPPED_DATA_DIR : overridden.toStdString();
-    const std::filesystem::path body = shipped / "mesh" / "body.basemesh";
-    if (std::filesystem::exists(body) && std::filesystem::is_directory(shipped / "anim"))
-        for (const auto& entry : std::filesystem::directory_iterator(shipped / "anim"))
-            if (entry.path().extension() == ".animation") out.push_back({body.string(), entry.path().string()});
-    std::sort(out.begin() + 2, out.end(), [](const Case& a, const Case& b) { return a.animation < b.animation; });
-    return out;
-}
-
-struct MaxDiff {
-    double position = 0.0;
-    double normal = 0.0;
-};
-
-MaxDiff compare(std::span<const glm::vec3> p, std::span<const glm::vec3> n, const std::vector<glm::dvec3>& refP,
-                const std::vector<glm::dvec3>& refN) {
-    MaxDiff d;
-    for (size_t v = 0; v < p.size(); ++v) {
-        d.position = std::max(d.position, glm::length(glm::dvec3(p[v]) - refP[v]));
-        d.normal = std::max(d.normal, glm::length(glm::dvec3(n[v]) - refN[v]));
-    }
-    return d;
-}
 
 core::Character loadCharacterOrDie(const std::string& path) {
     core::Report report;
@@ -77,21 +38,26 @@ private slots:
         qInfo("%s", qPrintable(m_context.description()));
     }
 
-    void registeredAfterSeed() {
-        const core::BackendRegistry registry = render::allBackends();
-        std::vector<std::string> names;
-        for (const core::BackendInfo& info : registry.list()) names.push_back(info.name);
-        const auto seed = std::find(names.begin(), names.end(), "gpu-lbs-seed");
-        QVERIFY(seed != names.end());
-        QVERIFY(seed + 2 < names.end());
-        QCOMPARE(*(seed + 1), std::string("gpu-lbs-palette"));
-        QCOMPARE(*(seed + 2), std::string("gpu-lbs-compute"));
-        for (const char* name : kGpuBackends) {
-            QCOMPARE(registry.find(name)->device, core::SkinningDevice::Gpu);
-            QCOMPARE(registry.find(name)->method, core::SkinningMethod::LinearBlend);
-            QCOMPARE(registry.create(name)->info().name, std::string(name));
+    void everyRowIsRegisteredAfterTheCpuBackends() {
+        const core::BackendRegistry& registry = render::allBackends();
+        const std::vector<core::BackendInfo> list = registry.list();
+        const auto rows = render::gpuMethodRows();
+        QVERIFY(rows.size() >= 5);
+        QVERIFY(list.size() > rows.size());
+        const size_t firstGpu = list.size() - rows.size();
+        for (size_t i = 0; i < list.size(); ++i)
+            QCOMPARE(list[i].device, i < firstGpu ? core::SkinningDevice::Cpu : core::SkinningDevice::Gpu);
+        for (size_t i = 0; i < rows.size(); ++i) {
+            const core::BackendInfo& info = list[firstGpu + i];
+            QCOMPARE(info.name, rows[i].info.name);
+            QVERIFY(info.module == rows[i].info.module && info.module);
+            QCOMPARE(registry.create(info.name)->info().name, info.name);
+            QVERIFY(render::findGpuMethodRow(info.name) == &rows[i]);
+            // Every GPU method is one the CPU computes too: picking and export follow it.
+            bool cpuTwin = false;
+            for (size_t j = 0; j < firstGpu; ++j) cpuTwin = cpuTwin || list[j].module == info.module;
+            QVERIFY2(cpuTwin, info.name.c_str());
         }
-        QVERIFY(registry.find("cpu-lbs-seed"));  // the CPU ones are still there
     }
 
     void needsContext_data() { backendRows(); }
@@ -141,74 +107,20 @@ private slots:
                                               std::nullopt, report);
         QVERIFY2(character, report.text().c_str());
         QVERIFY(core::bindResidual(*character) > 1e-3f);
-        for (const char* name : {"gpu-lbs-palette", "gpu-lbs-compute"}) {
-            SKIN_REQUIRE_COMPUTE_FOR(name);
+        int refused = 0;
+        for (const render::GpuMethodRow& row : render::gpuMethodRows()) {
+            if (row.info.module == &core::kLbsSeedMethod) continue;
+            SKIN_REQUIRE_COMPUTE_FOR(QString::fromStdString(row.info.name));
             core::Report r;
-            auto gpu = render::allBackends().create(name);
+            auto gpu = render::allBackends().create(row.info.name);
             QVERIFY(!gpu->prepare(*character, r));
-            QVERIFY2(r.text().find(std::string(name) + ": needs local positions that agree with the bind pose (bind residual") !=
-                         std::string::npos,
-                     r.text().c_str());
+            QVERIFY2(r.text().find(row.info.name + ": ") != std::string::npos, r.text().c_str());
+            QVERIFY2(r.text().find("per-influence bind residual") != std::string::npos, r.text().c_str());
+            ++refused;
         }
-        auto seed = render::makeGpuLbsSeedBackend();
+        QVERIFY(refused >= 4);
+        auto seed = render::allBackends().create("gpu-lbs-seed");
         QVERIFY2(seed->prepare(*character, report), report.text().c_str());
-    }
-
-    void matchesReference_data() {
-        QTest::addColumn<QString>("backend");
-        QTest::addColumn<QString>("mesh");
-        QTest::addColumn<QString>("animation");
-        for (const char* backend : kGpuBackends)
-            for (const Case& c : cases())
-                QTest::addRow("%s/%s", backend, std::filesystem::path(c.animation).filename().string().c_str())
-                    << QString(backend) << QString::fromStdString(c.mesh) << QString::fromStdString(c.animation);
-    }
-
-    void matchesReference() {
-        QFETCH(QString, backend);
-        QFETCH(QString, mesh);
-        QFETCH(QString, animation);
-        SKIN_REQUIRE_COMPUTE_FOR(backend);
-        const core::Character character = loadCharacterOrDie(mesh.toStdString());
-        core::Report report;
-        auto anim = core::io::readAnimationFile(animation.toStdString(), character.skeleton.jointCount(), report);
-        QVERIFY2(anim, report.text().c_str());
-        QVERIFY2(core::checkAnimationFits(character, *anim, animation.toStdString(), report), report.text().c_str());
-        auto gpu = render::allBackends().create(backend.toStdString());
-        QVERIFY2(gpu->prepare(character, report), report.text().c_str());
-        const size_t n = static_cast<size_t>(character.mesh.vertexCount());
-        std::vector<glm::vec3> gp(n), gn(n), positionsOnly(n);
-        std::vector<glm::dvec3> rp, rn;
-        const double duration = anim->duration(true);
-        const double size = character.mesh.size();
-        MaxDiff worst;
-        core::Pose pose;
-        qint64 skinNs = 0, inPlaceNs = 0;
-        const double times[] = {0.0, 0.13, 0.37, 0.5, 0.71, 0.94};
-        for (double f : times) {
-            core::sample(*anim, f * duration, {}, pose);
-            core::referenceSkinLbs(character.mesh, pose, rp, &character.bindPose, &rn);
-            QElapsedTimer t;
-            t.start();
-            QVERIFY(gpu->skin(pose, gp, gn));
-            skinNs += t.nsecsElapsed();
-            const MaxDiff d = compare(gp, gn, rp, rn);
-            worst.position = std::max(worst.position, d.position);
-            worst.normal = std::max(worst.normal, d.normal);
-            // Positions alone: the same positions.
-            QVERIFY(gpu->skin(pose, positionsOnly, {}));
-            QVERIFY(positionsOnly == gp);
-            t.restart();
-            QVERIFY(gpu->deformInPlace(pose, true));
-            inPlaceNs += t.nsecsElapsed();
-        }
-        const double runs = std::size(times) * 1e6;
-        qInfo("%s %s: %zu vertices, size %.3f m: max |dp| %.3g m (%.3g x size), max |dn| %.3g; "
-              "skin() %.3f ms, deformInPlace() %.3f ms",
-              qPrintable(backend), qPrintable(QFileInfo(animation).fileName()), n, size, worst.position,
-              worst.position / size, worst.normal, skinNs / runs, inPlaceNs / runs);
-        QVERIFY2(worst.position <= 1e-5 * size, qPrintable(QString::number(worst.position)));
-        QVERIFY2(worst.normal <= 1e-5, qPrintable(QString::number(worst.normal)));
     }
 
     void cleanupTestCase() { m_context.doneCurrent(); }
@@ -216,7 +128,8 @@ private slots:
 private:
     static void backendRows() {
         QTest::addColumn<QString>("backend");
-        for (const char* backend : kGpuBackends) QTest::newRow(backend) << QString(backend);
+        for (const render::GpuMethodRow& row : render::gpuMethodRows())
+            QTest::newRow(row.info.name.c_str()) << QString::fromStdString(row.info.name);
     }
 
     render::OffscreenContext m_context;

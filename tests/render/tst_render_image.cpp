@@ -1,5 +1,5 @@
-// Offscreen images: every GPU backend (gpu-lbs-seed, gpu-lbs-palette, gpu-lbs-compute) and
-// the CPU backend draw the same picture (<= 1 % of pixels differ by more than 2/255) in every
+// Offscreen images: every GPU backend (every row of render/gpu_methods.h) and the CPU
+// backend of the same method draw the same picture (<= 1 % of pixels differ by more than 2/255) in every
 // display mode, the weights heatmap shows the expected ramp colour at vertices of
 // known weight, every display mode draws, and the skeleton shows through the mesh.
 
@@ -11,19 +11,35 @@
 
 #include "render/renderer.h"
 
-#include "core/cpu_backends.h"
+#include "core/skinning/seed_form.h"
 #include "core/io/animation_io.h"
 #include "core/sampling.h"
 #include "core/test_fixtures.h"
 #include "gl_test_support.h"
 #include "render/color_ramps.h"
+#include "render/gpu_backends.h"
+#include "render/gpu_methods.h"
 #include "render/offscreen.h"
 #include "test_config.h"
 
 namespace {
 
 constexpr int kW = 320, kH = 240;
-const char* const kGpuBackends[] = {"gpu-lbs-seed", "gpu-lbs-palette", "gpu-lbs-compute"};
+
+// Every GPU backend, in registration order.
+std::vector<std::string> gpuBackends() {
+    std::vector<std::string> out;
+    for (const render::GpuMethodRow& row : render::gpuMethodRows()) out.push_back(row.info.name);
+    return out;
+}
+
+// The first CPU backend of GPU backend `name`'s method: the picture it must match.
+std::string cpuTwin(const std::string& name) {
+    const core::BackendRegistry& registry = render::allBackends();
+    for (const core::BackendInfo& info : registry.list())
+        if (info.device == core::SkinningDevice::Cpu && info.module == registry.find(name)->module) return info.name;
+    return {};
+}
 
 int channelDiff(QRgb a, QRgb b) {
     return std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))});
@@ -78,7 +94,8 @@ private slots:
         QTest::addColumn<QString>("backend");
         QTest::addColumn<QString>("mode");
         QTest::addColumn<bool>("skeleton");
-        for (const char* backend : kGpuBackends) {
+        for (const std::string& name : gpuBackends()) {
+            const char* backend = name.c_str();
             for (const char* mode : {"shaded", "wireframe", "weights", "dominant", "influences", "weight-error"})
                 QTest::addRow("%s/%s", backend, mode) << backend << mode << false;
             QTest::addRow("%s/shaded+skeleton", backend) << backend << "shaded" << true;
@@ -98,7 +115,7 @@ private slots:
         options.draw.selectedJoint = 1;
         options.backend = backend.toStdString();
         const QImage gpu = render(m_bent, options);
-        options.backend = "cpu-lbs-seed";
+        options.backend = cpuTwin(backend.toStdString());
         const QImage cpu = render(m_bent, options);
         QCOMPARE(gpu.size(), QSize(kW, kH));
         const QImage background = render(m_bent, emptyOptions());
@@ -125,18 +142,17 @@ private slots:
             core::sample(*anim, anim->duration(true) * 0.5, {}, pose);
             render::RenderOptions options = baseOptions();
             options.draw.skeleton = true;
-            options.backend = "cpu-lbs-seed";
-            QImage cpu;
             QString error;
-            QVERIFY2(render::renderToImage(*body, pose, options, cpu, &error), qPrintable(error));
-            for (const char* backend : kGpuBackends) {
-                SKIN_REQUIRE_COMPUTE_FOR(backend);
+            for (const std::string& backend : gpuBackends()) {
+                SKIN_REQUIRE_COMPUTE_FOR(QString::fromStdString(backend));
+                options.backend = cpuTwin(backend);
+                QImage cpu, gpu;
+                QVERIFY2(render::renderToImage(*body, pose, options, cpu, &error), qPrintable(error));
                 options.backend = backend;
-                QImage gpu;
                 QVERIFY2(render::renderToImage(*body, pose, options, gpu, &error), qPrintable(error));
                 const double differ = differingFraction(gpu, cpu, 2);
-                qInfo("%s %s: %.4f %% of pixels differ by > 2/255", backend, entry.path().filename().c_str(),
-                      100.0 * differ);
+                qInfo("%s %s: %.4f %% of pixels differ by > 2/255 from %s", backend.c_str(),
+                      entry.path().filename().c_str(), 100.0 * differ, cpuTwin(backend).c_str());
                 QVERIFY(differ <= 0.01);
             }
         }
@@ -254,10 +270,15 @@ private slots:
         options.mode = render::DisplayMode::Weights;
         options.weightJoint = 1;
         QVERIFY(renderer.draw(m_bent, options, camera));
-        const QImage cpu = fbo.toImage();
-        for (const char* backend : kGpuBackends) {
+        const QImage lbs = fbo.toImage();
+        QVERIFY2(renderer.setBackend("cpu-dqs", *m_arm, &error), qPrintable(error));
+        QVERIFY(renderer.draw(m_bent, options, camera));
+        const QImage dqs = fbo.toImage();
+        for (const std::string& name : gpuBackends()) {
+            const char* backend = name.c_str();
             SKIN_REQUIRE_COMPUTE_FOR(backend);
-            QVERIFY2(renderer.setBackend(backend, *m_arm, &error), qPrintable(error));
+            const QImage& cpu = cpuTwin(name) == "cpu-dqs" ? dqs : lbs;
+            QVERIFY2(renderer.setBackend(name, *m_arm, &error), qPrintable(error));
             QVERIFY(renderer.backendIsGpu());
             QVERIFY(renderer.draw(m_arm->bindPose, options, camera));
             const QImage bind = fbo.toImage();
@@ -265,7 +286,7 @@ private slots:
             const QImage bent = fbo.toImage();
             QVERIFY2(differingFraction(bind, bent, 2) > 0.01, backend);  // the pose reached the GPU
             const double differ = differingFraction(bent, cpu, 2);
-            qInfo("%s: %.4f %% of pixels differ from cpu-lbs-seed", backend, 100.0 * differ);
+            qInfo("%s: %.4f %% of pixels differ from %s", backend, 100.0 * differ, cpuTwin(name).c_str());
             QVERIFY2(differ <= 0.01, backend);
         }
         // A backend that cannot take the character leaves the previous one drawing.
@@ -275,8 +296,9 @@ private slots:
                                               fixtures::randomMesh(rng, 30, 3, 2), std::nullopt, report);
         QVERIFY(scattered);
         QVERIFY(!renderer.setBackend("gpu-lbs-palette", *scattered, &error));
-        QVERIFY2(error.startsWith("gpu-lbs-palette: needs local positions that agree with the bind pose"), qPrintable(error));
-        QCOMPARE(renderer.backendName(), std::string("gpu-lbs-compute"));
+        QVERIFY2(error.startsWith("gpu-lbs-palette: scattered: linear blend (matrix palette): per-influence bind residual"),
+                 qPrintable(error));
+        QCOMPARE(renderer.backendName(), gpuBackends().back());
         QVERIFY(renderer.draw(m_bent, options, camera));
         fbo.release();
         renderer.cleanup();
@@ -289,7 +311,9 @@ private slots:
         QVERIFY(fbo.bind());
         render::Renderer renderer;
         QString error;
-        QVERIFY2(renderer.initialize(&error) && renderer.setCharacter(*m_arm, &error), qPrintable(error));
+        QVERIFY2(renderer.initialize(&error) && renderer.setBackend("gpu-lbs-seed", *m_arm, &error) &&
+                     renderer.setCharacter(*m_arm, &error),
+                 qPrintable(error));
         renderer.resize(kW, kH);
         const render::OrbitCamera camera = render::frameCharacter(*m_arm, m_bent, 30.0f, 15.0f, float(kW) / kH);
         QVERIFY(renderer.draw(m_bent, {}, camera));

@@ -7,6 +7,7 @@
 
 #include "gl_test_support.h"
 #include "render/compute_skinner.h"
+#include "render/gpu_methods.h"
 #include "render/shader_program.h"
 #include "render/skinner_program.h"
 
@@ -26,60 +27,64 @@ private slots:
 
     void paletteDefines() {
         render::SkinnerVariant variant;
-        variant.skinning = render::ShaderSkinning::Palette;
-        variant.maxJoints = 128;
-        QCOMPARE(render::skinnerDefines(variant), QStringList({"PALETTE_SKINNING", "MAX_JOINTS 128"}));
-        variant.skinning = render::ShaderSkinning::Streamed;
+        variant.skinning = {"PALETTE_SKINNING", "MAX_JOINTS 128", "JOINT_VEC4S 4"};
+        QCOMPARE(render::skinnerDefines(variant),
+                 QStringList({"SKIN_IN_SHADER", "PALETTE_SKINNING", "MAX_JOINTS 128", "JOINT_VEC4S 4"}));
+        variant.skinning = {};
         QCOMPARE(render::skinnerDefines(variant), QStringList());
     }
 
-    // The compute skinner builds where the context has 4.3 (llvmpipe: 4.5), and says why
-    // not where it has not.
+    // The compute skinner builds for every compute row where the context has 4.3
+    // (llvmpipe: 4.5), and says why not where it has not.
+    void computeShaderBuilds_data() { rows(render::GpuStage::Compute); }
     void computeShaderBuilds() {
+        QFETCH(QString, backend);
+        const render::GpuMethodRow& row = *render::findGpuMethodRow(backend.toStdString());
         QOpenGLContext* context = QOpenGLContext::currentContext();
         if (context->format().version() < qMakePair(4, 3)) {
             QString error;
             render::ComputeSkinner skinner;
-            QVERIFY(!skinner.create(core::SkinnedMesh(), 64, &error));
+            QVERIFY(!skinner.create(core::SkinnedMesh(), defines(row), &error));
             QVERIFY2(error.startsWith("needs OpenGL 4.3 compute shaders; this context is 3."), qPrintable(error));
             return;
         }
         render::ProgramDesc desc;
         QString error;
         desc.compute.emplace();
-        QVERIFY(render::loadShaderFile("skinner.comp", *desc.compute, &error));
+        QVERIFY(render::loadSkinningShader("skinner.comp", *desc.compute, &error));
         desc.version = 430;
-        desc.defines = {"MAX_JOINTS 64", "LOCAL_SIZE 64"};
+        desc.defines = defines(row) << "LOCAL_SIZE 64";
         render::ShaderProgram program;
         QVERIFY2(program.build(desc, &error), qPrintable(error));
         QVERIFY(program.uniformLocation("u_vertexCount") >= 0);
     }
 
+    // Every vertex-shader row (its method in the shader) and the streamed variant, in every
+    // display mode, as a wireframe pass and for transform feedback.
     void everySkinnerVariantBuilds_data() {
-        using render::ShaderSkinning;
-        QTest::addColumn<int>("skinning");
+        QTest::addColumn<QStringList>("skinning");
         QTest::addColumn<int>("mode");
         QTest::addColumn<bool>("wire");
         QTest::addColumn<bool>("feedback");
-        const std::pair<ShaderSkinning, const char*> kinds[] = {
-            {ShaderSkinning::Seed, "gpu"}, {ShaderSkinning::Palette, "palette"}, {ShaderSkinning::Streamed, "cpu"}};
+        std::vector<std::pair<QStringList, std::string>> kinds{{QStringList(), "streamed"}};
+        for (const render::GpuMethodRow& row : render::gpuMethodRows())
+            if (row.stage == render::GpuStage::VertexShader) kinds.push_back({defines(row), row.info.name});
         for (const auto& [skinning, name] : kinds) {
             for (int mode = 0; mode <= int(render::DisplayMode::WeightError); ++mode)
-                QTest::addRow("%s-%s", name, render::toString(render::DisplayMode(mode)))
-                    << int(skinning) << mode << false << false;
-            QTest::addRow("%s-wireframe-pass", name) << int(skinning) << 1 << true << false;
+                QTest::addRow("%s-%s", name.c_str(), render::toString(render::DisplayMode(mode)))
+                    << skinning << mode << false << false;
+            QTest::addRow("%s-wireframe-pass", name.c_str()) << skinning << 1 << true << false;
+            QTest::addRow("%s-feedback", name.c_str()) << skinning << 0 << false << true;
         }
-        QTest::newRow("gpu-feedback") << int(ShaderSkinning::Seed) << 0 << false << true;
-        QTest::newRow("palette-feedback") << int(ShaderSkinning::Palette) << 0 << false << true;
     }
 
     void everySkinnerVariantBuilds() {
-        QFETCH(int, skinning);
+        QFETCH(QStringList, skinning);
         QFETCH(int, mode);
         QFETCH(bool, wire);
         QFETCH(bool, feedback);
         render::SkinnerVariant variant;
-        variant.skinning = render::ShaderSkinning(skinning);
+        variant.skinning = skinning;
         variant.mode = render::DisplayMode(mode);
         variant.wireframePass = wire;
         variant.feedback = feedback;
@@ -95,12 +100,12 @@ private slots:
         QVERIFY(render::loadShaderFile("skinner.frag", desc.fragment, &error));
         // Goes through the same loader path as the real files, only the text is broken.
         desc.vertex = {"shaders/broken.vert", "void main() {\n    gl_Position = vec4(undeclared, 1.0);\n}\n"};
-        desc.defines = {"GPU_SKINNING"};
+        desc.defines = {"SKIN_IN_SHADER"};
         render::ShaderProgram program;
         QVERIFY(!program.build(desc, &error));
         QVERIFY(!program.isLinked());
         qInfo("%s", qPrintable(error));
-        QVERIFY2(error.startsWith("shaders/broken.vert [GPU_SKINNING]: compile failed:\n"), qPrintable(error));
+        QVERIFY2(error.startsWith("shaders/broken.vert [SKIN_IN_SHADER]: compile failed:\n"), qPrintable(error));
         QVERIFY2(error.contains("undeclared"), qPrintable(error));  // the driver's log is in it
         QVERIFY2(error.contains("2"), qPrintable(error));           // ... with the file's line
     }
@@ -126,6 +131,17 @@ private slots:
     }
 
 private:
+    // The method's #defines for a 64-joint block.
+    static QStringList defines(const render::GpuMethodRow& row) {
+        return {QString(row.define), "MAX_JOINTS 64", QString("JOINT_VEC4S %1").arg(row.info.module->floatsPerJoint / 4)};
+    }
+
+    static void rows(render::GpuStage stage) {
+        QTest::addColumn<QString>("backend");
+        for (const render::GpuMethodRow& row : render::gpuMethodRows())
+            if (row.stage == stage) QTest::newRow(row.info.name.c_str()) << QString::fromStdString(row.info.name);
+    }
+
     render::OffscreenContext m_context;
 };
 

@@ -4,7 +4,7 @@
 #include <QSignalSpy>
 #include <QtTest>
 
-#include "core/reference_skinning.h"
+#include "core/skinning/reference_skinning.h"
 #include "core/sampling.h"
 #include "test_config.h"
 #include "ui/session.h"

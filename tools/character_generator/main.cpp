@@ -19,6 +19,7 @@
 #include "core/io/skeleton_io.h"
 #include "core/skeleton.h"
 #include "core/skinned_mesh.h"
+#include "core/skinning/palette_mesh.h"
 #include "implicit_body.h"
 #include "mesh_cleanup.h"
 #include "polygonise.h"
@@ -192,7 +193,7 @@ int main(int argc, char** argv) {
     const core::Pose bind = bindPose();
     const std::optional<core::SkinnedMesh> mesh = buildSkinnedMesh(surface, body, bind, report);
     if (!skeleton || !mesh || report.hasErrors()) return fail(report.text());
-    const double residual = bindResidual(*mesh, bind);
+    const double residual = core::perInfluenceBindResidual(*mesh, bind);
     std::printf("mesh: %d vertices, %d triangles, bind residual %.3g m\n", mesh->vertexCount(),
                 mesh->triangleCount(), residual);
     if (residual > 1e-6) return fail("bind residual above 1e-6 m");

@@ -1,4 +1,4 @@
-// Seed linear blend skinning (lab question 6) for previews and the bind check.
+// Seed linear blend skinning (lab question 6) for the posed previews.
 #include "preview_export.h"
 
 #include <cmath>
@@ -22,14 +22,6 @@ glm::vec3 skinVertex(const core::SkinnedMesh& mesh, const core::Pose& pose, int 
 }
 
 }  // namespace
-
-double bindResidual(const core::SkinnedMesh& mesh, const core::Pose& bind) {
-    double worst = 0.0;
-    for (int v = 0; v < mesh.vertexCount(); ++v)
-        worst = std::max(worst, static_cast<double>(glm::length(
-                                    skinVertex(mesh, bind, v) - mesh.positions()[static_cast<size_t>(v)])));
-    return worst;
-}
 
 bool writePosedObj(const std::filesystem::path& path, const core::SkinnedMesh& mesh,
                    const core::Pose& pose, const std::string& texture) {

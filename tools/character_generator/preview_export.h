@@ -14,7 +14,4 @@ namespace chargen {
 bool writePosedObj(const std::filesystem::path& path, const core::SkinnedMesh& mesh,
                    const core::Pose& pose, const std::string& texture);
 
-// max over vertices of |LBS(pose) - bind position| for the bind pose, in float as stored.
-double bindResidual(const core::SkinnedMesh& mesh, const core::Pose& bind);
-
 }  // namespace chargen

@@ -1,6 +1,9 @@
 #pragma once
-// The palette form of a skinned character: the runtime layout of matrix-palette linear blend
-// skinning, built once at load time from the seed form (ozz style: raw -> runtime).
+// The bind-position form of a skinned character: bind positions and normals, joints and
+// weights per vertex, built once at load time from the seed form (ozz style: raw ->
+// runtime). The methods that transform bind positions by per-joint skinning transforms
+// pose * inverse(bind) read it: linear blend on a matrix palette (lbs_palette.h) and dual
+// quaternion skinning (dqs.h).
 //
 // The seed stores, per influence, the vertex in its joint's bind frame. Where those local
 // positions all agree with one bind position per vertex (per-influence bind residual ~0),
@@ -18,7 +21,9 @@
 //            `slotCount` float weights per vertex.
 // Both keep the bind normals as a separate packed xyz stream (read only with normals).
 // Vertices keep the mesh's order (outputs index like the mesh), so no grouping by count:
-// vertices with fewer influences carry zero-weight slots on joint 0.
+// vertices with fewer influences carry zero-weight slots on joint 0. Each vertex's non-zero
+// slots come largest weight first (ties in the mesh's order): slot 0 is the dominant joint,
+// which dual quaternion skinning resolves antipodality against.
 
 #include <cstddef>
 #include <cstdint>
@@ -39,7 +44,7 @@ namespace core {
 // Largest per-influence bind residual accepted, relative to the model's extent (see
 // paletteBindTolerance). Far below the 1e-5 x size that fast paths must agree to.
 inline constexpr double kPaletteBindTolerance = 1e-6;
-// Floats per skinning matrix: columns c0 c1 c2 (rotation part) and t, each padded to 4:
+// Floats per skinning matrix (a glm::mat4, column-major): columns c0 c1 c2 (rotation part) and t, each padded to 4:
 // [c0.x c0.y c0.z 0 | c1.x c1.y c1.z 0 | c2.x c2.y c2.z 0 | t.x t.y t.z 1], 64 bytes.
 inline constexpr int kMatrixFloats = 16;
 inline constexpr int kPackedSlots = 4;
@@ -79,25 +84,22 @@ struct PaletteMesh {
 // max over vertices and non-zero influences of |p_bind,j + q_bind,j x_k - b_v| in metres,
 // computed in double: 0 when every influence's local position agrees with the vertex's
 // bind position b_v (bindResidual() only bounds the weighted sum of these).
-double perInfluenceBindResidual(const Character& character);
+double perInfluenceBindResidual(const SkinnedMesh& mesh, const Pose& bindPose);
 
 // kPaletteBindTolerance times the model's extent (the larger of its diagonal and its
 // largest absolute bind coordinate, so float round-off of far-away models passes).
-double paletteBindTolerance(const Character& character);
+double paletteBindTolerance(const SkinnedMesh& mesh);
 
-// Converts `character` into the palette form. nullopt with an error naming the character
-// when the bind pose's joint count differs from the skeleton's, when the per-influence bind
-// residual exceeds paletteBindTolerance() (the palette form would then not be the seed's
-// formula). The layout is Packed4 when every vertex has at most 4 non-zero influences and
-// the skeleton at most 256 joints, else Wide.
+// The precondition of every method on this form (the one residual check): the bind pose
+// fits the skeleton and perInfluenceBindResidual() <= paletteBindTolerance(). False with an
+// error naming the character, `method`, the residual and the tolerance otherwise.
+bool acceptsBindPositionForm(const Character& character, const char* method, Report& report);
+
+// Converts `character` into the bind-position form. nullopt with an error naming the
+// character when the bind pose's joint count differs from the skeleton's. Whether the form
+// reproduces the seed formula is the methods' precondition (acceptsBindPositionForm()), not
+// checked here. The layout is Packed4 when every vertex has at most 4 non-zero influences
+// and the skeleton at most 256 joints, else Wide.
 std::optional<PaletteMesh> buildPaletteMesh(const Character& character, Report& report);
-
-// The per-frame palette: for every joint j, S_j = pose_j * bind_j^-1 as kMatrixFloats
-// floats (layout above). out: jointCount * kMatrixFloats floats. False when the pose or
-// `out` has the wrong size (nothing written).
-bool computeSkinningMatrices(const PaletteMesh& mesh, const Pose& pose, std::span<float> out);
-
-// One matrix [R(q) | p] in the kMatrixFloats layout (R: the rotation of q, normalised first).
-void writeRigidMatrix(const glm::quat& q, const glm::vec3& p, float* out);
 
 }  // namespace core

@@ -1,4 +1,4 @@
-#include "core/reference_skinning.h"
+#include "core/skinning/reference_skinning.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>

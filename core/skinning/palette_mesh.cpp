@@ -1,28 +1,23 @@
-// Load-time conversion of the seed form into the palette form, and the per-frame skinning
-// matrices. Matrix-palette skinning: N. Magnenat-Thalmann, R. Laperriere, D. Thalmann,
-// "Joint-dependent local deformations for hand animation and object grasping", Graphics
-// Interface 1988; the raw -> runtime split follows ozz-animation's offline/runtime meshes.
-#include "core/palette_skinning.h"
+// Load-time conversion of the seed form into the bind-position form, and the residual check
+// of the methods that use it. The raw -> runtime split follows ozz-animation's
+// offline/runtime meshes.
+#include "core/skinning/palette_mesh.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
+
+#include "core/skinning/method_module.h"
 
 #include <glm/geometric.hpp>
 
-#include "core/quaternion.h"
+#include "core/skinning/skinning_math.h"
 
 namespace core {
 namespace {
 
 static_assert(kMaxJoints <= 65536, "Wide layout joint indices are uint16");
-
-glm::dvec3 rotateDouble(const glm::quat& qf, const glm::dvec3& p) {
-    const glm::dquat q = glm::normalize(glm::dquat(qf.w, qf.x, qf.y, qf.z));
-    const glm::dvec3 v(q.x, q.y, q.z);
-    const glm::dvec3 t = 2.0 * glm::cross(v, p);
-    return p + q.w * t + glm::cross(v, t);
-}
 
 // The most non-zero influences any vertex has (at least 1).
 int largestInfluenceCount(const SkinnedMesh& mesh) {
@@ -36,15 +31,18 @@ int largestInfluenceCount(const SkinnedMesh& mesh) {
 }
 
 // Copies the non-zero influences of `vertex` into `joints` / `weights` (slots entries
-// each), padding with joint 0 at weight 0.
+// each), largest weight first (stable: ties keep the mesh's order), padding with joint 0 at
+// weight 0.
 template <class Joint>
 void copySlots(const SkinnedMesh& mesh, int vertex, int slots, Joint* joints, float* weights) {
+    Influence sorted[kMaxInfluences];
     int k = 0;
-    for (const Influence& in : mesh.influences(vertex)) {
-        if (in.weight <= 0.0f) continue;
-        joints[k] = static_cast<Joint>(in.joint);
-        weights[k] = in.weight;
-        ++k;
+    for (const Influence& in : mesh.influences(vertex))
+        if (in.weight > 0.0f) sorted[k++] = in;
+    std::stable_sort(sorted, sorted + k, [](const Influence& a, const Influence& b) { return a.weight > b.weight; });
+    for (int i = 0; i < k; ++i) {
+        joints[i] = static_cast<Joint>(sorted[i].joint);
+        weights[i] = sorted[i].weight;
     }
     for (; k < slots; ++k) {
         joints[k] = 0;
@@ -89,53 +87,48 @@ std::size_t PaletteMesh::bytesPerVertex(bool withNormals) const {
     return in + vec3 + (withNormals ? 2 * vec3 : 0);
 }
 
-double perInfluenceBindResidual(const Character& character) {
-    const SkinnedMesh& mesh = character.mesh;
-    const Pose& bind = character.bindPose;
+double perInfluenceBindResidual(const SkinnedMesh& mesh, const Pose& bind) {
     double worst = 0.0;
     for (int v = 0; v < mesh.vertexCount(); ++v) {
         const glm::dvec3 b(mesh.positions()[static_cast<size_t>(v)]);
         for (const Influence& in : mesh.influences(v)) {
             if (in.weight <= 0.0f) continue;
             const glm::dvec3 y = glm::dvec3(bind.positions[in.joint]) +
-                                 rotateDouble(bind.orientations[in.joint], glm::dvec3(in.local));
+                                 rotateDouble(glm::normalize(toDouble(bind.orientations[in.joint])), glm::dvec3(in.local));
             worst = std::max(worst, glm::length(y - b));
         }
     }
     return worst;
 }
 
-double paletteBindTolerance(const Character& character) {
-    const SkinnedMesh& mesh = character.mesh;
+double paletteBindTolerance(const SkinnedMesh& mesh) {
     double extent = mesh.size();
     for (const glm::vec3& c : {mesh.boundsMin(), mesh.boundsMax()})
         for (int i = 0; i < 3; ++i) extent = std::max(extent, std::fabs(double(c[i])));
     return kPaletteBindTolerance * extent;
 }
 
+bool acceptsBindPositionForm(const Character& character, const char* method, Report& report) {
+    if (!bindPoseFitsSkeleton(character, method, report)) return false;
+    const double residual = perInfluenceBindResidual(character.mesh, character.bindPose);
+    const double tolerance = paletteBindTolerance(character.mesh);
+    if (residual <= tolerance) return true;
+    char numbers[160];
+    std::snprintf(numbers, sizeof numbers, "per-influence bind residual %.3g m exceeds %.3g m", residual, tolerance);
+    report.error(character.name, 0,
+                 std::string(method) + ": " + numbers +
+                     " (the influences' local positions do not agree with one bind position per "
+                     "vertex, so skinning transforms pose * inverse(bind) cannot reproduce the seed "
+                     "formula; use a seed-formula backend such as cpu-lbs-seed)");
+    return false;
+}
+
 std::optional<PaletteMesh> buildPaletteMesh(const Character& character, Report& report) {
     const SkinnedMesh& mesh = character.mesh;
     const int joints = character.skeleton.jointCount();
-    if (character.bindPose.jointCount() != joints) {
-        report.error(character.name, 0,
-                     "palette form: the bind pose has " +
-                         std::to_string(character.bindPose.jointCount()) +
-                         " joints, the skeleton " + std::to_string(joints));
-        return std::nullopt;
-    }
+    if (!bindPoseFitsSkeleton(character, "bind-position form", report)) return std::nullopt;
     PaletteMesh out;
-    out.bindResidual = perInfluenceBindResidual(character);
-    const double tolerance = paletteBindTolerance(character);
-    if (!(out.bindResidual <= tolerance)) {
-        report.error(character.name, 0,
-                     "palette form: per-influence bind residual " +
-                         std::to_string(out.bindResidual) + " m exceeds " +
-                         std::to_string(tolerance) +
-                         " m (the influences' local positions do not agree with one bind "
-                         "position per vertex, so bind matrices cannot reproduce the seed "
-                         "formula; use cpu-lbs-seed)");
-        return std::nullopt;
-    }
+    out.bindResidual = perInfluenceBindResidual(mesh, character.bindPose);
     out.vertexCount = mesh.vertexCount();
     out.jointCount = joints;
     out.slotCount = largestInfluenceCount(mesh);
@@ -156,37 +149,6 @@ std::optional<PaletteMesh> buildPaletteMesh(const Character& character, Report& 
     out.bindJointPositions = character.bindPose.positions;
     out.bindJointOrientations = character.bindPose.orientations;
     return out;
-}
-
-void writeRigidMatrix(const glm::quat& qIn, const glm::vec3& p, float* out) {
-    const glm::quat q = normalizeSafe(qIn);  // file quaternions are unit only to 1e-5
-    const glm::vec3 axes[3] = {applyRotation(q, glm::vec3(1, 0, 0)),
-                               applyRotation(q, glm::vec3(0, 1, 0)),
-                               applyRotation(q, glm::vec3(0, 0, 1))};
-    for (int c = 0; c < 3; ++c) {
-        out[4 * c + 0] = axes[c].x;
-        out[4 * c + 1] = axes[c].y;
-        out[4 * c + 2] = axes[c].z;
-        out[4 * c + 3] = 0.0f;
-    }
-    out[12] = p.x;
-    out[13] = p.y;
-    out[14] = p.z;
-    out[15] = 1.0f;
-}
-
-bool computeSkinningMatrices(const PaletteMesh& mesh, const Pose& pose, std::span<float> out) {
-    const size_t joints = static_cast<size_t>(mesh.jointCount);
-    if (pose.jointCount() != mesh.jointCount || out.size() != joints * kMatrixFloats)
-        return false;
-    for (size_t j = 0; j < joints; ++j) {
-        // S_j x = p_j + q_j conj(qb_j) (x - pb_j) = d_j x + (p_j - d_j pb_j).
-        const glm::quat d = normalizeSafe(pose.orientations[j]) *
-                            glm::conjugate(normalizeSafe(mesh.bindJointOrientations[j]));
-        const glm::vec3 t = pose.positions[j] - applyRotation(d, mesh.bindJointPositions[j]);
-        writeRigidMatrix(d, t, out.data() + j * kMatrixFloats);
-    }
-    return true;
 }
 
 }  // namespace core

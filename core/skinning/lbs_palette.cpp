@@ -1,0 +1,160 @@
+// Matrix-palette linear blend skinning: the method module and its CPU backends.
+// N. Magnenat-Thalmann, R. Laperriere, D. Thalmann, "Joint-dependent local deformations for
+// hand animation and object grasping", Graphics Interface 1988.
+#include "core/skinning/lbs_palette.h"
+
+#include <optional>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "core/assert.h"
+#include "core/simd/aligned_vector.h"
+#include "core/simd/skinning_kernels.h"
+#include "core/simd/vertex_parallel.h"
+#include "core/skinning/palette_backend_base.h"
+#include "core/skinning/palette_glm_loop.h"
+#include "core/skinning/palette_mesh.h"
+#include "core/skinning/skinning_math.h"
+
+namespace core {
+namespace {
+
+bool acceptsPalette(const Character& character, Report& report) {
+    return acceptsBindPositionForm(character, "linear blend (matrix palette)", report);
+}
+
+// y = (sum_k w_k S_jk) b and n = normalize(R(sum_k w_k S_jk) n_bind), in double.
+void referencePalette(const Character& character, const Pose& pose,
+                      std::vector<glm::dvec3>& positions, std::vector<glm::dvec3>* normals) {
+    const SkinnedMesh& mesh = character.mesh;
+    const int joints = character.skeleton.jointCount();
+    SKIN_ASSERT(pose.jointCount() == joints, "core::referencePalette(): pose size");
+    std::vector<RigidTransform> s(static_cast<size_t>(joints));
+    for (size_t j = 0; j < s.size(); ++j)
+        s[j] =
+            skinningTransform(character.bindPose.positions[j], character.bindPose.orientations[j],
+                              pose.positions[j], pose.orientations[j]);
+    const size_t n = static_cast<size_t>(mesh.vertexCount());
+    positions.assign(n, glm::dvec3(0.0));
+    if (normals) normals->assign(n, glm::dvec3(0.0));
+    for (size_t v = 0; v < n; ++v) {
+        const glm::dvec3 b(mesh.positions()[v]);
+        const glm::dvec3 nb(mesh.normals()[v]);
+        glm::dvec3 nsum(0.0);
+        for (const Influence& in : mesh.influences(static_cast<int>(v))) {
+            if (in.weight == 0.0f) continue;
+            positions[v] += double(in.weight) * s[in.joint].apply(b);
+            nsum += double(in.weight) * rotateDouble(s[in.joint].rotation, nb);
+        }
+        if (normals) (*normals)[v] = normalizeOr(nsum, nb);
+    }
+}
+
+}  // namespace
+
+const MethodModule kLbsPaletteMethod{"lbs-palette",
+                                     "linear blend, matrix palette",
+                                     SkinningMethod::LinearBlend,
+                                     kMatrixFloats,
+                                     acceptsPalette,
+                                     computePaletteJointData,
+                                     referencePalette};
+
+bool computePaletteJointData(const Pose& bindPose, const Pose& pose, std::span<float> out) {
+    const size_t joints = static_cast<size_t>(pose.jointCount());
+    if (bindPose.jointCount() != pose.jointCount() || out.size() != joints * kMatrixFloats)
+        return false;
+    for (size_t j = 0; j < joints; ++j) {
+        const RigidTransform s = skinningTransform(bindPose.positions[j], bindPose.orientations[j],
+                                                   pose.positions[j], pose.orientations[j]);
+        const glm::dmat3 r = glm::mat3_cast(s.rotation);
+        float* m = out.data() + j * kMatrixFloats;
+        for (int c = 0; c < 3; ++c) {
+            for (int i = 0; i < 3; ++i) m[4 * c + i] = static_cast<float>(r[c][i]);
+            m[4 * c + 3] = 0.0f;
+        }
+        for (int i = 0; i < 3; ++i) m[12 + i] = static_cast<float>(s.translation[i]);
+        m[15] = 1.0f;
+    }
+    return true;
+}
+
+const BackendInfo kPaletteBackendInfo{"cpu-lbs-palette",
+                                      "CPU linear blend (matrix palette, SIMD, threads)",
+                                      &kLbsPaletteMethod, SkinningDevice::Cpu,
+                                      "Bind positions and one 3x4 skinning matrix per joint, "
+                                      "blended per vertex by SIMD kernels picked for this CPU "
+                                      "at run time (AVX-512 / AVX2 / SSE4 / scalar), over worker "
+                                      "threads; needs local positions that agree with the "
+                                      "bind pose."};
+const BackendInfo kGlmScalarBackendInfo{"cpu-lbs-glm-scalar",
+                                        "CPU linear blend (matrix palette, plain GLM loop)",
+                                        &kLbsPaletteMethod, SkinningDevice::Cpu,
+                                        "The same palette data skinned by a straightforward "
+                                        "single-threaded loop blending glm::mat4 per vertex: the "
+                                        "baseline the benchmarks compare against."};
+
+namespace {
+
+class CpuLbsPaletteBackend final : public PaletteFormBackend {
+public:
+    const BackendInfo& info() const override { return kPaletteBackendInfo; }
+    void setThreadCount(int threads) override { m_parallel.setThreadCount(threads); }
+    int threadCount() const override { return m_parallel.threadCount(); }
+    std::string simdTarget() const override { return simd::dispatchedTargetName(); }
+
+private:
+    bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals) override {
+        simd::PaletteKernelArgs args;
+        args.layout = m_mesh.layout;
+        args.packed = m_mesh.packed.data();
+        args.positions = m_mesh.positions.data();
+        args.joints = m_mesh.joints.data();
+        args.weights = m_mesh.weights.data();
+        args.slotCount = m_mesh.slotCount;
+        args.matrices = m_jointData.data();
+        args.outPositions = &positions.data()->x;
+        if (!normals.empty()) {
+            args.bindNormals = m_mesh.normals.data();
+            args.outNormals = &normals.data()->x;
+        }
+        m_parallel.run(positions.size(), &runRange, &args);
+        return true;
+    }
+
+    static void runRange(const void* context, std::size_t begin, std::size_t end) {
+        simd::skinPaletteRange(*static_cast<const simd::PaletteKernelArgs*>(context), begin, end);
+    }
+
+    simd::VertexParallel m_parallel;
+};
+
+class CpuLbsGlmScalarBackend final : public PaletteFormBackend {
+public:
+    const BackendInfo& info() const override { return kGlmScalarBackendInfo; }
+    std::string simdTarget() const override { return "scalar"; }
+
+private:
+    bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals) override {
+        GlmPaletteJob job;
+        job.mesh = &m_mesh;
+        // The joint data are column-major 4x4 matrices: read them as glm::mat4 as they are.
+        job.palette = {reinterpret_cast<const glm::mat4*>(m_jointData.data()),
+                       static_cast<size_t>(m_mesh.jointCount)};
+        job.outPositions = positions;
+        job.outNormals = normals;
+        return job.run();
+    }
+};
+
+}  // namespace
+
+std::unique_ptr<SkinningBackend> makeCpuLbsPaletteBackend() {
+    return std::make_unique<CpuLbsPaletteBackend>();
+}
+std::unique_ptr<SkinningBackend> makeCpuLbsGlmScalarBackend() {
+    return std::make_unique<CpuLbsGlmScalarBackend>();
+}
+
+}  // namespace core

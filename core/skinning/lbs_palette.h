@@ -1,0 +1,38 @@
+#pragma once
+// Linear blend skinning on a matrix palette (kLbsPaletteMethod) and its CPU backends:
+//   cpu-lbs-palette     SIMD kernels (run-time dispatched, simd/skinning_kernels.h) split
+//                       over threads (setThreadCount, simd/vertex_parallel.h);
+//   cpu-lbs-glm-scalar  the plain scalar GLM loop on the same data (palette_glm_loop.h),
+//                       single-threaded: the baseline of the benchmarks.
+//
+// The method: per joint the skinning matrix S_j = pose_j * inverse(bind_j) (a rigid 3x4
+// transform), per vertex y = (sum_k w_k S_jk) b on the bind position b, and normals
+// n = normalize(R(sum_k w_k S_jk) n_bind). It equals the seed formula when every influence's
+// local position is the bind position in its joint's bind frame, which accepts() checks
+// (palette_mesh.h, acceptsBindPositionForm()).
+//
+// Per-joint data: kMatrixFloats floats, S_j as a column-major glm::mat4
+// [c0.xyz 0 | c1.xyz 0 | c2.xyz 0 | t.xyz 1] (64 bytes): what the SIMD kernels, the GLM loop
+// and the GPU palette / compute shaders (std140 mat4) all read.
+
+#include <memory>
+#include <span>
+
+#include "core/skinning/method_module.h"
+#include "core/skinning_backend.h"
+
+namespace core {
+
+extern const MethodModule kLbsPaletteMethod;
+
+// S_j of every joint of `pose`, computed in double and stored as float (layout above).
+// out: jointCount * kMatrixFloats floats. False, writing nothing, when the sizes disagree.
+bool computePaletteJointData(const Pose& bindPose, const Pose& pose, std::span<float> out);
+
+extern const BackendInfo kPaletteBackendInfo;
+extern const BackendInfo kGlmScalarBackendInfo;
+
+std::unique_ptr<SkinningBackend> makeCpuLbsPaletteBackend();
+std::unique_ptr<SkinningBackend> makeCpuLbsGlmScalarBackend();
+
+}  // namespace core

@@ -1,0 +1,66 @@
+#pragma once
+// What every CPU backend on the bind-position form shares (palette_mesh.h): the method's
+// precondition, the form, the per-frame joint data of the backend's method module, the
+// output buffers of deformInPlace() and the per-frame argument checks. Backends add only
+// their kernel (deform()).
+
+#include <optional>
+#include <span>
+
+#include <glm/vec3.hpp>
+
+#include "core/simd/aligned_vector.h"
+#include "core/skinning/palette_mesh.h"
+#include "core/skinning_backend.h"
+
+namespace core {
+
+class PaletteFormBackend : public SkinningBackend {
+public:
+    bool prepare(const Character& character, Report& report) override {
+        m_prepared = false;
+        if (!info().module->accepts(character, report)) return false;
+        std::optional<PaletteMesh> mesh = buildPaletteMesh(character, report);
+        if (!mesh) return false;
+        m_mesh = std::move(*mesh);
+        m_bindPose = character.bindPose;
+        const size_t n = static_cast<size_t>(m_mesh.vertexCount);
+        m_ownPositions.assign(n, glm::vec3(0.0f));
+        m_ownNormals.assign(n, glm::vec3(0.0f));
+        m_jointData.assign(jointDataFloats(*info().module, m_mesh.jointCount), 0.0f);
+        m_prepared = true;
+        return true;
+    }
+
+    bool skin(const Pose& pose, std::span<glm::vec3> positions,
+              std::span<glm::vec3> normals) override {
+        const size_t n = static_cast<size_t>(m_mesh.vertexCount);
+        if (!m_prepared || positions.size() != n || (!normals.empty() && normals.size() != n))
+            return false;
+        return info().module->computeJointData(m_bindPose, pose, m_jointData) &&
+               deform(positions, normals);
+    }
+
+    bool deformInPlace(const Pose& pose, bool withNormals) override {
+        return skin(pose, m_ownPositions,
+                    withNormals ? std::span<glm::vec3>(m_ownNormals) : std::span<glm::vec3>());
+    }
+
+    std::size_t bytesPerVertex(bool withNormals) const override {
+        return m_mesh.bytesPerVertex(withNormals);
+    }
+
+protected:
+    // Deforms into checked spans (normals empty: positions only) from m_jointData, which
+    // holds this frame's joint data.
+    virtual bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals) = 0;
+
+    bool m_prepared = false;
+    PaletteMesh m_mesh;
+    Pose m_bindPose;
+    simd::AlignedVector<float> m_jointData;  // per frame, sized at prepare() (64-byte aligned)
+    simd::AlignedVector<glm::vec3> m_ownPositions;
+    simd::AlignedVector<glm::vec3> m_ownNormals;
+};
+
+}  // namespace core
