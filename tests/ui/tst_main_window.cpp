@@ -23,6 +23,7 @@
 #include <QToolButton>
 #include <QTreeView>
 #include <QtTest>
+#include <map>
 #include <limits>
 
 #include "core/io/basemesh_io.h"
@@ -86,6 +87,7 @@ private slots:
     void selectJointInTree();
     void pickInViewport();
     void switchBackendKeepsImage();
+    void everyBackendInTheChooserDraws();
     void badFileShowsDialog_data();
     void badFileShowsDialog();
     void dockLayoutSurvivesRestart();
@@ -313,6 +315,41 @@ void TestMainWindow::switchBackendKeepsImage() {
     QVERIFY(clickBackend(QStringLiteral("cpu-rigid")));
     const double rigid = differingShare(cpu, window->viewport()->grabFramebuffer(), 24);
     QVERIFY2(rigid > 0.0005 && rigid > 4 * share, qPrintable(QString::number(rigid)));
+}
+
+// Every backend of the registry is in the chooser, draws when chosen, and a GPU backend
+// draws what the CPU backend of its method draws (dual quaternion included), on the
+// shipped character at 180 degrees of the twist clip.
+void TestMainWindow::everyBackendInTheChooserDraws() {
+    auto window = openWindow({QStringLiteral(SKIN_SHIPPED_DATA_DIR "/mesh/body.basemesh"),
+                              QStringLiteral(SKIN_SHIPPED_DATA_DIR "/anim/twist.animation")});
+    QVERIFY(window);
+    ui::Session& session = *window->session();
+    session.setTime(2.0);
+    QComboBox* combo = window->backendDock()->backendCombo();
+    const std::vector<core::BackendInfo> backends = session.backends().list();
+    QCOMPARE(combo->count(), int(backends.size()));
+    std::map<const core::MethodModule*, QImage> cpuImages;
+    for (const core::BackendInfo& info : backends) {
+        const QString name = QString::fromStdString(info.name);
+        const int index = combo->findData(name, Qt::UserRole + 1);
+        QVERIFY2(index >= 0, qPrintable(name));
+        combo->setCurrentIndex(index);  // what a click on the item does
+        QCOMPARE(session.backendName(), name);
+        const QImage image = window->viewport()->grabFramebuffer();
+        QCOMPARE(window->viewport()->drawnBackend(), info.name);
+        if (info.device == core::SkinningDevice::Cpu) {
+            cpuImages.emplace(info.module, image);
+            continue;
+        }
+        QVERIFY2(cpuImages.count(info.module), qPrintable(name + ": its method's CPU backend comes first"));
+        const double share = differingShare(image, cpuImages.at(info.module), 24);
+        QVERIFY2(share < 0.002, qPrintable(name + QString(": %1").arg(share)));
+    }
+    // Dual quaternion and linear blend are different methods: the twisted elbows show it.
+    const QImage& lbs = cpuImages.at(session.backends().find("cpu-lbs-palette")->module);
+    const QImage& dqs = cpuImages.at(session.backends().find("cpu-dqs")->module);
+    QVERIFY(differingShare(lbs, dqs, 24) > 0.0005);
 }
 
 void TestMainWindow::badFileShowsDialog_data() {
