@@ -233,26 +233,11 @@ public:
 private:
     bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals) override {
         m_fallbacks.store(0, std::memory_order_relaxed);
-        simd::DqsKernelArgs args;
-        args.layout = m_mesh.layout;
-        args.packed = m_mesh.packed.data();
-        args.positions = m_mesh.positions.data();
-        args.joints = m_mesh.joints.data();
-        args.weights = m_mesh.weights.data();
-        args.slotCount = m_mesh.slotCount;
+        simd::DqsKernelArgs args = formArgs<simd::DqsKernelArgs>(positions, normals);
         args.dualQuaternions = m_jointData.data();
-        args.outPositions = &positions.data()->x;
         args.fallbacks = &m_fallbacks;
-        if (!normals.empty()) {
-            args.bindNormals = m_mesh.normals.data();
-            args.outNormals = &normals.data()->x;
-        }
-        m_parallel.run(positions.size(), &runRange, &args);
+        runSplit<simd::DqsKernelArgs, simd::skinDqsRange>(m_parallel, args, positions.size());
         return true;
-    }
-
-    static void runRange(const void* context, std::size_t begin, std::size_t end) {
-        simd::skinDqsRange(*static_cast<const simd::DqsKernelArgs*>(context), begin, end);
     }
 
     simd::VertexParallel m_parallel;

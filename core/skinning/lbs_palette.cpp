@@ -106,25 +106,11 @@ public:
 
 private:
     bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals) override {
-        simd::PaletteKernelArgs args;
-        args.layout = m_mesh.layout;
-        args.packed = m_mesh.packed.data();
-        args.positions = m_mesh.positions.data();
-        args.joints = m_mesh.joints.data();
-        args.weights = m_mesh.weights.data();
-        args.slotCount = m_mesh.slotCount;
+        simd::PaletteKernelArgs args = formArgs<simd::PaletteKernelArgs>(positions, normals);
         args.matrices = m_jointData.data();
-        args.outPositions = &positions.data()->x;
-        if (!normals.empty()) {
-            args.bindNormals = m_mesh.normals.data();
-            args.outNormals = &normals.data()->x;
-        }
-        m_parallel.run(positions.size(), &runRange, &args);
+        runSplit<simd::PaletteKernelArgs, simd::skinPaletteRange>(m_parallel, args,
+                                                                  positions.size());
         return true;
-    }
-
-    static void runRange(const void* context, std::size_t begin, std::size_t end) {
-        simd::skinPaletteRange(*static_cast<const simd::PaletteKernelArgs*>(context), begin, end);
     }
 
     simd::VertexParallel m_parallel;

@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/simd/aligned_vector.h"
+#include "core/simd/vertex_parallel.h"
 #include "core/skinning/palette_mesh.h"
 #include "core/skinning_backend.h"
 
@@ -51,6 +52,36 @@ public:
     }
 
 protected:
+    // Kernel arguments (simd::PaletteKernelArgs, simd::DqsKernelArgs: the same field names)
+    // with this backend's form and the outputs filled in; the joint data are the caller's.
+    template <class Args>
+    Args formArgs(std::span<glm::vec3> positions, std::span<glm::vec3> normals) const {
+        Args args;
+        args.layout = m_mesh.layout;
+        args.packed = m_mesh.packed.data();
+        args.positions = m_mesh.positions.data();
+        args.joints = m_mesh.joints.data();
+        args.weights = m_mesh.weights.data();
+        args.slotCount = m_mesh.slotCount;
+        args.outPositions = &positions.data()->x;
+        if (!normals.empty()) {
+            args.bindNormals = m_mesh.normals.data();
+            args.outNormals = &normals.data()->x;
+        }
+        return args;
+    }
+
+    // Runs kernel(args, begin, end) over `vertices` vertices split by `parallel`.
+    template <class Args, void (*Kernel)(const Args&, std::size_t, std::size_t)>
+    static void runSplit(simd::VertexParallel& parallel, const Args& args, std::size_t vertices) {
+        parallel.run(
+            vertices,
+            [](const void* context, std::size_t begin, std::size_t end) {
+                Kernel(*static_cast<const Args*>(context), begin, end);
+            },
+            &args);
+    }
+
     // Deforms into checked spans (normals empty: positions only) from m_jointData, which
     // holds this frame's joint data.
     virtual bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals) = 0;
