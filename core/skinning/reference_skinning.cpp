@@ -4,20 +4,9 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "core/assert.h"
+#include "core/skinning/skinning_math.h"
 
 namespace core {
-namespace {
-
-glm::dquat toDouble(const glm::quat& q) { return glm::dquat(q.w, q.x, q.y, q.z); }
-
-glm::dvec3 rotate(const glm::dquat& q, const glm::dvec3& p) {
-    // q p q*, written out with the quaternion product so it is independent of GLM's operator.
-    const glm::dvec3 v(q.x, q.y, q.z);
-    const glm::dvec3 t = 2.0 * glm::cross(v, p);
-    return p + q.w * t + glm::cross(v, t);
-}
-
-}  // namespace
 
 void referenceSkinLbs(const SkinnedMesh& mesh, const Pose& pose, std::vector<glm::dvec3>& positions,
                       const Pose* bindPose, std::vector<glm::dvec3>* normals) {
@@ -37,16 +26,13 @@ void referenceSkinLbs(const SkinnedMesh& mesh, const Pose& pose, std::vector<glm
             if (in.weight == 0.0f) continue;
             const glm::dquat q = glm::normalize(toDouble(pose.orientations[in.joint]));
             const double w = in.weight;
-            positions[v] += w * (glm::dvec3(pose.positions[in.joint]) + rotate(q, glm::dvec3(in.local)));
+            positions[v] += w * (glm::dvec3(pose.positions[in.joint]) + rotateDouble(q, glm::dvec3(in.local)));
             if (withNormals) {
                 const glm::dquat b = glm::normalize(toDouble(bindPose->orientations[in.joint]));
-                n += w * rotate(q * glm::conjugate(b), bindNormal);
+                n += w * rotateDouble(q * glm::conjugate(b), bindNormal);
             }
         }
-        if (withNormals) {
-            const double len = glm::length(n);
-            (*normals)[v] = len > 1e-300 ? n / len : bindNormal;
-        }
+        if (withNormals) (*normals)[v] = normalizeOr(n, bindNormal);
     }
 }
 
