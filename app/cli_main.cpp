@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/atomic_file.h"
 #include "app/cli/commands.h"
 
 namespace {
@@ -41,6 +42,7 @@ constexpr const char* kHelp =
 }  // namespace
 
 int main(int argc, char** argv) {
+    core::io::ignoreFileSizeSignal();  // past `ulimit -f` a write fails with EFBIG, and is reported
     if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") ||
         !std::strcmp(argv[1], "-h")) {
         std::fputs(kHelp, argc < 2 ? stderr : stdout);

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "core/io/atomic_file.h"
 #include "render/render_options.h"
 #include "ui/main_window.h"
 #include "ui/session.h"
@@ -139,6 +140,7 @@ void grabAndQuit(ui::MainWindow& window, const QString& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    core::io::ignoreFileSizeSignal();  // a save past `ulimit -f` fails with EFBIG, and is reported
     QSurfaceFormat::setDefaultFormat(ui::ViewportWidget::surfaceFormat());
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("Skinspect"));

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/assert.h"
+#include "core/io/atomic_file.h"
 
 namespace import {
 namespace {
@@ -252,33 +253,36 @@ std::uint32_t readU32(const std::string& bytes, size_t at) {
 }
 void writeU32(std::string& bytes, size_t at, std::uint32_t v) { std::memcpy(bytes.data() + at, &v, 4); }
 
-// The clip names put into the written file: the JSON itself (.gltf) or the JSON chunk of a
-// .glb (header 12 bytes, then chunk length, type, data padded with spaces to 4 bytes).
-bool renameClipsInFile(const std::filesystem::path& path, bool binary,
-                       std::span<const core::Animation* const> clips) {
-    std::string bytes;
-    {
-        std::ifstream in(path, std::ios::binary);
-        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-        if (!in && !in.eof()) return false;
-    }
-    if (!binary) {
-        if (!renameClips(bytes, clips)) return false;
-    } else {
-        if (bytes.size() < 20 || readU32(bytes, 0) != 0x46546C67u) return false;  // "glTF"
-        const std::uint32_t jsonLength = readU32(bytes, 12);
-        if (20 + size_t(jsonLength) > bytes.size()) return false;
-        std::string json = bytes.substr(20, jsonLength);
-        if (!renameClips(json, clips)) return false;
-        json.resize((json.size() + 3) / 4 * 4, ' ');
-        bytes.replace(20, jsonLength, json);
-        writeU32(bytes, 12, std::uint32_t(json.size()));
-        writeU32(bytes, 8, std::uint32_t(bytes.size()));
-    }
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), std::streamsize(bytes.size()));
-    return bool(out);
+// The clip names put into the exported bytes: the JSON itself (.gltf) or the JSON chunk of
+// a .glb (header 12 bytes, then chunk length, type, data padded with spaces to 4 bytes).
+bool renameClipsInBytes(std::string& bytes, bool binary, std::span<const core::Animation* const> clips) {
+    if (!binary) return renameClips(bytes, clips);
+    if (bytes.size() < 20 || readU32(bytes, 0) != 0x46546C67u) return false;  // "glTF"
+    const std::uint32_t jsonLength = readU32(bytes, 12);
+    if (20 + size_t(jsonLength) > bytes.size()) return false;
+    std::string json = bytes.substr(20, jsonLength);
+    if (!renameClips(json, clips)) return false;
+    json.resize((json.size() + 3) / 4 * 4, ' ');
+    bytes.replace(20, jsonLength, json);
+    writeU32(bytes, 12, std::uint32_t(json.size()));
+    writeU32(bytes, 8, std::uint32_t(bytes.size()));
+    return true;
 }
+
+bool readWholeFile(const std::filesystem::path& path, std::string& bytes) {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return in || in.eof();
+}
+
+// A folder beside `path` that removes itself and what it holds.
+struct TemporaryFolder {
+    std::filesystem::path path;
+    ~TemporaryFolder() {
+        std::error_code ec;
+        if (!path.empty()) std::filesystem::remove_all(path, ec);
+    }
+};
 
 }  // namespace
 
@@ -301,17 +305,38 @@ bool exportGltf(const std::filesystem::path& path, const core::Character& charac
                     "import::exportGltf(): a clip is null or its joint count is not the character's");
     Truncation truncation;
     const std::unique_ptr<aiScene> scene = buildScene(character, clips, truncation);
-    Assimp::Exporter exporter;
     const bool binary = lowerExtension(path) == ".glb";
     const std::string file = path.filename().string();
-    if (exporter.Export(scene.get(), binary ? "glb2" : "gltf2", path.string()) != aiReturn_SUCCESS) {
+    // Assimp writes into a folder of our own beside the target (its .bin keeps the name the
+    // JSON gives it); the finished files then replace the targets whole
+    // (core/io/atomic_file.h), so a failure leaves what was there before.
+    TemporaryFolder staging{core::io::temporaryPathBeside(path)};
+    std::error_code ec;
+    if (staging.path.empty() || !std::filesystem::create_directory(staging.path, ec)) {
+        report.error(file, 0, "cannot create a temporary folder beside it: " + core::io::osReason(ec.value()));
+        staging.path.clear();
+        return false;
+    }
+    const std::filesystem::path staged = staging.path / path.filename();
+    Assimp::Exporter exporter;
+    if (exporter.Export(scene.get(), binary ? "glb2" : "gltf2", staged.string()) != aiReturn_SUCCESS) {
         report.error(file, 0, std::string("Assimp cannot export it: ") + exporter.GetErrorString());
         return false;
     }
-    if (!renameClipsInFile(path, binary, clips)) {
+    std::string bytes;
+    if (!readWholeFile(staged, bytes) || !renameClipsInBytes(bytes, binary, clips)) {
         report.error(file, 0, "cannot write the clip names into the exported file");
         return false;
     }
+    // Everything is written (and fsynced) in the staging folder before anything is replaced:
+    // a full disk fails there. The renames that follow stay on one file system.
+    if (!core::io::writeFileAtomically(staged, bytes, report)) return false;
+    const std::filesystem::path buffer = std::filesystem::path(staged).replace_extension(".bin");
+    const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+    if (!binary && std::filesystem::exists(buffer, ec) &&
+        !core::io::replaceFile(buffer, dir / buffer.filename(), report))
+        return false;
+    if (!core::io::replaceFile(staged, path, report)) return false;
     if (truncation.vertices > 0)
         report.warning(file, 0,
                        std::to_string(truncation.vertices) + " vertices have more than 4 influences, which glTF "

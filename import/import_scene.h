@@ -23,6 +23,9 @@
 namespace import {
 
 inline constexpr float kDefaultSampleRate = 30.0f;      // clips whose keys are on no grid
+// Longest clip imported (a week): a longer one comes from broken key times and is skipped
+// with a warning.
+inline constexpr double kMaxClipSeconds = 7.0 * 24.0 * 3600.0;
 inline constexpr double kDefaultTicksPerSecond = 25.0;  // Assimp's advice for "0 = unknown"
 
 struct ImportOptions {

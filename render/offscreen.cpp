@@ -1,5 +1,7 @@
 #include "render/offscreen.h"
 
+#include <QSaveFile>
+
 #include <QElapsedTimer>
 #include <QGuiApplication>
 #include <QOffscreenSurface>
@@ -163,6 +165,13 @@ OrbitCamera frameCharacter(const core::Character& character, const core::Pose& p
     }
     camera.frameAll(lo, hi, aspect);
     return camera;
+}
+
+bool savePng(const QImage& image, const QString& path, QString* error) {
+    QSaveFile file(path);
+    if (file.open(QIODevice::WriteOnly) && image.save(&file, "PNG") && file.commit()) return true;
+    if (error) *error = QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
+    return false;
 }
 
 bool renderToImage(const core::Character& character, const core::Pose& pose,

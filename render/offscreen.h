@@ -45,6 +45,11 @@ private:
 OrbitCamera frameCharacter(const core::Character& character, const core::Pose& pose,
                            float yawDeg, float pitchDeg, float aspect);
 
+// Saves `image` as PNG to `path` through a temporary file renamed over it (QSaveFile), so
+// a failure leaves an existing file as it was. False with *error naming the path and the
+// reason.
+bool savePng(const QImage& image, const QString& path, QString* error);
+
 // Renders `character` in `pose` into `out` (options.size, RGB32). Uses the current
 // context when one is current, else creates an OffscreenContext for the call. False with
 // *error (context, shader, backend or pose problems) and `out` untouched.

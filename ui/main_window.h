@@ -63,6 +63,9 @@ public:
     // The whole window as shown, viewport included (QWidget::grab() alone leaves out what
     // QPainter draws over the GL image).
     QImage grabWindow();
+    // Every write below replaces its target whole (core/io/atomic_file.h, QSaveFile) and
+    // refuses a target that is one of the open files (the character and the .skeleton beside
+    // it, a clip, the texture), with *error saying so.
     // Writes the viewport image (PNG by the extension). False with *error on failure.
     bool saveScreenshot(const QString& path, QString* error = nullptr);
     // Writes the deformed mesh at the current time as OBJ. False with *error on failure.
@@ -71,6 +74,8 @@ public:
     // the import library's exporter (builds without it return false). False with *error;
     // on success *error holds the export's warnings (more than 4 influences), if any.
     bool exportCharacterGltf(const QString& path, QString* error = nullptr);
+    // True, with *error set, when `path` is one of the open files (see above).
+    bool refusesToOverwriteAnInput(const QString& path, QString* error) const;
     // Puts the docks back where a fresh install has them.
     void resetLayout();
 

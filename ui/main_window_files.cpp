@@ -19,6 +19,9 @@
 #include "ui/internal/import_loading.h"
 #include "ui/internal/loading.h"
 #include "ui/main_window.h"
+
+#include "core/io/atomic_file.h"
+#include "render/offscreen.h"
 #include "ui/session.h"
 #include "ui/viewport_widget.h"
 
@@ -104,6 +107,22 @@ void MainWindow::screenshotDialog() {
         QMessageBox::warning(this, tr("Screenshot failed"), error);
 }
 
+bool MainWindow::refusesToOverwriteAnInput(const QString& path, QString* error) const {
+    std::vector<std::filesystem::path> inputs;
+    if (!m_session->characterPath().isEmpty()) {
+        inputs.push_back(internal::toPath(m_session->characterPath()));
+        inputs.push_back(core::skeletonPathFor(inputs.back()));
+    }
+    for (const Clip& clip : m_session->clips())
+        if (!clip.path.isEmpty()) inputs.push_back(internal::toPath(clip.path));
+    if (!m_session->texturePath().isEmpty()) inputs.push_back(internal::toPath(m_session->texturePath()));
+    if (!core::io::isSameFile(internal::toPath(path), inputs)) return false;
+    setError(error, tr("%1 is one of the open files (the character, a clip or the texture): choose another "
+                       "name. Nothing was written.")
+                        .arg(QDir::toNativeSeparators(path)));
+    return true;
+}
+
 bool MainWindow::exportDeformedMesh(const QString& path, QString* error) {
     const auto character = m_session->character();
     if (!character) {
@@ -117,6 +136,7 @@ bool MainWindow::exportDeformedMesh(const QString& path, QString* error) {
                  clip ? QStringLiteral("clip %1, t = %2 s").arg(QString::fromStdString(clip->name())).arg(m_session->time(), 0, 'f', 4)
                       : QStringLiteral("the bind pose"))
             .toStdString();
+    if (refusesToOverwriteAnInput(path, error)) return false;
     core::Report report;
     const bool ok = core::io::writeObjFile(internal::toPath(path), character->mesh, m_session->deformedPositions(),
                                            m_session->deformedNormals(), comment, report);
@@ -135,6 +155,9 @@ bool MainWindow::exportCharacterGltf(const QString& path, QString* error) {
         setError(error, tr("%1: the file name must end in .gltf or .glb.").arg(QDir::toNativeSeparators(path)));
         return false;
     }
+    if (refusesToOverwriteAnInput(path, error) ||
+        refusesToOverwriteAnInput(QString::fromStdString(internal::toPath(path).replace_extension(".bin").string()), error))
+        return false;
     std::vector<const core::Animation*> clips;
     for (const Clip& clip : m_session->clips()) clips.push_back(clip.animation.get());
     core::Report report;
@@ -163,8 +186,10 @@ bool MainWindow::saveScreenshot(const QString& path, QString* error) {
         setError(error, tr("The viewport has no image (OpenGL is not available)."));
         return false;
     }
-    if (!image.save(path, "PNG")) {
-        setError(error, tr("Cannot write %1.").arg(QDir::toNativeSeparators(path)));
+    QString why;
+    if (refusesToOverwriteAnInput(path, error)) return false;
+    if (!render::savePng(image, path, &why)) {
+        setError(error, why);
         return false;
     }
     return true;

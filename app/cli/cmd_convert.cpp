@@ -87,6 +87,17 @@ int exportGltf(const std::vector<std::string>& inputs, const std::string& out) {
 
 int runConvert(const std::vector<std::string>& args) {
     const Options o = parseOptions(args, {}, {});
+    if (o.error.empty() && o.positional.size() >= 2) {
+        // Every file convert may write: OUT, the .skeleton beside a .basemesh, a .gltf's .bin.
+        const std::filesystem::path out = o.positional.back();
+        std::vector<std::filesystem::path> outputs{out, core::skeletonPathFor(out),
+                                                   std::filesystem::path(out).replace_extension(".bin")};
+        const std::vector<std::filesystem::path> inputs(o.positional.begin(), o.positional.end() - 1);
+        if (const std::string clash = overwritesAnInput(outputs, inputs); !clash.empty()) {
+            std::fprintf(stderr, "skinspect-cli convert: %s\n", clash.c_str());
+            return 2;
+        }
+    }
 #if SKIN_HAVE_IMPORT
     if (o.error.empty() && o.positional.size() >= 2 && import::isGltfExportPath(o.positional.back()))
         return exportGltf({o.positional.begin(), o.positional.end() - 1}, o.positional.back());

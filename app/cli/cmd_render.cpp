@@ -153,6 +153,11 @@ int runRender(const std::vector<std::string>& args) {
                                    {"skeleton", "timings", "unlit", "once", "nearest"});
     if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
     if (!o.value("mesh") || !o.value("out")) return fail(std::string("--mesh and --out are required\n") + kUsage);
+    if (!o.positional.empty()) return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
+    std::vector<std::filesystem::path> inputs{*o.value("mesh")};
+    for (const char* name : {"anim", "texture"})
+        if (const auto file = o.value(name)) inputs.push_back(*file);
+    if (const std::string clash = overwritesAnInput({*o.value("out")}, inputs); !clash.empty()) return fail(clash);
     core::Report report;
     std::optional<LoadedCharacter> loaded = loadAnyCharacter(*o.value("mesh"), report);
     if (!loaded) return fail(report.text());
@@ -184,7 +189,7 @@ int runRender(const std::vector<std::string>& args) {
     QImage image;
     QString why;
     if (!render::renderToImage(*character, pose, options, image, &why)) return fail(why.toStdString());
-    if (!image.save(QString::fromStdString(*o.value("out")))) return fail("cannot write " + *o.value("out"));
+    if (!render::savePng(image, QString::fromStdString(*o.value("out")), &why)) return fail(why.toStdString());
     std::printf("wrote %s: %dx%d, %s, %s, backend %s, mode %s, texture %s\n", o.value("out")->c_str(),
                 image.width(), image.height(), character->name.c_str(), what.c_str(), options.backend.c_str(),
                 render::toString(options.draw.mode), textureUsed.c_str());

@@ -49,6 +49,10 @@ int runSkin(const std::vector<std::string>& args) {
     const Options o = parseOptions(args, {"mesh", "anim", "clip", "time", "backend", "out"}, {"once", "nearest"});
     if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
     if (!o.value("mesh") || !o.value("out")) return fail(std::string("--mesh and --out are required\n") + kUsage);
+    if (!o.positional.empty()) return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
+    std::vector<std::filesystem::path> inputs{*o.value("mesh")};
+    if (const auto anim = o.value("anim")) inputs.push_back(*anim);
+    if (const std::string clash = overwritesAnInput({*o.value("out")}, inputs); !clash.empty()) return fail(clash);
     std::string error;
 
     core::Report report;

@@ -1,9 +1,23 @@
 #include "app/cli/options.h"
 
+#include "core/character.h"
+#include "core/io/atomic_file.h"
+
 #include <charconv>
 #include <cmath>
 
 namespace cli {
+
+std::string overwritesAnInput(const std::vector<std::filesystem::path>& outputs,
+                              const std::vector<std::filesystem::path>& inputs) {
+    std::vector<std::filesystem::path> all = inputs;
+    for (const std::filesystem::path& in : inputs)
+        if (in.extension() == ".basemesh") all.push_back(core::skeletonPathFor(in));
+    for (const std::filesystem::path& out : outputs)
+        if (core::io::isSameFile(out, all))
+            return out.string() + " is one of the input files: refusing to overwrite it (nothing was written)";
+    return {};
+}
 
 std::optional<std::string> Options::value(const std::string& name) const {
     const auto it = values.find(name);
@@ -39,6 +53,10 @@ Options parseOptions(const std::vector<std::string>& args, const std::set<std::s
         } else if (valued.count(name)) {
             if (i + 1 >= args.size()) {
                 o.error = "option " + a + " needs a value";
+                return o;
+            }
+            if (o.values.count(name)) {  // the last one silently winning would hide a mistake
+                o.error = "option " + a + " given twice";
                 return o;
             }
             o.values[name] = args[++i];

@@ -2,6 +2,7 @@
 // Minimal command-line parsing for skinspect-cli: `--name value` options, `--flag`
 // switches and positional arguments, with errors reported instead of thrown.
 
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
@@ -9,6 +10,12 @@
 #include <vector>
 
 namespace cli {
+
+// The error when the command writes `outputs` and one of them is one of `inputs` (the same
+// file, also through a link); for a .basemesh input the .skeleton beside it counts too.
+// Empty when none is.
+std::string overwritesAnInput(const std::vector<std::filesystem::path>& outputs,
+                              const std::vector<std::filesystem::path>& inputs);
 
 struct Options {
     std::vector<std::string> positional;
@@ -23,7 +30,7 @@ struct Options {
 };
 
 // Parses args; `valued` lists the options that take a value, `switches` the flags.
-// Unknown options and missing values set Options::error.
+// Unknown options, missing values and a valued option given twice set Options::error.
 Options parseOptions(const std::vector<std::string>& args, const std::set<std::string>& valued,
                      const std::set<std::string>& switches);
 

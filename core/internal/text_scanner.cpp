@@ -1,5 +1,7 @@
 #include "core/internal/text_scanner.h"
 
+#include "core/io/atomic_file.h"
+
 #include <array>
 #include <cfloat>
 #include <charconv>
@@ -98,13 +100,7 @@ bool readTextFile(const std::filesystem::path& path, std::string& out, Report& r
 }
 
 bool writeTextFile(const std::filesystem::path& path, std::string_view text, Report& report) {
-    std::ofstream outFile(path, std::ios::binary | std::ios::trunc);
-    if (!outFile || !outFile.write(text.data(), static_cast<std::streamsize>(text.size())) ||
-        !outFile.flush()) {
-        report.error(path.string(), 0, "cannot write the file");
-        return false;
-    }
-    return true;
+    return io::writeFileAtomically(path, text, report);
 }
 
 void appendNumber(std::string& out, float value) {

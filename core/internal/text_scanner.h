@@ -34,7 +34,8 @@ bool checkEncoding(std::string_view& text, const std::string& file, Report& repo
 // Reads a whole file into `out` (binary, no newline translation). False with an error
 // naming the path when it cannot be opened or read.
 bool readTextFile(const std::filesystem::path& path, std::string& out, Report& report);
-// Writes `text` to `path`, replacing it. False with an error naming the path on failure.
+// Replaces `path` with `text` through a temporary file (io/atomic_file.h): on failure the
+// old file is untouched and the error names the path and the OS reason.
 bool writeTextFile(const std::filesystem::path& path, std::string_view text, Report& report);
 
 // Appends the shortest round-trip form of a number (std::to_chars).

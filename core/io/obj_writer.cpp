@@ -1,5 +1,7 @@
 #include "core/io/obj_writer.h"
 
+#include "core/io/atomic_file.h"
+
 #include <charconv>
 #include <fstream>
 
@@ -54,14 +56,7 @@ std::string writeObj(const SkinnedMesh& mesh, std::span<const glm::vec3> positio
 bool writeObjFile(const std::filesystem::path& path, const SkinnedMesh& mesh,
                   std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
                   const std::string& comment, Report& report) {
-    const std::string text = writeObj(mesh, positions, normals, comment);
-    std::ofstream file(path, std::ios::binary);
-    if (file) file.write(text.data(), static_cast<std::streamsize>(text.size()));
-    if (!file) {
-        report.error(path.string(), 0, "cannot write the file");
-        return false;
-    }
-    return true;
+    return writeFileAtomically(path, writeObj(mesh, positions, normals, comment), report);
 }
 
 }  // namespace core::io

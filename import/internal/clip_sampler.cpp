@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <unordered_set>
 
@@ -206,17 +207,28 @@ std::optional<core::Animation> sampleClip(const aiAnimation& anim, const NodeTab
     clip.startTicks = start;
     clip.endTicks = end;
     clip.durationSeconds = (end - start) / tps;
+    // File data reach integers only through range checks (bad-inputs: a mutated key time of
+    // 1e30 ticks once overflowed the frame count below).
+    if (!std::isfinite(clip.durationSeconds) || clip.durationSeconds > kMaxClipSeconds) {
+        char numbers[96];
+        std::snprintf(numbers, sizeof numbers, "%.3g s (key times up to %.3g ticks at %.3g ticks/s)",
+                      clip.durationSeconds, end, tps);
+        report.warning(file, 0, "clip '" + clip.name + "' lasts " + numbers + ", more than " +
+                                    std::to_string(static_cast<long long>(kMaxClipSeconds)) + " s; skipped");
+        return std::nullopt;
+    }
     // Sample rate and frame count, bounded by maxClipSamples.
     const double detected = gridRate(tracks, start, tps);
     double rate = options.sampleRate > 0.0f ? options.sampleRate
                                             : (detected > 0.0 ? detected : kDefaultSampleRate);
     clip.sampleRateFromKeys = options.sampleRate <= 0.0f && detected > 0.0;
     const double n = clip.durationSeconds * rate;
-    long long frames = (std::abs(n - std::round(n)) < 1e-3 ? std::llround(n)
-                                                           : static_cast<long long>(std::ceil(n))) +
-                       1;
     const long long jointCount = std::max<long long>(1, static_cast<long long>(joints.node.size()));
     const long long maxFrames = std::max<long long>(2, options.maxClipSamples / jointCount);
+    // Over the bound (or not a number) goes to the bound without converting it.
+    long long frames = maxFrames + 1;
+    if (n >= 0.0 && n < double(maxFrames))
+        frames = (std::abs(n - std::round(n)) < 1e-3 ? std::llround(n) : static_cast<long long>(std::ceil(n))) + 1;
     if (frames > maxFrames) {
         rate = double(maxFrames - 1) / clip.durationSeconds;
         frames = maxFrames;

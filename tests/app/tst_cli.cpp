@@ -53,6 +53,9 @@ private slots:
     void skinErrors_data();
     void skinErrors();
     void convertRoundTrips();
+    void outputThatIsAnInputIsRefused_data();
+    void outputThatIsAnInputIsRefused();
+    void failedWriteKeepsTheOldFile();
     void unknownCommand();
     void importedFiles();
 };
@@ -140,6 +143,11 @@ void TestCli::skinErrors_data() {
                                  << "unknown backend 'warp'";
     QTest::newRow("missing-mesh") << QStringList{"--mesh", data("none.basemesh"), "--out", "x.obj"}
                                   << "none.basemesh";
+    QTest::newRow("time-twice") << QStringList{"--mesh", data("arm.basemesh"), "--time", "1", "--time", "2",
+                                               "--out", "x.obj"}
+                                << "option --time given twice";
+    QTest::newRow("extra-argument") << QStringList{"--mesh", data("arm.basemesh"), "--out", "x.obj", "extra"}
+                                    << "unexpected argument 'extra'";
 }
 
 void TestCli::skinErrors() {
@@ -148,6 +156,66 @@ void TestCli::skinErrors() {
     const Result r = runCli(QStringList{"skin"} + args);
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.contains(message), qPrintable(r.err));
+}
+
+// Writing over one of the command's own inputs (the same file, another name for it, or the
+// .skeleton read beside the mesh) is refused and writes nothing.
+void TestCli::outputThatIsAnInputIsRefused_data() {
+    QTest::addColumn<QString>("command");
+    QTest::addColumn<QString>("target");  // in the temporary copy of the fixtures
+    QTest::newRow("skin-over-mesh") << "skin" << "arm.basemesh";
+    QTest::newRow("skin-over-skeleton") << "skin" << "arm.skeleton";
+    QTest::newRow("skin-over-link-to-mesh") << "skin" << "link.obj";
+    QTest::newRow("skin-over-anim") << "skin" << "arm_bend.animation";
+    QTest::newRow("convert-over-input") << "convert" << "arm.basemesh";
+}
+
+void TestCli::outputThatIsAnInputIsRefused() {
+    QFETCH(QString, command);
+    QFETCH(QString, target);
+    QTemporaryDir dir;
+    for (const char* f : {"arm.basemesh", "arm.skeleton", "arm_bend.animation"})
+        QVERIFY(QFile::copy(data(f), dir.filePath(f)));
+    QVERIFY(QFile::link(dir.filePath("arm.basemesh"), dir.filePath("link.obj")));
+    auto bytes = [](const QString& path) {
+        QFile f(path);
+        return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    };
+    const QByteArray before = bytes(dir.filePath(target));
+    const QStringList args = command == "skin"
+                                 ? QStringList{"skin", "--mesh", dir.filePath("arm.basemesh"), "--anim",
+                                               dir.filePath("arm_bend.animation"), "--out", dir.filePath(target)}
+                                 : QStringList{"convert", dir.filePath("arm.basemesh"), dir.filePath(target)};
+    const Result r = runCli(args);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("is one of the input files: refusing to overwrite it"), qPrintable(r.err));
+    QCOMPARE(bytes(dir.filePath(target)), before);
+}
+
+// Past the file size limit (`ulimit -f`) the write fails, the error names the reason, and
+// the file that was there stays as it was: the CLI writes a temporary, then renames.
+void TestCli::failedWriteKeepsTheOldFile() {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("good.obj");
+    QCOMPARE(runCli({"skin", "--mesh", data("arm.basemesh"), "--out", out}).exitCode, 0);
+    QFile before(out);
+    QVERIFY(before.open(QIODevice::ReadOnly));
+    const QByteArray good = before.readAll();
+    before.close();
+    QVERIFY(good.size() > 4096);
+    QProcess p;
+    // 4 blocks of 512 bytes: the arm's OBJ (~11 KB) does not fit.
+    p.start("/bin/sh", {"-c", "ulimit -f 4 && exec \"$0\" \"$@\"", SKIN_CLI_PATH, "skin", "--mesh",
+                        data("arm.basemesh"), "--time", "0.1", "--anim", data("arm_bend.animation"), "--out", out});
+    QVERIFY(p.waitForFinished(60000));
+    QCOMPARE(p.exitStatus(), QProcess::NormalExit);  // not killed by SIGXFSZ
+    QCOMPARE(p.exitCode(), 2);
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    QVERIFY2(err.contains("good.obj: cannot write the file: EFBIG: file too large"), qPrintable(err));
+    QFile after(out);
+    QVERIFY(after.open(QIODevice::ReadOnly));
+    QCOMPARE(after.readAll(), good);
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 1);  // no temporary left
 }
 
 void TestCli::convertRoundTrips() {

@@ -5,7 +5,10 @@
 
 #include <map>
 
+#include <sys/resource.h>
+
 #include "core/io/animation_io.h"
+#include "core/io/atomic_file.h"
 #include "core/skinning/reference_skinning.h"
 #include "core/sampling.h"
 #include "import/export_gltf.h"
@@ -229,6 +232,47 @@ private slots:
         core::Report written;
         QVERIFY(!import::exportGltf("/nonexistent/dir/out.gltf", *source->character, source->clips, written));
         QVERIFY2(written.firstError().rfind("out.gltf: ", 0) == 0, written.text().c_str());
+        QVERIFY2(written.firstError().find("ENOENT") != std::string::npos, written.text().c_str());
+    }
+
+    // A failed export (here past the file size limit, `ulimit -f`) leaves the files that
+    // were there as they were, and nothing else: Assimp writes into a staging folder, the
+    // finished files are renamed over the targets.
+    void failedExportKeepsTheOldFiles_data() {
+        QTest::addColumn<QString>("name");
+        QTest::newRow("glb") << "out.glb";
+        QTest::newRow("gltf") << "out.gltf";
+    }
+
+    void failedExportKeepsTheOldFiles() {
+        QFETCH(QString, name);
+        core::Report report;
+        const auto source = import::importScene(modelPath("X/Testwuson.X").toStdString(), {}, report);
+        QVERIFY2(source && source->character, report.text().c_str());
+        QTemporaryDir dir;
+        const std::filesystem::path out = dir.filePath(name).toStdString();
+        QVERIFY2(import::exportGltf(out, *source->character, source->clips, report), report.text().c_str());
+        auto bytes = [](const std::filesystem::path& p) {
+            QFile f(QString::fromStdString(p.string()));
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        const QByteArray before = bytes(out);
+        const QStringList filesBefore = QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::Dirs | QDir::NoDotAndDotDot);
+        {
+            core::io::ignoreFileSizeSignal();
+            rlimit old{};
+            getrlimit(RLIMIT_FSIZE, &old);
+            rlimit low = old;
+            low.rlim_cur = 4096;
+            setrlimit(RLIMIT_FSIZE, &low);
+            core::Report failed;
+            const bool ok = import::exportGltf(out, *source->character, source->clips, failed);
+            setrlimit(RLIMIT_FSIZE, &old);
+            QVERIFY(!ok);
+            QVERIFY2(failed.hasErrors(), failed.text().c_str());
+        }
+        QCOMPARE(bytes(out), before);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::Dirs | QDir::NoDotAndDotDot), filesBefore);
     }
 };
 

@@ -50,6 +50,8 @@ private slots:
     void nodeLoopIsAnError();
     void badWeightsAreSkippedAndCounted();
     void badChannelsAreSkippedAndCounted();
+    void absurdKeyTimesAreSkippedNotAllocated_data();
+    void absurdKeyTimesAreSkippedNotAllocated();
 };
 
 void TestImportInternals::nodeLoopIsAnError() {
@@ -148,6 +150,41 @@ void TestImportInternals::badChannelsAreSkippedAndCounted() {
     for (int f = 0; f < 3; ++f)
         QCOMPARE(built->key(f).positions[1], glm::vec3(float(f + 1), 0.0f, 0.0f));
     QVERIFY(report.hasWarnings());
+}
+
+// A key time of 1e30 ticks (a mutated file) once overflowed the frame count's integer
+// conversion and asked for 9.2e18 poses: the clip is skipped with a warning instead.
+void TestImportInternals::absurdKeyTimesAreSkippedNotAllocated_data() {
+    QTest::addColumn<double>("time");
+    QTest::addColumn<double>("ticksPerSecond");
+    QTest::newRow("1e30-ticks") << 1e30 << 25.0;
+    QTest::newRow("max-double") << 1.7e308 << 1.0;
+    QTest::newRow("tiny-ticks-per-second") << 10.0 << 1e-300;
+}
+
+void TestImportInternals::absurdKeyTimesAreSkippedNotAllocated() {
+    QFETCH(double, time);
+    QFETCH(double, ticksPerSecond);
+    auto scene = twoNodeScene();
+    auto* anim = new aiAnimation();
+    anim->mTicksPerSecond = ticksPerSecond;
+    anim->mDuration = time;
+    anim->mNumChannels = 1;
+    anim->mChannels = new aiNodeAnim* [1] { new aiNodeAnim() };
+    anim->mChannels[0]->mNodeName = "j";
+    anim->mChannels[0]->mNumPositionKeys = 2;
+    anim->mChannels[0]->mPositionKeys = new aiVectorKey[2]{{0.0, {1, 0, 0}}, {time, {2, 0, 0}}};
+    scene->mNumAnimations = 1;
+    scene->mAnimations = new aiAnimation* [1] { anim };
+    core::Report report;
+    const auto nodes = flattenNodes(scene->mRootNode, report, "clip");
+    QVERIFY(nodes);
+    const JointSet joints = animatedNodeJoints(*scene, *nodes);
+    import::ClipReport clip{.name = "long"};
+    const auto built = sampleClip(
+        *anim, *nodes, joints, {}, [] { return false; }, clip, report, "mutated.gltf");
+    QVERIFY(!built);
+    QVERIFY2(QString::fromStdString(report.text()).contains("clip 'long' lasts"), report.text().c_str());
 }
 
 QTEST_APPLESS_MAIN(TestImportInternals)

@@ -94,6 +94,7 @@ private slots:
     void weightsLegendFollowsMode();
     void dropFilesOpensThem();
     void exportAndScreenshot();
+    void exportsRefuseTheOpenFiles();
 #if SKIN_HAVE_IMPORT
     void importShowsReportAndCancels();
 #endif
@@ -494,6 +495,30 @@ void TestMainWindow::exportAndScreenshot() {
     QCOMPARE(image.size(), window->viewport()->size() * window->viewport()->devicePixelRatio());
     QVERIFY(!window->exportDeformedMesh(dir.filePath(QStringLiteral("missing/dir/x.obj")), &error));
     QVERIFY(!error.isEmpty());
+}
+
+// Every save of the File menu refuses a target that is one of the open files (the mesh, the
+// .skeleton read beside it, a clip) and leaves it as it was.
+void TestMainWindow::exportsRefuseTheOpenFiles() {
+    QTemporaryDir dir;
+    for (const char* f : {"arm.basemesh", "arm.skeleton", "arm_bend.animation"})
+        QVERIFY(QFile::copy(data(f), dir.filePath(f)));
+    auto window = openWindow({dir.filePath("arm.basemesh"), dir.filePath("arm_bend.animation")});
+    QVERIFY(window);
+    auto bytes = [](const QString& path) {
+        QFile f(path);
+        return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    };
+    for (const char* f : {"arm.basemesh", "arm.skeleton", "arm_bend.animation"}) {
+        const QString target = dir.filePath(f);
+        const QByteArray before = bytes(target);
+        QString error;
+        QVERIFY(!window->exportDeformedMesh(target, &error));
+        QVERIFY2(error.contains("is one of the open files"), qPrintable(error));
+        QVERIFY(!window->saveScreenshot(target, &error));
+        QVERIFY(!window->exportCharacterGltf(target, &error));
+        QCOMPARE(bytes(target), before);
+    }
 }
 
 #if SKIN_HAVE_IMPORT

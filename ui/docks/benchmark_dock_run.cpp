@@ -4,7 +4,7 @@
 #include <QCheckBox>
 #include <QDateTime>
 #include <QDir>
-#include <QFile>
+#include <QSaveFile>
 #include <QFileDialog>
 #include <QLabel>
 #include <QListWidget>
@@ -186,16 +186,12 @@ bool BenchmarkDock::exportCsv(const QString& path, QString* error) const {
         return false;
     };
     if (m_model->results().empty()) return fail(tr("There are no results to export."));
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate))
-        return fail(
-            tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+    // Through a temporary file renamed over the target: a failed write keeps the old file.
+    QSaveFile file(path);
     const std::string csv = core::benchResultsToCsv(m_machine, m_model->results());
-    if (file.write(csv.data(), static_cast<qint64>(csv.size())) !=
-            static_cast<qint64>(csv.size()) ||
-        !file.flush())
-        return fail(
-            tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(csv.data(), static_cast<qint64>(csv.size())) != static_cast<qint64>(csv.size()) || !file.commit())
+        return fail(tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
     return true;
 }
 
