@@ -65,7 +65,11 @@ KeyInterval keyIntervalAt(int frameCount, float keyRate, double t, bool looping)
     if (!std::isfinite(t)) t = 0.0;
     double u = t * static_cast<double>(keyRate);
     if (looping) {
-        u = std::isfinite(u) ? wrap(u, frameCount) : 0.0;
+        // The product's rounding error (fma gives it exactly: keyRate is a float, so t *
+        // keyRate is hi + lo in two doubles) is added after the wrap: the phase stays exact
+        // for any finite t, where t * keyRate alone is wrong by more than a period past ~1e17.
+        const double lo = std::isfinite(u) ? std::fma(t, static_cast<double>(keyRate), -u) : 0.0;
+        u = std::isfinite(u) ? wrap(wrap(u, frameCount) + wrap(lo, frameCount), frameCount) : 0.0;
     } else {
         u = std::clamp(u, 0.0, static_cast<double>(frameCount - 1));
     }

@@ -31,7 +31,10 @@ struct KeyInterval {
 
 // The key interval for time t (seconds) in a clip of frameCount keys (>= 1) at keyRate.
 // Non-finite t is treated as 0; frameCount <= 1 or a non-positive / non-finite keyRate give
-// {0, 0, 0}. Negative t wraps when looping (floor-mod) and clamps to key 0 when not.
+// {0, 0, 0}. Negative t wraps when looping (floor-mod) and clamps to key 0 when not. The
+// looping phase is exact for every finite t (t * keyRate is carried in two doubles through
+// the wrap), so a time of 1e25 s plays the key it names; a t * keyRate that overflows
+// (|t| > ~1e307) plays key 0.
 // A ratio within 2^-24 of 1 (t * keyRate a rounding error below an integer k) is returned
 // as key k with ratio 0 instead, and one within 2^-24 of 0 as ratio 0: the same pose to
 // float precision, the ratio stays < 1, and a time computed as k / keyRate lands on key k

@@ -98,6 +98,8 @@ private slots:
     void keyIntervalAt();
     void keyIntervalExactKeyTimes_data();
     void keyIntervalExactKeyTimes();
+    void loopingPhaseIsExactForHugeTimes_data();
+    void loopingPhaseIsExactForHugeTimes();
     void interpolatePoses_data();
     void interpolatePoses();
     void sampleAtKeys_data();
@@ -204,6 +206,37 @@ void TestSampling::keyIntervalExactKeyTimes() {
             QVERIFY(ki.next >= 0 && ki.next < frames);
         }
     }
+}
+
+// Past 2^53 every double is an integer m * 2^e, so (t * keyRate) mod frameCount can be
+// computed exactly with integers: (keyRate * m mod N) * (2^e mod N) mod N, the key t names.
+void TestSampling::loopingPhaseIsExactForHugeTimes_data() {
+    QTest::addColumn<double>("t");
+    QTest::addColumn<int>("frames");
+    QTest::addColumn<int>("rate");
+    QTest::newRow("1e25-walk") << 1e25 << 50 << 25;
+    QTest::newRow("1e25-odd-count") << 1e25 << 97 << 30;
+    QTest::newRow("3e40") << 3e40 << 100 << 25;
+    QTest::newRow("1e100") << 1e100 << 61 << 24;
+    QTest::newRow("negative-7e30") << -7e30 << 13 << 25;
+}
+
+void TestSampling::loopingPhaseIsExactForHugeTimes() {
+    QFETCH(double, t);
+    QFETCH(int, frames);
+    QFETCH(int, rate);
+    int exponent = 0;
+    const double mantissa = std::frexp(std::abs(t), &exponent);  // |t| = mantissa * 2^exponent
+    const auto m = static_cast<long long>(std::ldexp(mantissa, 53));
+    exponent -= 53;
+    QVERIFY(exponent > 0);
+    long long pow2 = 1 % frames;
+    for (int i = 0; i < exponent; ++i) pow2 = pow2 * 2 % frames;
+    long long key = (static_cast<long long>(rate) * (m % frames)) % frames * pow2 % frames;
+    if (t < 0) key = (frames - key) % frames;
+    const core::KeyInterval k = core::keyIntervalAt(frames, float(rate), t, true);
+    QCOMPARE(k.current, int(key));
+    QCOMPARE(k.ratio, 0.0f);
 }
 
 void TestSampling::interpolatePoses_data() {
