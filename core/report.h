@@ -6,10 +6,20 @@
 // Readers return an empty optional whenever the report holds an error: an object is either
 // complete and valid, or not produced at all.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace core {
+
+// Bounds of one diagnostic's message: whatever a file or a library puts into a message (a
+// 10 MB joint name, a 400 KB Assimp log) is cut there, at a UTF-8 character boundary, with
+// "… (N more bytes)" or "… (N more lines)" saying what was left out.
+inline constexpr std::size_t kMaxMessageBytes = 1000;
+inline constexpr int kMaxMessageLines = 20;
+
+// `message` within the bounds above (unchanged when it already is).
+std::string boundedMessage(std::string message);
 
 enum class Severity { Warning, Error };
 
@@ -25,6 +35,7 @@ struct Diagnostic {
 
 class Report {
 public:
+    // Both bound `message` (boundedMessage()) and `file` (to kMaxMessageBytes).
     void warning(std::string file, int line, std::string message);
     void error(std::string file, int line, std::string message);
     void append(const Report& other);
