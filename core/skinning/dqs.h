@@ -17,6 +17,9 @@
 // Joint transforms are rigid by construction here: a core::Pose holds a position and a unit
 // orientation per joint (no scale or shear), so there is nothing non-rigid to refuse; a
 // character's bind pose is checked like the palette method's (acceptsBindPositionForm()).
+// When poses carry scale, the paper's section on scale applies: scale/shear each vertex by
+// the blended scale matrices first, then transform by the dual quaternion of the rigid part
+// (Blender's "Preserve Volume"), or refuse naming the joint and the scale found.
 //
 // Per-joint data: kDqsJointFloats floats [r.x r.y r.z r.w | d.x d.y d.z d.w] (std140 vec4[2]),
 // what the SIMD kernel and the GPU dual quaternion shaders read.
