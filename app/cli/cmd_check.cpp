@@ -2,6 +2,7 @@
 // 1 with warnings only, 2 with any error.
 
 #include <cstdio>
+#include <filesystem>
 
 #include "app/cli/commands.h"
 #include "app/cli/json.h"
@@ -19,10 +20,15 @@ constexpr float kResidualWarning = 1e-4f;
 float addCharacterChecks(LoadedFile& f) {
     if (!f.character) return -1.0f;
     const float residual = core::bindResidual(*f.character);
-    if (residual > kResidualWarning)
-        f.report.warning(f.path, 0,
-                         "bind residual " + std::to_string(residual) +
+    if (residual > kResidualWarning) {
+        // Named like the readers' messages (the file's name) and in %g form: a residual of
+        // 1e38 prints as such, not as 39 digits of %f.
+        char number[32];
+        std::snprintf(number, sizeof number, "%.3g", static_cast<double>(residual));
+        f.report.warning(std::filesystem::path(f.path).filename().string(), 0,
+                         std::string("bind residual ") + number +
                              " m: the local coordinates disagree with the bind pose");
+    }
     return residual;
 }
 

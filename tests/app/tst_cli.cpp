@@ -53,6 +53,7 @@ private slots:
     void skinErrors_data();
     void skinErrors();
     void convertRoundTrips();
+    void bindResidualWarningNamesTheFile();
     void outputThatIsAnInputIsRefused_data();
     void outputThatIsAnInputIsRefused();
     void failedWriteKeepsTheOldFile();
@@ -156,6 +157,23 @@ void TestCli::skinErrors() {
     const Result r = runCli(QStringList{"skin"} + args);
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.contains(message), qPrintable(r.err));
+}
+
+// The residual warning reads like the readers' messages: the file's name (not the path it
+// was given as) and a %g number.
+void TestCli::bindResidualWarningNamesTheFile() {
+    QTemporaryDir dir;
+    QVERIFY(QFile::copy(data("arm.basemesh"), dir.filePath("arm.basemesh")));
+    QFile in(data("arm.skeleton")), out(dir.filePath("arm.skeleton"));
+    QVERIFY(in.open(QIODevice::ReadOnly) && out.open(QIODevice::WriteOnly));
+    // The elbow's bind position moves by 0.5 m along x: the locals no longer agree with it.
+    out.write(in.readAll().replace("elbow 0 1.0 0 0", "elbow 0 1.5 0 0"));
+    out.close();
+    const Result r = runCli({"check", dir.filePath("arm.basemesh")});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.out.contains(QRegularExpression("\\barm\\.basemesh: warning: bind residual 0\\.5\\d* m: the local")),
+             qPrintable(r.out));
+    QVERIFY2(!r.out.contains(dir.path() + "/arm.basemesh: warning"), qPrintable(r.out));
 }
 
 // Writing over one of the command's own inputs (the same file, another name for it, or the
