@@ -11,6 +11,8 @@
 
 #include "core/assert.h"
 #include "core/quaternion.h"
+#include "core/internal/clip_evaluation.h"
+#include "core/skinning/skinning_math.h"
 
 namespace core {
 
@@ -52,12 +54,6 @@ KeyInterval split(double u, int frameCount, bool looping) {
     return k;
 }
 
-void copyPose(const Pose& from, Pose& out) {
-    // Vector copy-assignment reuses the existing storage when the sizes already match.
-    out.positions = from.positions;
-    out.orientations = from.orientations;
-}
-
 }  // namespace
 
 KeyInterval keyIntervalAt(int frameCount, float keyRate, double t, bool looping) {
@@ -91,16 +87,180 @@ void interpolatePoses(const Pose& a, const Pose& b, float ratio, Pose& out) {
     }
 }
 
+namespace {
+
+internal::Scratch& threadScratch() {
+    thread_local internal::Scratch scratch;
+    return scratch;
+}
+
+// The pose at an evaluation point: channels, then forward kinematics.
+void poseAt(const Animation& animation, const internal::EvaluationPoint& at, Pose& out) {
+    internal::Scratch& s = threadScratch();
+    internal::evaluateLocal(animation, at, s.local);
+    internal::forwardKinematics(animation, s, out);
+}
+
+internal::EvaluationPoint atKey(const Animation& animation, int frame) {
+    internal::EvaluationPoint at;
+    at.time = animation.keyTime(frame);
+    at.onGrid = animation.isSeedGrid();
+    at.current = at.next = frame;
+    return at;
+}
+
+// The time placed in the clip: wrapped into [0, loop duration) or clamped to [0, duration].
+double placeTime(const Animation& animation, double t, bool looping) {
+    if (!std::isfinite(t)) return 0.0;
+    if (looping) {
+        const double period = animation.duration(true);
+        return period > 0.0 ? wrap(t, period) : 0.0;
+    }
+    return std::clamp(t, 0.0, animation.duration(false));
+}
+
+void blendWorld(const Pose& a, const Pose& b, float ratio, Pose& out) {
+    interpolatePoses(a, b, ratio, out);
+    if (a.hasScale() || b.hasScale()) {
+        out.scales.resize(a.positions.size());
+        for (size_t j = 0; j < out.scales.size(); ++j)
+            out.scales[j] = (1.0f - ratio) * a.scale(int(j)) + ratio * b.scale(int(j));
+    } else {
+        out.scales.clear();
+    }
+}
+
+}  // namespace
+
+KeyInterval clipKeyIntervalAt(const Animation& animation, double t, bool looping) {
+    if (animation.isSeedGrid())
+        return keyIntervalAt(animation.frameCount(), animation.keyRate(), t, looping);
+    const auto times = animation.keyTimes();
+    const double time = placeTime(animation, t, looping);
+    KeyInterval k;
+    if (times.size() <= 1 || time <= times.front()) return k;
+    const int last = static_cast<int>(times.size()) - 1;
+    if (time >= times.back()) {
+        k.current = k.next = last;
+        return k;
+    }
+    k.current = static_cast<int>(std::upper_bound(times.begin(), times.end(), time) - times.begin()) - 1;
+    k.next = k.current + 1;
+    const double ratio = (time - times[size_t(k.current)]) / (times[size_t(k.next)] - times[size_t(k.current)]);
+    if (ratio > 1.0 - kRatioSnap) {
+        k.current = k.next;
+        k.next = std::min(k.current + 1, last);
+    } else if (ratio >= kRatioSnap) {
+        k.ratio = static_cast<float>(ratio);
+    }
+    return k;
+}
+
+void sampleAtKey(const Animation& animation, int frame, Pose& out) {
+    poseAt(animation, atKey(animation, frame), out);
+}
+
 void sample(const Animation& animation, double t, const SampleOptions& options, Pose& out) {
     SKIN_ASSERT(animation.frameCount() >= 1, "core::sample(): animation has no key");
-    const KeyInterval k =
-        keyIntervalAt(animation.frameCount(), animation.keyRate(), t, options.looping);
-    const Pose& current = animation.key(k.current);
+    const KeyInterval k = clipKeyIntervalAt(animation, t, options.looping);
     if (options.interpolation == Interpolation::Nearest || k.ratio == 0.0f) {
-        copyPose(current, out);  // exactly the key, bit for bit
+        sampleAtKey(animation, k.current, out);  // exactly the key, bit for bit
         return;
     }
-    interpolatePoses(current, animation.key(k.next), k.ratio, out);
+    if (options.space == InterpolationSpace::World) {
+        thread_local Pose a, b;
+        sampleAtKey(animation, k.current, a);
+        sampleAtKey(animation, k.next, b);
+        blendWorld(a, b, k.ratio, out);
+        return;
+    }
+    internal::EvaluationPoint at;
+    if (animation.isSeedGrid()) {
+        at.onGrid = true;
+        at.current = k.current;
+        at.next = k.next;
+        at.ratio = k.ratio;
+    } else {
+        at.time = placeTime(animation, t, options.looping);
+    }
+    poseAt(animation, at, out);
+}
+
+namespace {
+
+// Joint j's transform relative to its parent, from two world poses: translation in the
+// parent's scaled frame, rotation, and the scale part left after the parent's.
+LocalTransform relativeToParent(const Pose& p, int j, int parent, glm::dmat3& localScale) {
+    const glm::dvec3 x(p.positions[size_t(j)]);
+    const glm::dquat q = toDouble(p.orientations[size_t(j)]);
+    const glm::dmat3 sj(p.scale(j));
+    if (parent < 0) {
+        localScale = sj;
+        return {x, q, glm::dvec3(1.0)};
+    }
+    const glm::dquat qp = toDouble(p.orientations[size_t(parent)]);
+    const glm::dmat3 sp(p.scale(parent));
+    const glm::dquat r = glm::inverse(qp) * q;
+    const glm::dmat3 rm = glm::mat3_cast(glm::normalize(r));
+    localScale = glm::inverse(glm::transpose(rm) * sp * rm) * sj;
+    const glm::dvec3 offset = glm::inverse(sp) * rotateDouble(glm::conjugate(glm::normalize(qp)),
+                                                              x - glm::dvec3(p.positions[size_t(parent)]));
+    return {offset, r, glm::dvec3(1.0)};
+}
+
+}  // namespace
+
+void blendPoses(std::span<const int> parents, std::span<const int> order, const Pose& a,
+                const Pose& b, float weight, Pose& out) {
+    SKIN_ASSERT(a.jointCount() == b.jointCount() && parents.size() == size_t(a.jointCount()) &&
+                    order.size() == parents.size(),
+                "core::blendPoses(): poses and skeleton differ in joint count");
+    if (!(weight > 0.0f)) {
+        out = a;
+        return;
+    }
+    if (weight >= 1.0f) {
+        out = b;
+        return;
+    }
+    const bool scaled = a.hasScale() || b.hasScale();
+    const double w = weight;
+    const size_t n = parents.size();
+    thread_local std::vector<glm::dvec3> position;
+    thread_local std::vector<glm::dquat> orientation;
+    thread_local std::vector<glm::dmat3> scale;
+    position.resize(n);
+    orientation.resize(n);
+    scale.resize(n);
+    out.resize(static_cast<int>(n));
+    if (scaled) out.scales.resize(n);
+    else out.scales.clear();
+    for (int j : order) {
+        const int parent = parents[size_t(j)];
+        glm::dmat3 sa, sb;
+        const LocalTransform la = relativeToParent(a, j, parent, sa);
+        const LocalTransform lb = relativeToParent(b, j, parent, sb);
+        glm::dquat qb = lb.rotation;
+        if (glm::dot(la.rotation, qb) < 0.0) qb = -qb;
+        const glm::dquat r = glm::normalize(glm::slerp(glm::normalize(la.rotation), glm::normalize(qb), w));
+        const glm::dvec3 t = (1.0 - w) * la.translation + w * lb.translation;
+        const glm::dmat3 s = (1.0 - w) * sa + w * sb;
+        const auto i = size_t(j);
+        if (parent < 0) {
+            position[i] = t;
+            orientation[i] = r;
+            scale[i] = s;
+        } else {
+            const auto p = size_t(parent);
+            position[i] = position[p] + rotateDouble(orientation[p], scale[p] * t);
+            orientation[i] = glm::normalize(orientation[p] * r);
+            const glm::dmat3 rm = glm::mat3_cast(r);
+            scale[i] = glm::transpose(rm) * scale[p] * rm * s;
+        }
+        out.positions[i] = glm::vec3(position[i]);
+        out.orientations[i] = glm::quat(orientation[i]);
+        if (scaled) out.scales[i] = glm::mat3(scale[i]);
+    }
 }
 
 // ---------------------------------------------------------------------------------------

@@ -1,7 +1,15 @@
 #pragma once
 // Sampling an animation at a time, and the playback clock.
 //
-// Key k sits at time k / keyRate. For time t: current = floor(t * keyRate), next = current + 1,
+// A time is placed in the clip (wrapped when looping, clamped when played once), then each
+// channel is evaluated on its own keys (interpolation space Local, the default: what files,
+// Blender and engines mean) and forward kinematics walks the clip's hierarchy; or (space
+// World, the seed lab's method, kept for teaching) the world poses at the clip's two
+// surrounding keys are blended: positions lerped and orientations slerped in world space,
+// which shortens bones between keys. Both agree at every key.
+//
+// Seed clips (Animation::isSeedGrid()) place times on their key grid with keyIntervalAt():
+// key k sits at time k / keyRate. For time t: current = floor(t * keyRate), next = current + 1,
 // ratio = t * keyRate - current in [0, 1). When looping, t wraps into [0, frameCount/keyRate)
 // and next wraps to key 0 after the last key; when not looping, t is clamped to
 // [0, (frameCount-1)/keyRate] and next is clamped to the last key. A 1-key clip is constant.
@@ -16,10 +24,14 @@
 namespace core {
 
 enum class Interpolation { Slerp, Nearest };
+enum class InterpolationSpace { Local, World };
 
 struct SampleOptions {
     bool looping = true;
+    // Slerp: each channel as the file says (step, linear / slerp, cubic spline), or the
+    // world poses blended. Nearest: the key at or before the time (every channel stepped).
     Interpolation interpolation = Interpolation::Slerp;
+    InterpolationSpace space = InterpolationSpace::Local;
 };
 
 // Which two keys a time falls between.
@@ -47,10 +59,28 @@ KeyInterval keyIntervalAt(int frameCount, float keyRate, double t, bool looping)
 // slerpShortest. ratio in [0, 1]. `out` may be a or b (joints are blended one by one).
 void interpolatePoses(const Pose& a, const Pose& b, float ratio, Pose& out);
 
-// The pose of `animation` at time t into `out` (resized to the animation's joint count;
-// no allocation when `out` already has that size). animation must have >= 1 key (asserted).
-// With ratio 0 or Interpolation::Nearest, `out` is a bit-exact copy of key `current`.
+// The pose of `animation` at time t into `out` (resized to the animation's joint count; no
+// allocation once `out` has that size and the thread has sampled a clip of this size). At a
+// key time, and with Interpolation::Nearest, `out` equals sampleAtKey() bit for bit (both
+// spaces). A non-finite t is 0.
 void sample(const Animation& animation, double t, const SampleOptions& options, Pose& out);
+
+// The world pose at key `frame` (0 <= frame < frameCount()): forward kinematics of every
+// channel's value at keyTime(frame).
+void sampleAtKey(const Animation& animation, int frame, Pose& out);
+
+// Which two keys of the clip (Animation::keyTimes()) a time falls between, placed in the
+// clip like sample() does: keyIntervalAt() for seed clips, a search of the key times
+// otherwise (a ratio within 2^-24 of 0 or 1 snaps to the key).
+KeyInterval clipKeyIntervalAt(const Animation& animation, double t, bool looping);
+
+// Crossfade of two poses of one skeleton in local joint space: per joint the local
+// translation (and scale) lerped and the local rotation slerped on the shortest arc, with
+// `weight` of b, then forward kinematics. weight 0 gives a exactly, 1 gives b exactly;
+// clamped to [0, 1]. `parents` are the skeleton's (one per joint, -1 for roots) and
+// `order` a parents-first order of the joints (Skeleton::topologicalOrder()).
+void blendPoses(std::span<const int> parents, std::span<const int> order, const Pose& a,
+                const Pose& b, float weight, Pose& out);
 
 // Play/pause, speed (negative plays backwards), loop or once, seek.
 //

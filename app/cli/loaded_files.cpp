@@ -74,7 +74,9 @@ std::vector<LoadedFile> loadFiles(const std::vector<std::string>& paths) {
     const int jointCount = character ? character->skeleton.jointCount() : 0;
     for (LoadedFile& f : files) {
         if (f.kind != FileKind::Animation) continue;
-        f.animation = core::io::readAnimationFile(f.path, jointCount, f.report);
+        f.animation = core::io::readAnimationFile(
+            f.path, jointCount, f.report,
+            character ? character->skeleton.parents() : std::span<const int>{});
         if (f.animation && character &&
             !core::checkAnimationFits(*character, *f.animation, f.path, f.report))
             f.animation.reset();

@@ -29,7 +29,8 @@ bool clipsFromFile(const std::string& path, const LoadedCharacter& loaded,
     const core::Character& c = loaded.character;
     if (isSeedFile(path)) {
         std::optional<core::Animation> anim =
-            core::io::readAnimationFile(path, c.skeleton.jointCount(), report);
+            core::io::readAnimationFile(path, c.skeleton.jointCount(), report,
+                                        c.skeleton.parents());
         if (!anim || !core::checkAnimationFits(c, *anim, path, report)) return false;
         clips.push_back(std::move(*anim));
         return true;

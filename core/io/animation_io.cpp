@@ -182,19 +182,24 @@ bool Reader::run(std::string_view text, RawAnimation& out) {
 }  // namespace
 
 std::optional<Animation> readAnimation(std::string_view text, const std::string& fileName,
-                                       const std::string& name, int jointCount, Report& report) {
+                                       const std::string& name, int jointCount, Report& report,
+                                       std::span<const int> parents) {
     RawAnimation raw;
     raw.name = name;
     Reader reader(fileName, jointCount, report);
     if (!reader.run(text, raw)) return std::nullopt;
-    return buildAnimation(std::move(raw), report, fileName);
+    // The hierarchy applies only to a clip of its joint count (else checkAnimationFits()
+    // refuses the clip and the parents do not matter).
+    const bool fits = !raw.keys.empty() && parents.size() == raw.keys.front().positions.size();
+    return buildAnimation(std::move(raw), fits ? parents : std::span<const int>{}, report, fileName);
 }
 
 std::optional<Animation> readAnimationFile(const std::filesystem::path& path, int jointCount,
-                                           Report& report) {
+                                           Report& report, std::span<const int> parents) {
     std::string text;
     if (!internal::readTextFile(path, text, report)) return std::nullopt;
-    return readAnimation(text, path.filename().string(), path.stem().string(), jointCount, report);
+    return readAnimation(text, path.filename().string(), path.stem().string(), jointCount, report,
+                         parents);
 }
 
 std::string writeAnimation(const Animation& animation) {

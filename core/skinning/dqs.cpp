@@ -32,6 +32,11 @@ DualQuat toDualQuat(const RigidTransform& s) {
     return {s.rotation, 0.5 * (t * s.rotation)};
 }
 
+// det(m) inverse(transpose(m)): where a normal goes under m (columns c0 x c1 etc.).
+glm::dmat3 cofactor(const glm::dmat3& m) {
+    return glm::dmat3(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
+}
+
 // The translation of a unit dual quaternion: 2 d conj(r), vector part.
 glm::dvec3 translationOf(const DualQuat& q) {
     const glm::dquat t = 2.0 * (q.dual * glm::conjugate(q.real));
@@ -57,13 +62,17 @@ bool computeDqsJointData(const Pose& bindPose, const Pose& pose, std::span<float
     if (bindPose.jointCount() != pose.jointCount() || out.size() != joints * kDqsJointFloats)
         return false;
     for (size_t j = 0; j < joints; ++j) {
-        const DualQuat q =
-            toDualQuat(skinningTransform(bindPose.positions[j], bindPose.orientations[j],
-                                         pose.positions[j], pose.orientations[j]));
-        const double values[kDqsJointFloats] = {q.real.x, q.real.y, q.real.z, q.real.w,
-                                                q.dual.x, q.dual.y, q.dual.z, q.dual.w};
-        for (int i = 0; i < kDqsJointFloats; ++i)
-            out[j * kDqsJointFloats + static_cast<size_t>(i)] = float(values[i]);
+        const DualQuat q = toDualQuat(rigidSkinningTransform(bindPose, pose, j));
+        const AffineTransform a = bindSpaceStretch(bindPose, pose, j);
+        float* o = out.data() + j * kDqsJointFloats;
+        const double values[8] = {q.real.x, q.real.y, q.real.z, q.real.w,
+                                  q.dual.x, q.dual.y, q.dual.z, q.dual.w};
+        for (int i = 0; i < 8; ++i) o[i] = float(values[i]);
+        for (int r = 0; r < 3; ++r) {  // row r of A: three linear entries and the translation
+            for (int c = 0; c < 3; ++c) o[8 + 4 * r + c] = float(a.linear[c][r]);
+            o[8 + 4 * r + 3] = float(a.translation[r]);
+        }
+        for (int i = 20; i < kDqsJointFloats; ++i) o[i] = 0.0f;
     }
     return true;
 }
@@ -75,18 +84,35 @@ std::size_t referenceDqsCountingFallbacks(const Character& character, const Pose
     SKIN_ASSERT(pose.jointCount() == character.skeleton.jointCount(),
                 "core::referenceDqs(): pose size");
     std::vector<DualQuat> joints(static_cast<size_t>(pose.jointCount()));
-    for (size_t j = 0; j < joints.size(); ++j)
-        joints[j] = toDualQuat(skinningTransform(character.bindPose.positions[j],
-                                                 character.bindPose.orientations[j],
-                                                 pose.positions[j], pose.orientations[j]));
+    std::vector<AffineTransform> stretch(joints.size());
+    for (size_t j = 0; j < joints.size(); ++j) {
+        joints[j] = toDualQuat(rigidSkinningTransform(character.bindPose, pose, j));
+        stretch[j] = bindSpaceStretch(character.bindPose, pose, j);
+    }
     const size_t n = static_cast<size_t>(mesh.vertexCount());
     positions.assign(n, glm::dvec3(0.0));
     if (normals) normals->assign(n, glm::dvec3(0.0));
     std::size_t fallbacks = 0;
     for (size_t v = 0; v < n; ++v) {
         const auto slots = mesh.influences(static_cast<int>(v));
-        const glm::dvec3 b(mesh.positions()[v]);
-        const glm::dvec3 nb(mesh.normals()[v]);
+        // Scale first, in the bind frame (the paper's section 4.1): the blended stretch.
+        // Normalised by the weight sum, so rigid joints leave the bind position as it is.
+        AffineTransform a{glm::dmat3(0.0), glm::dvec3(0.0)};
+        double weightSum = 0.0;
+        for (const Influence& in : slots) {
+            a.linear += double(in.weight) * stretch[in.joint].linear;
+            a.translation += double(in.weight) * stretch[in.joint].translation;
+            weightSum += double(in.weight);
+        }
+        if (weightSum > 0.0) {
+            a.linear /= weightSum;
+            a.translation /= weightSum;
+        } else {
+            a = AffineTransform{};
+        }
+        const glm::dvec3 nbind(mesh.normals()[v]);
+        const glm::dvec3 b = a.apply(glm::dvec3(mesh.positions()[v]));
+        const glm::dvec3 nb = normalizeOr(cofactor(a.linear) * nbind, nbind);
         const glm::dquat& pivot =
             joints[slots[static_cast<size_t>(mesh.dominantSlot(static_cast<int>(v)))].joint].real;
         DualQuat blend;
@@ -167,14 +193,53 @@ void store(float* out, const glm::vec3& v) {
     std::memcpy(out, &v.x, 3 * sizeof(float));
 }
 
+// The weight-normalised blend of the slots' bind-space stretches (rows of A, dqs.h) applied
+// to the bind position and, by its cofactor, to the bind normal.
+void stretchBind(const DqsKernelArgs& a, const Slots& s, glm::vec3& b, glm::vec3& nb) {
+    glm::mat3 linear(0.0f);
+    glm::vec3 translation(0.0f);
+    float weightSum = 0.0f;
+    for (int k = 0; k < s.count; ++k) {
+        const float* m = a.dualQuaternions + kDqsJointFloats * s.joint[k] + 8;
+        for (int r = 0; r < 3; ++r) {
+            for (int c = 0; c < 3; ++c) linear[c][r] += s.weight[k] * m[4 * r + c];
+            translation[r] += s.weight[k] * m[4 * r + 3];
+        }
+        weightSum += s.weight[k];
+    }
+    if (!(weightSum > 0.0f)) return;
+    linear /= weightSum;
+    translation /= weightSum;
+    b = linear * b + translation;
+    const glm::mat3 cof(glm::cross(linear[1], linear[2]), glm::cross(linear[2], linear[0]),
+                        glm::cross(linear[0], linear[1]));
+    nb = normalizeOr(cof * nb, nb);
+}
+
 }  // namespace
+
+void skinDqsScalarRange(const DqsKernelArgs& args, std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v) skinDqsVertex(args, v);
+}
+
+bool hasStretch(std::span<const float> jointData) {
+    for (std::size_t j = 0; j + kDqsJointFloats <= jointData.size(); j += kDqsJointFloats)
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 4; ++c) {
+                const float identity = c == r ? 1.0f : 0.0f;
+                if (std::abs(jointData[j + 8 + std::size_t(4 * r + c)] - identity) > 1e-6f)
+                    return true;
+            }
+    return false;
+}
 
 void skinDqsVertex(const DqsKernelArgs& a, std::size_t v) {
     const Slots s = slotsOf(a, v);
-    const glm::vec3 b(s.position[0], s.position[1], s.position[2]);
-    const glm::vec3 nb = a.bindNormals ? glm::vec3(a.bindNormals[3 * v], a.bindNormals[3 * v + 1],
-                                                   a.bindNormals[3 * v + 2])
-                                       : glm::vec3(0.0f);
+    glm::vec3 b(s.position[0], s.position[1], s.position[2]);
+    glm::vec3 nb = a.bindNormals ? glm::vec3(a.bindNormals[3 * v], a.bindNormals[3 * v + 1],
+                                             a.bindNormals[3 * v + 2])
+                                 : glm::vec3(0.0f);
+    if (a.scaled) stretchBind(a, s, b, nb);
     const float* pivot = a.dualQuaternions + kDqsJointFloats * s.joint[0];
     float r[4] = {0, 0, 0, 0}, d[4] = {0, 0, 0, 0};
     for (int k = 0; k < s.count; ++k) {
@@ -236,7 +301,13 @@ private:
         simd::DqsKernelArgs args = formArgs<simd::DqsKernelArgs>(positions, normals);
         args.dualQuaternions = m_jointData.data();
         args.fallbacks = &m_fallbacks;
-        runSplit<simd::DqsKernelArgs, simd::skinDqsRange>(m_parallel, args, positions.size());
+        // Joints scaled relative to their bind pose take the scalar code (the SIMD kernels
+        // blend the rigid part only); a rigid pose keeps the kernels.
+        args.scaled = simd::hasStretch(m_jointData);
+        if (args.scaled)
+            runSplit<simd::DqsKernelArgs, simd::skinDqsScalarRange>(m_parallel, args, positions.size());
+        else
+            runSplit<simd::DqsKernelArgs, simd::skinDqsRange>(m_parallel, args, positions.size());
         return true;
     }
 

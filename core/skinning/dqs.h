@@ -14,15 +14,17 @@
 // weights that sum to 1, where |r| >= the largest weight, but guarded all the same) falls
 // back to linear blend skinning for that vertex, and the backend counts it.
 //
-// Joint transforms are rigid by construction here: a core::Pose holds a position and a unit
-// orientation per joint (no scale or shear), so there is nothing non-rigid to refuse; a
-// character's bind pose is checked like the palette method's (acceptsBindPositionForm()).
-// When poses carry scale, the paper's section on scale applies: scale/shear each vertex by
-// the blended scale matrices first, then transform by the dual quaternion of the rigid part
-// (Blender's "Preserve Volume"), or refuse naming the joint and the scale found.
+// Scale (the paper's section 4.1, Blender's "Preserve Volume"): the skinning transform is
+// split as D * A (skinning_math.h: bindSpaceStretch), D rigid, A the joint's scale relative
+// to its bind pose applied in the bind frame. Each vertex is first moved by the blend of its
+// joints' A (weights normalised by their sum; the normal by the blend's cofactor), then by
+// the dual quaternion blend of the D. For rigid poses every A is the identity.
+// A character's bind pose is checked like the palette method's (acceptsBindPositionForm()).
 //
-// Per-joint data: kDqsJointFloats floats [r.x r.y r.z r.w | d.x d.y d.z d.w] (std140 vec4[2]),
-// what the SIMD kernel and the GPU dual quaternion shaders read.
+// Per-joint data: kDqsJointFloats floats (std140 vec4[6]):
+//   [r.x r.y r.z r.w | d.x d.y d.z d.w | A row 0 | A row 1 | A row 2 | 0 0 0 0]
+// with A row i = (A_i0, A_i1, A_i2, translation_i); the padding keeps records 32-byte aligned
+// for the SIMD kernel. What the kernels and the GPU dual quaternion shaders read.
 
 #include <atomic>
 #include <cstddef>
@@ -36,7 +38,7 @@
 
 namespace core {
 
-inline constexpr int kDqsJointFloats = 8;
+inline constexpr int kDqsJointFloats = 24;
 inline constexpr float kDqsDegenerateNorm2 = 1e-8f;
 
 extern const MethodModule kDqsMethod;
@@ -73,6 +75,9 @@ struct DqsKernelArgs {
     float* outPositions = nullptr;
     float* outNormals = nullptr;                    // written when bindNormals is set
     std::atomic<std::size_t>* fallbacks = nullptr;  // incremented per degenerate vertex
+    // Some joint's A differs from the identity: only skinDqsVertex applies it (the SIMD
+    // kernels blend the rigid part alone; skinDqsRange must not be given such data).
+    bool scaled = false;
 };
 
 // Deforms vertices [begin, end) by dual quaternion skinning (see above). Writes exactly the
@@ -82,6 +87,10 @@ void skinDqsRange(const DqsKernelArgs& args, std::size_t begin, std::size_t end)
 // One vertex by the scalar float code (the SCALAR target and the degenerate fallback use
 // it): what every SIMD target must agree with to float rounding.
 void skinDqsVertex(const DqsKernelArgs& args, std::size_t vertex);
+// skinDqsVertex over [begin, end): the path for scaled poses.
+void skinDqsScalarRange(const DqsKernelArgs& args, std::size_t begin, std::size_t end);
+// True when some joint record of `jointData` has an A further than 1e-6 from the identity.
+bool hasStretch(std::span<const float> jointData);
 
 }  // namespace simd
 }  // namespace core

@@ -24,17 +24,17 @@ bool acceptsPalette(const Character& character, Report& report) {
     return acceptsBindPositionForm(character, "linear blend (matrix palette)", report);
 }
 
-// y = (sum_k w_k S_jk) b and n = normalize(R(sum_k w_k S_jk) n_bind), in double.
+// y = (sum_k w_k S_jk) b and n = normalize(L(sum_k w_k S_jk) n_bind), in double, with L the
+// 3x3 part: exact normals for rotations and uniform scale; under non-uniform scale the
+// normal follows the matrix itself, not its inverse transpose (as ozz's SkinningJob does
+// without an inverse-transpose palette), and the renderer's lighting shows it.
 void referencePalette(const Character& character, const Pose& pose,
                       std::vector<glm::dvec3>& positions, std::vector<glm::dvec3>* normals) {
     const SkinnedMesh& mesh = character.mesh;
     const int joints = character.skeleton.jointCount();
     SKIN_ASSERT(pose.jointCount() == joints, "core::referencePalette(): pose size");
-    std::vector<RigidTransform> s(static_cast<size_t>(joints));
-    for (size_t j = 0; j < s.size(); ++j)
-        s[j] =
-            skinningTransform(character.bindPose.positions[j], character.bindPose.orientations[j],
-                              pose.positions[j], pose.orientations[j]);
+    std::vector<AffineTransform> s(static_cast<size_t>(joints));
+    for (size_t j = 0; j < s.size(); ++j) s[j] = skinningMatrix(character.bindPose, pose, j);
     const size_t n = static_cast<size_t>(mesh.vertexCount());
     positions.assign(n, glm::dvec3(0.0));
     if (normals) normals->assign(n, glm::dvec3(0.0));
@@ -45,7 +45,7 @@ void referencePalette(const Character& character, const Pose& pose,
         for (const Influence& in : mesh.influences(static_cast<int>(v))) {
             if (in.weight == 0.0f) continue;
             positions[v] += double(in.weight) * s[in.joint].apply(b);
-            nsum += double(in.weight) * rotateDouble(s[in.joint].rotation, nb);
+            nsum += double(in.weight) * (s[in.joint].linear * nb);
         }
         if (normals) (*normals)[v] = normalizeOr(nsum, nb);
     }
@@ -66,9 +66,8 @@ bool computePaletteJointData(const Pose& bindPose, const Pose& pose, std::span<f
     if (bindPose.jointCount() != pose.jointCount() || out.size() != joints * kMatrixFloats)
         return false;
     for (size_t j = 0; j < joints; ++j) {
-        const RigidTransform s = skinningTransform(bindPose.positions[j], bindPose.orientations[j],
-                                                   pose.positions[j], pose.orientations[j]);
-        const glm::dmat3 r = glm::mat3_cast(s.rotation);
+        const AffineTransform s = skinningMatrix(bindPose, pose, j);
+        const glm::dmat3& r = s.linear;
         float* m = out.data() + j * kMatrixFloats;
         for (int c = 0; c < 3; ++c) {
             for (int i = 0; i < 3; ++i) m[4 * c + i] = static_cast<float>(r[c][i]);

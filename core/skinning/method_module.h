@@ -15,6 +15,7 @@
 // Modules: kRigidMethod (rigid.h), kLbsSeedMethod (lbs_seed.h), kLbsPaletteMethod
 // (lbs_palette.h), kDqsMethod (dqs.h). Adding a method: docs/adding-a-skinning-method.md.
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -52,7 +53,29 @@ struct MethodModule {
     void (*reference)(const Character& character, const Pose& pose,
                       std::vector<glm::dvec3>& positions,
                       std::vector<glm::dvec3>* normals) = nullptr;
+
+    // True for methods whose formula assumes rigid joints (the seed form): they are exact
+    // only where every joint's scale relative to its bind pose is 1 (acceptsClip()).
+    bool rigidJointsOnly = false;
 };
+
+class Animation;
+
+// Where a clip scales a joint relative to the character's bind pose (skinning_math.h:
+// relativeScale): the first joint and key, over all keys of the clip, whose relative scale
+// differs from the identity by more than 1e-6; `largest` is its largest entry difference.
+struct ScaledJoint {
+    int joint = -1;
+    int key = 0;
+    double time = 0.0;
+    double largest = 0.0;
+};
+std::optional<ScaledJoint> findScaledJoint(const Character& character, const Animation& clip);
+
+// True unless `module` is rigidJointsOnly and `clip` scales a joint (findScaledJoint): then
+// false with an error naming the method, the joint, the time and the scale found.
+bool acceptsClip(const MethodModule& module, const Character& character, const Animation& clip,
+                 Report& report);
 
 // Floats of per-joint data `module` needs for `jointCount` joints.
 inline std::size_t jointDataFloats(const MethodModule& module, int jointCount) {

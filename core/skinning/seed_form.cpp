@@ -60,10 +60,11 @@ const MethodModule kLbsSeedMethod{"lbs-seed",
                                   kSeedJointFloats,
                                   acceptsSeedForm,
                                   computeSeedJointData,
-                                  referenceSeedLbs};
+                                  referenceSeedLbs,
+                                  true};
 const MethodModule kRigidMethod{"rigid",          "rigid, dominant joint", SkinningMethod::Rigid,
                                 kSeedJointFloats, acceptsSeedForm,         computeSeedJointData,
-                                referenceRigid};
+                                referenceRigid,   true};
 
 bool computeSeedJointData(const Pose& bindPose, const Pose& pose, std::span<float> out) {
     const size_t joints = static_cast<size_t>(pose.jointCount());

@@ -24,7 +24,8 @@ bool readClips(const core::Character& character, const QStringList& paths, LoadC
         }
         core::Report report;
         std::optional<core::Animation> animation =
-            core::io::readAnimationFile(toPath(path), jointCount, report);
+            core::io::readAnimationFile(toPath(path), jointCount, report,
+                                        character.skeleton.parents());
         if (animation)
             core::checkAnimationFits(character, *animation, path.toStdString(), report);
         if (!animation || report.hasErrors()) {
