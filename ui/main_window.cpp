@@ -248,6 +248,9 @@ void MainWindow::connectSession() {
     });
     connect(m_session, &Session::importReportReady, this, &MainWindow::showImportReport);
     connect(m_session, &Session::loadStarted, this, [this](const QString& what) { statusBar()->showMessage(what); });
+    connect(m_session, &Session::backendNoticeChanged, this, [this](const QString& notice) {
+        if (!notice.isEmpty()) statusBar()->showMessage(notice, 2 * kStatusMessageMs);
+    });
     connect(m_session, &Session::loadFailed, this, &MainWindow::showLoadError);
     connect(m_session, &Session::loadSucceeded, this, [this](const QString& what, const QString& warnings) {
         const QString first = warnings.section('\n', 0, 0);

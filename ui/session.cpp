@@ -184,6 +184,8 @@ void Session::applyCharacter(LoadOutcome& outcome) {
     m_texturePath = outcome.texturePath;
     m_clips = std::move(outcome.clips);
     m_currentClip = m_clips.empty() ? -1 : 0;
+    const bool blended = m_blendClip >= 0;
+    clearBlend();
     // Indices of the old character mean nothing for the new one: reset them before anyone
     // hears of the change.
     m_selectedJoint = -1;
@@ -193,8 +195,10 @@ void Session::applyCharacter(LoadOutcome& outcome) {
     prepareCpuBackend();
     syncPlaybackClip();
     if (!currentAnimation()) m_playback.pause(now());  // nothing to play
+    checkBackendFitsClip();
     updatePose();
     emit characterChanged();
+    if (blended) emit blendChanged();
     emit clipsChanged();
     emit currentClipChanged(m_currentClip);
     emit timeChanged(time());
@@ -222,10 +226,15 @@ void Session::mergeClips(std::vector<Clip> clips) {
         i = end;
     }
     if (m_currentClip >= static_cast<int>(m_clips.size())) m_currentClip = static_cast<int>(m_clips.size()) - 1;
+    if (m_blendClip >= 0) {  // indices moved
+        clearBlend();
+        emit blendChanged();
+    }
     emit clipsChanged();
     // Show the first clip of the request (restarting it if it was already current).
     if (firstNew == m_currentClip) {
         syncPlaybackClip();
+        checkBackendFitsClip();
         updatePose();
         emit currentClipChanged(m_currentClip);
         emit timeChanged(time());
@@ -237,141 +246,6 @@ void Session::mergeClips(std::vector<Clip> clips) {
 const core::Animation* Session::currentAnimation() const {
     if (m_currentClip < 0 || m_currentClip >= static_cast<int>(m_clips.size())) return nullptr;
     return m_clips[static_cast<size_t>(m_currentClip)].animation.get();
-}
-
-// --- Playback ---------------------------------------------------------------------------
-
-void Session::syncPlaybackClip() {
-    const core::Animation* animation = currentAnimation();
-    const double wall = now();
-    m_playback.update(wall);
-    if (animation)
-        m_playback.setClip(animation->duration(true), animation->duration(false));
-    else
-        m_playback.setClip(0.0, 0.0);
-}
-
-void Session::setCurrentClip(int index) {
-    if (index < -1 || index >= static_cast<int>(m_clips.size()) || index == m_currentClip) return;
-    const bool wasPlaying = isPlaying();
-    m_currentClip = index;
-    syncPlaybackClip();
-    updatePose();
-    emit currentClipChanged(index);
-    emit timeChanged(time());
-    if (wasPlaying != isPlaying()) emit playingChanged(isPlaying());
-}
-
-void Session::afterClockChange(double previousTime, bool previouslyPlaying) {
-    if (time() != previousTime) {
-        updatePose();
-        emit timeChanged(time());
-    }
-    if (isPlaying() != previouslyPlaying) {
-        if (isPlaying())
-            m_playTimer.start();
-        else
-            m_playTimer.stop();
-        emit playingChanged(isPlaying());
-    }
-}
-
-void Session::tick() {
-    const double t = time();
-    const bool playing = isPlaying();
-    m_playback.update(now());
-    afterClockChange(t, playing);
-}
-
-void Session::setTime(double seconds) {
-    const double t = time();
-    const bool playing = isPlaying();
-    m_playback.seek(seconds, now());
-    afterClockChange(t, playing);
-}
-
-void Session::setPlaying(bool playing) {
-    if (playing == isPlaying()) return;
-    const double t = time();
-    if (playing && currentAnimation())
-        m_playback.play(now());
-    else
-        m_playback.pause(now());
-    afterClockChange(t, !playing);
-}
-
-void Session::setSpeed(double speed) {
-    if (!std::isfinite(speed) || speed == this->speed()) return;
-    const double t = time();
-    const bool playing = isPlaying();
-    m_playback.update(now());
-    m_playback.setSpeed(speed);
-    emit speedChanged(speed);
-    afterClockChange(t, playing);
-}
-
-void Session::setLooping(bool looping) {
-    if (looping == isLooping()) return;
-    const double t = time();
-    const bool playing = isPlaying();
-    m_playback.update(now());
-    m_playback.setLooping(looping);
-    updatePose();  // the sampler's wrap rule changed with it
-    emit loopingChanged(looping);
-    afterClockChange(t, playing);
-}
-
-void Session::setInterpolation(core::Interpolation interpolation) {
-    if (interpolation == m_interpolation) return;
-    m_interpolation = interpolation;
-    updatePose();
-    emit interpolationChanged(interpolation);
-}
-
-core::KeyInterval Session::keyInterval() const {
-    const core::Animation* animation = currentAnimation();
-    if (!animation) return {};
-    return core::keyIntervalAt(animation->frameCount(), animation->keyRate(), time(), isLooping());
-}
-
-void Session::stepKey(int delta) {
-    const core::Animation* animation = currentAnimation();
-    if (!animation || delta == 0) return;
-    setPlaying(false);
-    const core::KeyInterval key = keyInterval();
-    // Between two keys, one step back lands on the key just passed.
-    const int from = (delta < 0 && key.ratio > 0.0f) ? key.current + 1 : key.current;
-    const int frames = animation->frameCount();
-    int target = from + delta;
-    if (isLooping())
-        target = ((target % frames) + frames) % frames;
-    else
-        target = std::clamp(target, 0, frames - 1);
-    setTime(target / static_cast<double>(animation->keyRate()));
-}
-
-void Session::goToFirstKey() {
-    setPlaying(false);
-    setTime(0.0);
-}
-
-void Session::goToLastKey() {
-    const core::Animation* animation = currentAnimation();
-    if (!animation) return;
-    setPlaying(false);
-    setTime((animation->frameCount() - 1) / static_cast<double>(animation->keyRate()));
-}
-
-void Session::updatePose() {
-    if (!m_character) {
-        m_pose = core::Pose();
-    } else if (const core::Animation* animation = currentAnimation()) {
-        core::sample(*animation, time(), {isLooping(), m_interpolation}, m_pose);
-    } else {
-        m_pose = m_character->bindPose;
-    }
-    m_deformedDirty = true;
-    emit poseChanged();
 }
 
 // --- Deformed mesh ----------------------------------------------------------------------
@@ -461,8 +335,13 @@ void Session::setSkeletonVisible(bool visible) {
 void Session::setBackendName(const QString& name) {
     if (name == m_backendName || !backends().find(name.toStdString())) return;
     m_backendName = name;
+    if (!m_backendNotice.isEmpty()) {
+        m_backendNotice.clear();
+        emit backendNoticeChanged(m_backendNotice);
+    }
     prepareCpuBackend();
     emit backendNameChanged(name);
+    checkBackendFitsClip();  // may switch on to the palette, and say so
 }
 
 void Session::setVsync(bool on) {

@@ -121,6 +121,15 @@ public:
     double speed() const { return m_playback.speed(); }
     bool isLooping() const { return m_playback.isLooping(); }
     core::Interpolation interpolation() const { return m_interpolation; }
+    // Local (default: each joint's channels, as files and engines mean them) or World (the
+    // seed lab's lerp / slerp of world poses between keys, for teaching).
+    core::InterpolationSpace interpolationSpace() const { return m_interpolationSpace; }
+    // Blending: the pose is the current clip crossfaded in local joint space with clip
+    // blendClip() (sampled at the same time) by blendWeight() (0: the current clip alone).
+    int blendClip() const { return m_blendClip; }  // -1 for none
+    double blendWeight() const { return m_blendWeight; }
+    // True while crossfadeTo() ramps the weight.
+    bool isCrossfading() const { return m_crossfadeSeconds > 0.0 && m_blendClip >= 0; }
     // The key interval of the current time ({0, 0, 0} without a clip).
     core::KeyInterval keyInterval() const;
     // The pose at the current time (the bind pose without a clip; empty without character).
@@ -146,6 +155,9 @@ public:
     // one registry (CPU and GPU backends).
     const core::BackendRegistry& backends() const;
     QString backendName() const { return m_backendName; }
+    // Why the backend was last replaced (a seed-formula backend refused a clip that scales
+    // joints, and the matrix palette of the same device took over); empty when it was not.
+    QString backendNotice() const { return m_backendNotice; }
     bool vsync() const { return m_vsync; }
     // Viewport antialiasing: MSAA samples (0 off, 2, 4, 8), or kAutoAntialiasing for the
     // renderer's default (none on software rasterisers such as llvmpipe, else 4).
@@ -165,6 +177,14 @@ public slots:
     void setSpeed(double speed);
     void setLooping(bool looping);
     void setInterpolation(core::Interpolation interpolation);
+    void setInterpolationSpace(core::InterpolationSpace space);
+    // -1 (or the current clip, or an index out of range) ends blending.
+    void setBlendClip(int index);
+    void setBlendWeight(double weight);  // clamped to [0, 1]
+    // Ramps the blend weight from 0 to 1 over `seconds` of wall time (playing or not), then
+    // makes `index` the current clip at the same time and ends blending. seconds <= 0
+    // switches at once.
+    void crossfadeTo(int index, double seconds);
     void stepKey(int delta);  // pauses, then moves to the previous / next key frame
     void goToFirstKey();
     void goToLastKey();
@@ -194,6 +214,9 @@ signals:
     void speedChanged(double speed);
     void loopingChanged(bool looping);
     void interpolationChanged(core::Interpolation interpolation);
+    void interpolationSpaceChanged(core::InterpolationSpace space);
+    void blendChanged();  // blend clip or weight
+    void backendNoticeChanged(const QString& notice);
     void poseChanged();
     void selectedJointChanged(int joint);
     void selectedVertexChanged(int vertex);
@@ -225,6 +248,10 @@ private:
     void syncPlaybackClip();
     void afterClockChange(double previousTime, bool previouslyPlaying);
     void updatePose();
+    const core::Animation* blendAnimation() const;
+    void advanceCrossfade();
+    void clearBlend();
+    void checkBackendFitsClip();
     void prepareCpuBackend();
     void ensureDeformed();
     double now() const;
@@ -238,7 +265,13 @@ private:
 
     core::Playback m_playback;
     core::Interpolation m_interpolation = core::Interpolation::Slerp;
+    core::InterpolationSpace m_interpolationSpace = core::InterpolationSpace::Local;
+    int m_blendClip = -1;
+    double m_blendWeight = 0.0;
+    double m_crossfadeSeconds = 0.0;  // > 0 while crossfading
+    double m_crossfadeStart = 0.0;    // wall time
     core::Pose m_pose;
+    core::Pose m_blendPose;
     QElapsedTimer m_clock;
     std::function<double()> m_wallClock;
     QTimer m_playTimer;
@@ -254,6 +287,7 @@ private:
     DisplayMode m_displayMode = DisplayMode::Shaded;
     bool m_skeletonVisible = true;
     QString m_backendName;
+    QString m_backendNotice;
     bool m_vsync = true;
     int m_antialiasing = kAutoAntialiasing;
     FrameStats m_frameStats;

@@ -43,6 +43,13 @@ BackendDock::BackendDock(QWidget* parent)
     auto* layout = new QVBoxLayout(content);
     layout->setContentsMargins(6, 6, 6, 6);
     layout->addWidget(m_backends);
+    m_notice = new QLabel;
+    m_notice->setObjectName(QStringLiteral("backendNotice"));
+    m_notice->setWordWrap(true);
+    m_notice->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_notice->setStyleSheet(QStringLiteral("color: #b35c00;"));
+    m_notice->hide();
+    layout->addWidget(m_notice);
     layout->addWidget(createStats());
     layout->addWidget(m_vsync);
     m_antialiasing->setObjectName(QStringLiteral("antialiasingCombo"));
@@ -113,6 +120,7 @@ void BackendDock::setSession(Session* session) {
     m_session = session;
     if (m_session) {
         connect(m_session, &Session::backendNameChanged, this, &BackendDock::onBackendChanged);
+        connect(m_session, &Session::backendNoticeChanged, this, &BackendDock::onNoticeChanged);
         connect(m_session, &Session::vsyncChanged, m_vsync, &QCheckBox::setChecked);
         connect(m_session, &Session::rendererInfoChanged, this, &BackendDock::onRendererChanged);
         m_vsync->setChecked(m_session->vsync());
@@ -121,6 +129,13 @@ void BackendDock::setSession(Session* session) {
     }
     refreshBackends();
     onRendererChanged();
+    onNoticeChanged();
+}
+
+void BackendDock::onNoticeChanged() {
+    const QString notice = m_session ? m_session->backendNotice() : QString();
+    m_notice->setText(notice);
+    m_notice->setVisible(!notice.isEmpty());
 }
 
 void BackendDock::refreshBackends() {

@@ -35,9 +35,11 @@ private:
     void refreshStats();
     void onAntialiasingChanged(int samples);
     QLabel* statLabel(const QString& name);
+    void onNoticeChanged();
 
     QPointer<Session> m_session;
     QComboBox* m_backends;
+    QLabel* m_notice = nullptr;  // why the backend was switched (Session::backendNotice)
     QGroupBox* m_stats = nullptr;
     QLabel* m_fps = nullptr;
     QLabel* m_frame = nullptr;

@@ -11,6 +11,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSlider>
+#include <QStandardItemModel>
 #include <QStyle>
 #include <QToolButton>
 #include <cmath>
@@ -94,6 +95,36 @@ void TimelineDock::createWidgets() {
     m_interpolation->addItem(tr("Nearest key"), int(core::Interpolation::Nearest));
     m_interpolation->setToolTip(tr("Between key frames: slerp blends positions and rotations smoothly; "
                                    "nearest key holds each key (jerky, the lab's first step)"));
+    m_space = new QComboBox;
+    m_space->setObjectName(QStringLiteral("spaceCombo"));
+    m_space->addItem(tr("Local joints"), int(core::InterpolationSpace::Local));
+    m_space->addItem(tr("World poses"), int(core::InterpolationSpace::World));
+    m_space->setToolTip(tr("Where keys are interpolated. Local joints: each joint's channels relative to its "
+                           "parent, then the hierarchy (what files and engines do; bone lengths stay). World "
+                           "poses: the lab's lerp of world positions and slerp of world orientations between "
+                           "keys (bones shorten between keys)."));
+    m_blendClip = new QComboBox;
+    m_blendClip->setObjectName(QStringLiteral("blendCombo"));
+    m_blendClip->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_blendClip->setMinimumContentsLength(12);
+    m_blendClip->setToolTip(tr("A second clip mixed into the pose in local joint space, sampled at the same time"));
+    m_blendWeight = new QDoubleSpinBox;
+    m_blendWeight->setObjectName(QStringLiteral("blendWeightSpin"));
+    m_blendWeight->setRange(0.0, 1.0);
+    m_blendWeight->setSingleStep(0.1);
+    m_blendWeight->setDecimals(2);
+    m_blendWeight->setToolTip(tr("Weight of the second clip: 0 shows the current clip alone, 1 the second clip alone"));
+    m_crossfadeSeconds = new QDoubleSpinBox;
+    m_crossfadeSeconds->setObjectName(QStringLiteral("crossfadeSpin"));
+    m_crossfadeSeconds->setRange(0.0, 10.0);
+    m_crossfadeSeconds->setSingleStep(0.25);
+    m_crossfadeSeconds->setDecimals(2);
+    m_crossfadeSeconds->setSuffix(tr(" s"));
+    m_crossfadeSeconds->setValue(0.5);
+    m_crossfadeSeconds->setToolTip(tr("Length of the crossfade"));
+    m_crossfade = new QAction(tr("Crossfade"), this);
+    m_crossfade->setObjectName(QStringLiteral("crossfadeAction"));
+    m_crossfade->setToolTip(tr("Blend from the current clip to the second one over the chosen time, then play it"));
     m_timeLabel = new QLabel;
     m_timeLabel->setObjectName(QStringLiteral("timeLabel"));
     m_keyLabel = new QLabel;
@@ -121,12 +152,68 @@ QLayout* TimelineDock::layoutControls() {
     options->addWidget(m_loop);
     options->addSpacing(8);
     options->addWidget(m_interpolation);
+    options->addWidget(m_space);
     options->addStretch(1);
     grid->addWidget(m_clips, 1, 0);
     grid->addLayout(options, 1, 1);
     grid->addWidget(m_keyLabel, 1, 2);
+    grid->addLayout(layoutBlend(), 2, 0, 1, 3);
     grid->setColumnStretch(1, 1);
     return grid;
+}
+
+QLayout* TimelineDock::layoutBlend() {
+    auto* blend = new QHBoxLayout;
+    blend->addWidget(new QLabel(tr("Blend with")));
+    blend->addWidget(m_blendClip);
+    blend->addWidget(new QLabel(tr("weight")));
+    blend->addWidget(m_blendWeight);
+    blend->addSpacing(8);
+    auto* crossfade = toolButton(m_crossfade);
+    crossfade->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    crossfade->setAutoRaise(false);
+    blend->addWidget(crossfade);
+    blend->addWidget(new QLabel(tr("over")));
+    blend->addWidget(m_crossfadeSeconds);
+    blend->addStretch(1);
+    return blend;
+}
+
+void TimelineDock::connectBlend() {
+    // Item 0 is "none"; item i + 1 is clip i (the current clip's item is disabled).
+    connect(m_blendClip, &QComboBox::currentIndexChanged, this, [this](int index) {
+        if (m_session && !m_updating) m_session->setBlendClip(index - 1);
+    });
+    connect(m_blendWeight, &QDoubleSpinBox::valueChanged, this, [this](double w) {
+        if (m_session && !m_updating) m_session->setBlendWeight(w);
+    });
+    connect(m_crossfade, &QAction::triggered, this, [this] {
+        if (m_session) m_session->crossfadeTo(m_blendClip->currentIndex() - 1, m_crossfadeSeconds->value());
+    });
+}
+
+void TimelineDock::refreshBlendClips() {
+    m_updating = true;
+    m_blendClip->clear();
+    m_blendClip->addItem(tr("none"));
+    if (m_session)
+        for (const Clip& clip : m_session->clips()) m_blendClip->addItem(QString::fromStdString(clip.animation->name()));
+    m_updating = false;
+    onBlendChanged();
+}
+
+void TimelineDock::onBlendChanged() {
+    m_updating = true;
+    const int current = m_session ? m_session->currentClip() : -1;
+    for (int i = 1; i < m_blendClip->count(); ++i)
+        if (auto* model = qobject_cast<QStandardItemModel*>(m_blendClip->model()))
+            model->item(i)->setEnabled(i - 1 != current);
+    m_blendClip->setCurrentIndex(m_session ? m_session->blendClip() + 1 : 0);
+    m_blendWeight->setValue(m_session ? m_session->blendWeight() : 0.0);
+    const bool other = m_session && m_session->blendClip() >= 0;
+    m_blendWeight->setEnabled(other && !m_session->isCrossfading());
+    m_crossfade->setEnabled(other && !m_session->isCrossfading() && m_session->currentAnimation());
+    m_updating = false;
 }
 
 void TimelineDock::connectControls() {
@@ -152,6 +239,11 @@ void TimelineDock::connectControls() {
         if (m_session && !m_updating)
             m_session->setInterpolation(core::Interpolation(m_interpolation->currentData().toInt()));
     });
+    connect(m_space, &QComboBox::currentIndexChanged, this, [this](int) {
+        if (m_session && !m_updating)
+            m_session->setInterpolationSpace(core::InterpolationSpace(m_space->currentData().toInt()));
+    });
+    connectBlend();
 }
 
 void TimelineDock::resizeEvent(QResizeEvent* event) {
@@ -185,7 +277,15 @@ void TimelineDock::setSession(Session* session) {
         connect(m_session, &Session::interpolationChanged, this, [this](core::Interpolation i) {
             const QSignalBlocker block(m_interpolation);
             m_interpolation->setCurrentIndex(m_interpolation->findData(int(i)));
+            onTimeChanged();
         });
+        connect(m_session, &Session::interpolationSpaceChanged, this, [this](core::InterpolationSpace space) {
+            const QSignalBlocker block(m_space);
+            m_space->setCurrentIndex(m_space->findData(int(space)));
+        });
+        connect(m_session, &Session::blendChanged, this, &TimelineDock::onBlendChanged);
+        const QSignalBlocker block(m_space);
+        m_space->setCurrentIndex(m_space->findData(int(m_session->interpolationSpace())));
     }
     onClipsChanged();
     onPlayingChanged();
@@ -199,16 +299,19 @@ void TimelineDock::onClipsChanged() {
             const core::Animation& a = *clip.animation;
             m_clips->addItem(tr("%1 · %2 keys").arg(QString::fromStdString(a.name())).arg(a.frameCount()));
             m_clips->setItemData(m_clips->count() - 1,
-                                 tr("%1\n%2 keys at %3 keys/s, %4 s looping")
+                                 tr("%1\n%2 keys (%3 keys/s), %4 s looping, %5 s once%6")
                                      .arg(QDir::toNativeSeparators(clip.path))
                                      .arg(a.frameCount())
                                      .arg(static_cast<double>(a.keyRate()))
-                                     .arg(a.duration(true), 0, 'f', 2),
+                                     .arg(a.duration(true), 0, 'f', 3)
+                                     .arg(a.duration(false), 0, 'f', 3)
+                                     .arg(a.hasScale() ? tr("; animates scale") : QString()),
                                  Qt::ToolTipRole);
         }
     }
     if (m_clips->count() == 0) m_clips->setPlaceholderText(tr("no clip: bind pose"));
     m_updating = false;
+    refreshBlendClips();
     onCurrentClipChanged();
 }
 
@@ -216,6 +319,7 @@ void TimelineDock::onCurrentClipChanged() {
     m_updating = true;
     m_clips->setCurrentIndex(m_session ? m_session->currentClip() : -1);
     m_updating = false;
+    onBlendChanged();
     updateSliderRange();
     updateEnabled();
     onTimeChanged();
@@ -228,8 +332,9 @@ void TimelineDock::updateSliderRange() {
         m_slider->setRange(0, 0);
         return;
     }
-    // Looping, the slider also covers the blend from the last key back into the first.
-    const int keys = m_session->isLooping() ? a->frameCount() : a->frameCount() - 1;
+    // Steps of 1 / (keyRate * kStepsPerKey) seconds over the duration (looping, a seed clip's
+    // slider also covers the blend from the last key back into the first).
+    const int keys = static_cast<int>(std::lround(m_session->duration() * a->keyRate()));
     m_slider->setRange(0, keys * kStepsPerKey);
     const int width = std::max(1, m_slider->width());
     const int keysPerTick = std::max(1, (keys * kMinTickSpacingPx + width - 1) / width);
@@ -277,7 +382,8 @@ void TimelineDock::updateEnabled() {
     const bool hasClip = m_session && m_session->currentAnimation();
     for (QAction* action : playbackActions()) action->setEnabled(hasClip);
     m_slider->setEnabled(hasClip);
-    for (QWidget* w : std::initializer_list<QWidget*>{m_speed, m_loop, m_interpolation}) w->setEnabled(hasClip);
+    for (QWidget* w : std::initializer_list<QWidget*>{m_speed, m_loop, m_interpolation, m_space, m_blendClip})
+        w->setEnabled(hasClip);
     m_clips->setEnabled(m_session && !m_session->clips().empty());
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The timeline: clip chooser, transport (first, step back, play/pause, step forward, last),
-// a scrub slider with a tick per key frame, speed (negative plays backwards), loop and
-// interpolation, and the current time and key frame. The transport actions carry the
+// a scrub slider with a tick per key frame, speed (negative plays backwards), loop,
+// interpolation (slerp / nearest key) and its space (local joint channels / world poses),
+// the current time and key frame, and blending: a second clip mixed in by a weight, or a
+// crossfade to it over a chosen time. The transport actions carry the
 // standard shortcuts (Space, Left, Right, Home, End); the main window puts them in its
 // Playback menu so the shortcuts work wherever the focus is (text fields excepted).
 
@@ -34,6 +36,8 @@ public:
     QAction* playAction() const { return m_play; }
     QSlider* slider() const { return m_slider; }
     QComboBox* clipCombo() const { return m_clips; }
+    QComboBox* spaceCombo() const { return m_space; }
+    QComboBox* blendCombo() const { return m_blendClip; }
 
 protected:
     void resizeEvent(QResizeEvent* event) override;
@@ -49,6 +53,10 @@ private:
     void onTimeChanged();
     void onPlayingChanged();
     void onSliderMoved(int value);
+    QLayout* layoutBlend();
+    void connectBlend();
+    void onBlendChanged();
+    void refreshBlendClips();
     void updateSliderRange();
     void updateEnabled();
 
@@ -63,6 +71,11 @@ private:
     QDoubleSpinBox* m_speed = nullptr;
     QCheckBox* m_loop = nullptr;
     QComboBox* m_interpolation = nullptr;
+    QComboBox* m_space = nullptr;
+    QComboBox* m_blendClip = nullptr;
+    QDoubleSpinBox* m_blendWeight = nullptr;
+    QDoubleSpinBox* m_crossfadeSeconds = nullptr;
+    QAction* m_crossfade = nullptr;
     QLabel* m_timeLabel = nullptr;
     QLabel* m_keyLabel = nullptr;
     bool m_updating = false;   // set while the dock writes its own widgets

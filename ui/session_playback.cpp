@@ -1,0 +1,254 @@
+// Session: the playback clock, sampling (interpolation space, blending), and the check that
+// the chosen backend can play the current clip.
+#include <algorithm>
+#include <cmath>
+
+#include "core/skinning/method_module.h"
+#include "ui/session.h"
+
+namespace ui {
+
+// --- Playback ---------------------------------------------------------------------------
+
+void Session::syncPlaybackClip() {
+    const core::Animation* animation = currentAnimation();
+    const double wall = now();
+    m_playback.update(wall);
+    if (animation)
+        m_playback.setClip(animation->duration(true), animation->duration(false));
+    else
+        m_playback.setClip(0.0, 0.0);
+}
+
+void Session::setCurrentClip(int index) {
+    if (index < -1 || index >= static_cast<int>(m_clips.size()) || index == m_currentClip) return;
+    const bool wasPlaying = isPlaying();
+    m_currentClip = index;
+    if (m_blendClip == index) clearBlend();
+    syncPlaybackClip();
+    checkBackendFitsClip();
+    updatePose();
+    emit currentClipChanged(index);
+    emit timeChanged(time());
+    if (wasPlaying != isPlaying()) emit playingChanged(isPlaying());
+}
+
+void Session::afterClockChange(double previousTime, bool previouslyPlaying) {
+    if (time() != previousTime) {
+        updatePose();
+        emit timeChanged(time());
+    }
+    if (isPlaying() != previouslyPlaying) {
+        if (isPlaying() || isCrossfading())
+            m_playTimer.start();
+        else
+            m_playTimer.stop();
+        emit playingChanged(isPlaying());
+    }
+}
+
+void Session::tick() {
+    const double t = time();
+    const bool playing = isPlaying();
+    m_playback.update(now());
+    if (isCrossfading()) advanceCrossfade();
+    afterClockChange(t, playing);
+}
+
+void Session::setTime(double seconds) {
+    const double t = time();
+    const bool playing = isPlaying();
+    m_playback.seek(seconds, now());
+    afterClockChange(t, playing);
+}
+
+void Session::setPlaying(bool playing) {
+    if (playing == isPlaying()) return;
+    const double t = time();
+    if (playing && currentAnimation())
+        m_playback.play(now());
+    else
+        m_playback.pause(now());
+    afterClockChange(t, !playing);
+}
+
+void Session::setSpeed(double speed) {
+    if (!std::isfinite(speed) || speed == this->speed()) return;
+    const double t = time();
+    const bool playing = isPlaying();
+    m_playback.update(now());
+    m_playback.setSpeed(speed);
+    emit speedChanged(speed);
+    afterClockChange(t, playing);
+}
+
+void Session::setLooping(bool looping) {
+    if (looping == isLooping()) return;
+    const double t = time();
+    const bool playing = isPlaying();
+    m_playback.update(now());
+    m_playback.setLooping(looping);
+    updatePose();  // the sampler's wrap rule changed with it
+    emit loopingChanged(looping);
+    afterClockChange(t, playing);
+}
+
+void Session::setInterpolation(core::Interpolation interpolation) {
+    if (interpolation == m_interpolation) return;
+    m_interpolation = interpolation;
+    updatePose();
+    emit interpolationChanged(interpolation);
+}
+
+void Session::setInterpolationSpace(core::InterpolationSpace space) {
+    if (space == m_interpolationSpace) return;
+    m_interpolationSpace = space;
+    updatePose();
+    emit interpolationSpaceChanged(space);
+}
+
+core::KeyInterval Session::keyInterval() const {
+    const core::Animation* animation = currentAnimation();
+    if (!animation) return {};
+    return core::clipKeyIntervalAt(*animation, time(), isLooping());
+}
+
+void Session::stepKey(int delta) {
+    const core::Animation* animation = currentAnimation();
+    if (!animation || delta == 0) return;
+    setPlaying(false);
+    const core::KeyInterval key = keyInterval();
+    // Between two keys, one step back lands on the key just passed.
+    const int from = (delta < 0 && key.ratio > 0.0f) ? key.current + 1 : key.current;
+    const int frames = animation->frameCount();
+    int target = from + delta;
+    if (isLooping())
+        target = ((target % frames) + frames) % frames;
+    else
+        target = std::clamp(target, 0, frames - 1);
+    setTime(animation->keyTime(target));
+}
+
+void Session::goToFirstKey() {
+    setPlaying(false);
+    setTime(0.0);
+}
+
+void Session::goToLastKey() {
+    const core::Animation* animation = currentAnimation();
+    if (!animation) return;
+    setPlaying(false);
+    setTime(animation->keyTime(animation->frameCount() - 1));
+}
+
+// --- Blending ---------------------------------------------------------------------------
+
+const core::Animation* Session::blendAnimation() const {
+    if (m_blendClip < 0 || m_blendClip >= static_cast<int>(m_clips.size())) return nullptr;
+    return m_clips[static_cast<size_t>(m_blendClip)].animation.get();
+}
+
+void Session::setBlendClip(int index) {
+    if (index < -1 || index >= static_cast<int>(m_clips.size()) || index == m_currentClip) index = -1;
+    if (index == m_blendClip) return;
+    m_crossfadeSeconds = 0.0;
+    m_blendClip = index;
+    updatePose();
+    emit blendChanged();
+}
+
+void Session::setBlendWeight(double weight) {
+    if (!std::isfinite(weight)) return;
+    weight = std::clamp(weight, 0.0, 1.0);
+    if (weight == m_blendWeight) return;
+    m_blendWeight = weight;
+    if (blendAnimation()) updatePose();
+    emit blendChanged();
+}
+
+void Session::crossfadeTo(int index, double seconds) {
+    if (index < 0 || index >= static_cast<int>(m_clips.size()) || index == m_currentClip) return;
+    if (!(seconds > 0.0) || !std::isfinite(seconds) || !currentAnimation()) {
+        const double t = time();
+        setCurrentClip(index);
+        setTime(t);
+        return;
+    }
+    m_blendClip = index;
+    m_blendWeight = 0.0;
+    m_crossfadeSeconds = seconds;
+    m_crossfadeStart = now();
+    m_playTimer.start();
+    updatePose();
+    emit blendChanged();
+}
+
+void Session::advanceCrossfade() {
+    const double weight = std::clamp((now() - m_crossfadeStart) / m_crossfadeSeconds, 0.0, 1.0);
+    if (weight < 1.0) {
+        if (weight != m_blendWeight) {
+            m_blendWeight = weight;
+            updatePose();
+            emit blendChanged();
+        }
+        return;
+    }
+    // Done: the target becomes the current clip at the time both were playing.
+    const double t = time();
+    const int target = m_blendClip;
+    clearBlend();
+    setCurrentClip(target);
+    setTime(t);
+    if (!isPlaying()) m_playTimer.stop();
+    emit blendChanged();
+}
+
+void Session::clearBlend() {
+    m_blendClip = -1;
+    m_blendWeight = 0.0;
+    m_crossfadeSeconds = 0.0;
+}
+
+// --- Sampling ---------------------------------------------------------------------------
+
+void Session::updatePose() {
+    if (!m_character) {
+        m_pose = core::Pose();
+    } else if (const core::Animation* animation = currentAnimation()) {
+        const core::SampleOptions options{isLooping(), m_interpolation, m_interpolationSpace};
+        core::sample(*animation, time(), options, m_pose);
+        const core::Animation* other = blendAnimation();
+        if (other && other->jointCount() == m_pose.jointCount() && m_blendWeight > 0.0) {
+            core::sample(*other, time(), options, m_blendPose);
+            const core::Skeleton& s = m_character->skeleton;
+            core::blendPoses(s.parents(), s.topologicalOrder(), core::Pose(m_pose), m_blendPose,
+                             static_cast<float>(m_blendWeight), m_pose);
+        }
+    } else {
+        m_pose = m_character->bindPose;
+    }
+    m_deformedDirty = true;
+    emit poseChanged();
+}
+
+// --- Backend against the clip -----------------------------------------------------------
+
+void Session::checkBackendFitsClip() {
+    const core::Animation* animation = currentAnimation();
+    const core::BackendInfo* chosen = backends().find(m_backendName.toStdString());
+    if (!m_character || !animation || !chosen || !chosen->module) return;
+    core::Report report;
+    if (core::acceptsClip(*chosen->module, *m_character, *animation, report)) return;
+    // A seed-formula backend on a clip that scales joints: the matrix palette of the same
+    // device plays it exactly.
+    const char* fallback = chosen->device == core::SkinningDevice::Gpu ? "gpu-lbs-palette" : "cpu-lbs-palette";
+    if (!backends().find(fallback)) return;
+    m_backendNotice = tr("%1 — switched to %2.")
+                          .arg(QString::fromStdString(report.items().front().message), QString::fromLatin1(fallback));
+    m_backendName = QString::fromLatin1(fallback);
+    prepareCpuBackend();
+    emit backendNameChanged(m_backendName);
+    emit backendNoticeChanged(m_backendNotice);
+}
+
+}  // namespace ui
