@@ -1,6 +1,7 @@
 // The conformance test: every backend of render::allBackends(), CPU and GPU, on the arm
 // fixture, on the shipped character with every shipped clip and on rigged models of
-// assimp-testmodels, at key and between-key times, against its own method module's
+// assimp-testmodels, at key and between-key times (and, for the methods that take scale,
+// with every joint scaled non-uniformly), against its own method module's
 // double-precision reference: positions within 1e-5 x the model's size, normals within
 // 1e-5 of the reference's and of unit length. A backend registered tomorrow is covered by
 // being registered. prepare() must succeed exactly where the method accepts the character
@@ -43,6 +44,27 @@ const char* const kImportedModels[] = {"X/Testwuson.X",
 // Fractions of a clip's duration sampled: its first key, a key-aligned time and times
 // between keys.
 const double kTimes[] = {0.0, 0.13, 0.5, 0.77};
+
+// `pose` with every joint scaled in its frame, non-uniformly and differently per joint
+// (0.7..1.3 per axis): what a clip with scale hands the methods that take it.
+core::Pose scaledCopy(const core::Pose& pose) {
+    core::Pose s = pose;
+    s.scales.resize(pose.positions.size());
+    for (size_t j = 0; j < s.scales.size(); ++j) {
+        const float a = float(j);
+        s.scales[j] = glm::mat3(glm::vec3(1.0f + 0.3f * std::sin(a), 0, 0),
+                                glm::vec3(0, 1.0f - 0.3f * std::cos(1.7f * a), 0),
+                                glm::vec3(0, 0, 1.0f + 0.2f * std::sin(2.3f * a)));
+    }
+    return s;
+}
+
+// The poses a backend is checked on: the clip's, and scaled copies for methods that take
+// scale (not the seed formula's, which refuses scaled clips).
+std::vector<core::Pose> posesFor(const core::SkinningBackend& backend, const core::Pose& pose) {
+    if (backend.info().module->rigidJointsOnly) return {pose};
+    return {pose, scaledCopy(pose)};
+}
 
 }  // namespace
 
@@ -107,11 +129,13 @@ private slots:
         for (const core::Animation& clip : s.clips)
             for (double f : kTimes) {
                 core::sample(clip, f * clip.duration(true), {}, pose);
-                const conformance::Deviation d = conformance::deviation(*b, s.character, pose);
-                QVERIFY2(d.skinned, qPrintable(QStringLiteral("skin() failed on %1")
-                                                   .arg(QString::fromStdString(clip.name()))));
-                conformance::worstOf(worst, d);
-                ++poses;
+                for (const core::Pose& p : posesFor(*b, pose)) {
+                    const conformance::Deviation d = conformance::deviation(*b, s.character, p);
+                    QVERIFY2(d.skinned, qPrintable(QStringLiteral("skin() failed on %1")
+                                                       .arg(QString::fromStdString(clip.name()))));
+                    conformance::worstOf(worst, d);
+                    ++poses;
+                }
             }
         qInfo(
             "%s on %s (%d vertices, %d poses, size %.3g): max |dp| %.3g (%.3g x size), max |dn| "
@@ -154,9 +178,11 @@ private slots:
         for (const core::Animation& clip : body.clips)
             for (double f : kTimes) {
                 core::sample(clip, f * clip.duration(true), {}, pose);
-                QVERIFY(gpu->skin(pose, gp, gn) && cpu->skin(pose, cp, cn));
-                for (size_t v = 0; v < n; ++v)
-                    worst = std::max(worst, double(glm::length(gp[v] - cp[v])));
+                for (const core::Pose& p : posesFor(*gpu, pose)) {
+                    QVERIFY(gpu->skin(p, gp, gn) && cpu->skin(p, cp, cn));
+                    for (size_t v = 0; v < n; ++v)
+                        worst = std::max(worst, double(glm::length(gp[v] - cp[v])));
+                }
             }
         qInfo("%s vs %s on every shipped clip: max |dp| %.3g x size", qPrintable(backend),
               cpu->info().name.c_str(), worst / body.character.mesh.size());
@@ -190,8 +216,8 @@ private:
         QVERIFY2(character, report.text().c_str());
         Subject s{std::move(*character), {}};
         for (const std::string& file : clips) {
-            auto clip =
-                core::io::readAnimationFile(file, s.character.skeleton.jointCount(), report);
+            auto clip = core::io::readAnimationFile(file, s.character.skeleton.jointCount(), report,
+                                                    s.character.skeleton.parents());
             QVERIFY2(clip, report.text().c_str());
             s.clips.push_back(std::move(*clip));
         }
