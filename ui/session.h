@@ -181,7 +181,8 @@ public slots:
     // -1 (or the current clip, or an index out of range) ends blending.
     void setBlendClip(int index);
     void setBlendWeight(double weight);  // clamped to [0, 1]
-    // Ramps the blend weight from 0 to 1 over `seconds` of wall time (playing or not), then
+    // Ramps the blend weight to 1 over `seconds` of wall time (playing or not; from the
+    // current weight when already blending with `index`, else from 0), then
     // makes `index` the current clip at the same time and ends blending. seconds <= 0
     // switches at once.
     void crossfadeTo(int index, double seconds);
@@ -270,6 +271,7 @@ private:
     double m_blendWeight = 0.0;
     double m_crossfadeSeconds = 0.0;  // > 0 while crossfading
     double m_crossfadeStart = 0.0;    // wall time
+    double m_crossfadeFrom = 0.0;     // the weight the crossfade started from
     core::Pose m_pose;
     core::Pose m_blendPose;
     QElapsedTimer m_clock;

@@ -174,8 +174,10 @@ void Session::crossfadeTo(int index, double seconds) {
         setTime(t);
         return;
     }
+    // From the weight already shown when blending with that clip (no jump), else from 0.
+    if (index != m_blendClip) m_blendWeight = 0.0;
     m_blendClip = index;
-    m_blendWeight = 0.0;
+    m_crossfadeFrom = m_blendWeight;
     m_crossfadeSeconds = seconds;
     m_crossfadeStart = now();
     m_playTimer.start();
@@ -184,7 +186,8 @@ void Session::crossfadeTo(int index, double seconds) {
 }
 
 void Session::advanceCrossfade() {
-    const double weight = std::clamp((now() - m_crossfadeStart) / m_crossfadeSeconds, 0.0, 1.0);
+    const double progress = std::clamp((now() - m_crossfadeStart) / m_crossfadeSeconds, 0.0, 1.0);
+    const double weight = m_crossfadeFrom + (1.0 - m_crossfadeFrom) * progress;
     if (weight < 1.0) {
         if (weight != m_blendWeight) {
             m_blendWeight = weight;

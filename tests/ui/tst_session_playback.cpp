@@ -1,0 +1,126 @@
+// ui::Session's sampling choices without a display: the interpolation space (local joint
+// channels vs world poses) and blending a second clip, by weight and by a crossfade on the
+// wall clock. Expected poses come from core::sample() / core::blendPoses() on the clips
+// themselves, never from the Session.
+
+#include <QSignalSpy>
+#include <QtTest>
+
+#include "core/sampling.h"
+#include "test_config.h"
+#include "ui/session.h"
+
+namespace {
+
+QString shipped(const char* file) { return QStringLiteral(SKIN_SHIPPED_DATA_DIR "/") + QLatin1String(file); }
+
+// The shipped body with walk and wave, on a fake wall clock.
+bool openBody(ui::Session& session) {
+    QSignalSpy ok(&session, &ui::Session::loadSucceeded);
+    session.openCharacter(shipped("mesh/body.basemesh"),
+                          {shipped("anim/walk.animation"), shipped("anim/wave.animation")});
+    return session.waitForIdle() && ok.count() == 1 && session.clips().size() == 2;
+}
+
+core::Pose sampled(const core::Animation& clip, double t, core::InterpolationSpace space) {
+    core::Pose pose;
+    core::sample(clip, t, {true, core::Interpolation::Slerp, space}, pose);
+    return pose;
+}
+
+}  // namespace
+
+class TestSessionPlayback : public QObject {
+    Q_OBJECT
+private slots:
+    void interpolationSpace();
+    void blendByWeight();
+    void blendEndsWithTheClipList();
+    void crossfadeFollowsTheWallClock();
+};
+
+void TestSessionPlayback::interpolationSpace() {
+    ui::Session session;
+    QVERIFY(openBody(session));
+    const core::Animation& walk = *session.clips()[0].animation;
+    QCOMPARE(session.interpolationSpace(), core::InterpolationSpace::Local);
+    const double mid = 10.5 / walk.keyRate();
+    session.setTime(mid);
+    QVERIFY(session.pose() == sampled(walk, mid, core::InterpolationSpace::Local));
+    QSignalSpy changed(&session, &ui::Session::interpolationSpaceChanged);
+    session.setInterpolationSpace(core::InterpolationSpace::World);
+    session.setInterpolationSpace(core::InterpolationSpace::World);
+    QCOMPARE(changed.count(), 1);
+    QVERIFY(session.pose() == sampled(walk, mid, core::InterpolationSpace::World));
+    QVERIFY(!(session.pose() == sampled(walk, mid, core::InterpolationSpace::Local)));
+    session.setTime(10.0 / walk.keyRate());  // at a key both spaces agree
+    QVERIFY(session.pose() == sampled(walk, 10.0 / walk.keyRate(), core::InterpolationSpace::Local));
+}
+
+void TestSessionPlayback::blendByWeight() {
+    ui::Session session;
+    QVERIFY(openBody(session));
+    const core::Animation& walk = *session.clips()[0].animation;
+    const core::Animation& wave = *session.clips()[1].animation;
+    const core::Skeleton& s = session.character()->skeleton;
+    session.setTime(0.73);
+    QSignalSpy blend(&session, &ui::Session::blendChanged);
+    session.setBlendClip(0);  // the current clip itself: no blend
+    QCOMPARE(session.blendClip(), -1);
+    QCOMPARE(blend.count(), 0);
+    session.setBlendClip(1);
+    QCOMPARE(blend.count(), 1);
+    QVERIFY(session.pose() == sampled(walk, 0.73, core::InterpolationSpace::Local));  // weight 0
+    session.setBlendWeight(1.0);
+    QVERIFY(session.pose() == sampled(wave, 0.73, core::InterpolationSpace::Local));
+    session.setBlendWeight(0.4);
+    core::Pose expected;
+    core::blendPoses(s.parents(), s.topologicalOrder(), sampled(walk, 0.73, core::InterpolationSpace::Local),
+                     sampled(wave, 0.73, core::InterpolationSpace::Local), 0.4f, expected);
+    QVERIFY(session.pose() == expected);
+    session.setBlendWeight(7.0);  // clamped
+    QCOMPARE(session.blendWeight(), 1.0);
+    session.setBlendClip(-1);
+    QVERIFY(session.pose() == sampled(walk, 0.73, core::InterpolationSpace::Local));
+}
+
+void TestSessionPlayback::blendEndsWithTheClipList() {
+    ui::Session session;
+    QVERIFY(openBody(session));
+    session.setBlendClip(1);
+    session.setBlendWeight(0.5);
+    session.setCurrentClip(1);  // blending a clip with itself means nothing
+    QCOMPARE(session.blendClip(), -1);
+    session.setBlendClip(0);
+    QSignalSpy blend(&session, &ui::Session::blendChanged);
+    session.openAnimations({shipped("anim/jump.animation")});  // indices may move
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(session.blendClip(), -1);
+    QVERIFY(blend.count() >= 1);
+}
+
+void TestSessionPlayback::crossfadeFollowsTheWallClock() {
+    ui::Session session;
+    double wall = 5.0;
+    session.setWallClock([&wall] { return wall; });
+    QVERIFY(openBody(session));
+    const core::Animation& wave = *session.clips()[1].animation;
+    session.setTime(0.5);
+    session.crossfadeTo(1, 2.0);
+    QVERIFY(session.isCrossfading());
+    QCOMPARE(session.blendWeight(), 0.0);
+    wall += 0.5;
+    session.tick();
+    QVERIFY(qAbs(session.blendWeight() - 0.25) < 1e-9);
+    QCOMPARE(session.currentClip(), 0);
+    wall += 1.6;  // past the end: the target is now the clip, at the same time
+    session.tick();
+    QVERIFY(!session.isCrossfading());
+    QCOMPARE(session.currentClip(), 1);
+    QCOMPARE(session.blendClip(), -1);
+    QCOMPARE(session.time(), 0.5);
+    QVERIFY(session.pose() == sampled(wave, 0.5, core::InterpolationSpace::Local));
+}
+
+QTEST_GUILESS_MAIN(TestSessionPlayback)
+#include "tst_session_playback.moc"
