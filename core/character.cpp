@@ -6,12 +6,15 @@
 #include "core/bind_pose_fit.h"
 #include "core/io/basemesh_io.h"
 #include "core/io/skeleton_io.h"
+#include "core/internal/utf8.h"
 #include "core/skinning/reference_skinning.h"
 
 namespace core {
 
 std::optional<Character> buildCharacter(std::string name, Skeleton skeleton, SkinnedMesh mesh,
                                         std::optional<Pose> bindPose, Report& report) {
+    const std::string cleanName = internal::replaceInvalidUtf8(name);
+    internal::sanitizeName(name, "character '" + cleanName + "'", report, cleanName);
     if (mesh.jointCountUsed() > skeleton.jointCount()) {
         report.error(name, 0,
                      "the mesh uses joint " + std::to_string(mesh.jointCountUsed() - 1) +

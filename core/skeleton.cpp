@@ -7,6 +7,8 @@
 #include "core/assert.h"
 #include "core/internal/validation.h"
 
+#include "core/internal/utf8.h"
+
 namespace core {
 
 namespace {
@@ -68,8 +70,13 @@ bool checkJoints(const RawSkeleton& raw, Report& report, const std::string& file
 
 }  // namespace
 
-std::optional<Skeleton> buildSkeleton(const RawSkeleton& raw, Report& report,
+std::optional<Skeleton> buildSkeleton(const RawSkeleton& input, Report& report,
                                       const std::string& file) {
+    // Names reach JSON and reports: ill-formed UTF-8 becomes U+FFFD (a warning each), before
+    // the uniqueness check sees them.
+    RawSkeleton raw = input;
+    for (size_t i = 0; i < raw.names.size(); ++i)
+        internal::sanitizeName(raw.names[i], "joint " + std::to_string(i), report, file);
     if (!checkJoints(raw, report, file)) return std::nullopt;
     if (const int j = internal::findCycleJoint(raw.parents); j >= 0) {
         report.error(file, 0, internal::describeCycle(raw.parents, raw.names, j));
