@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/assert.h"
+#include "core/internal/utf8.h"
 #include "core/quaternion.h"
 #include "core/sampling.h"
 
@@ -133,7 +134,11 @@ bool checkNode(ClipNode& n, size_t index, const std::string& clip, ChannelFixes&
         report.error(file, 0, at + "rest transform is not finite or has a zero rotation");
         return false;
     }
-    n.rest.rotation = glm::normalize(n.rest.rotation);
+    // Left as is when unit to double precision already: normalising a normalised quaternion
+    // can move it by an ulp, and buildClip(clip.toRawClip()) must give the clip back bit for
+    // bit (the import worker's archive rebuilds clips this way).
+    if (std::abs(glm::length(n.rest.rotation) - 1.0) > 1e-14)
+        n.rest.rotation = glm::normalize(n.rest.rotation);
     if (!checkTimes(n.translation, channelWhere(clip, index, n, "translation"), report, file) ||
         !checkTimes(n.rotation, channelWhere(clip, index, n, "rotation"), report, file) ||
         !checkTimes(n.scale, channelWhere(clip, index, n, "scale"), report, file) ||
@@ -177,6 +182,9 @@ std::vector<double> unionOfKeyTimes(const std::vector<ClipNode>& nodes) {
 }  // namespace
 
 std::optional<Animation> buildClip(RawClip raw, Report& report, const std::string& file) {
+    internal::sanitizeName(raw.name, "clip '" + internal::replaceInvalidUtf8(raw.name) + "'", report, file);
+    for (size_t i = 0; i < raw.nodes.size(); ++i)
+        internal::sanitizeName(raw.nodes[i].name, "clip '" + raw.name + "', node " + std::to_string(i), report, file);
     const std::string at = "clip '" + raw.name + "': ";
     if (raw.nodes.empty() || raw.jointNodes.empty()) {
         report.error(file, 0, at + "no node or no joint");
@@ -282,6 +290,7 @@ std::optional<Animation> buildAnimation(RawAnimation raw, std::span<const int> p
         report.error(file, 0, "animation has zero joints");
         return std::nullopt;
     }
+    internal::sanitizeName(raw.name, "clip '" + internal::replaceInvalidUtf8(raw.name) + "'", report, file);
     SKIN_ASSERT(parents.empty() || parents.size() == static_cast<size_t>(jointCount),
                 "core::buildAnimation(): parents do not match the joint count");
     int normalised = 0;

@@ -1,7 +1,9 @@
-// applyAnimation(): name matching of joints between an animation source and a character.
+// applyAnimation(): a source's clips rebuilt on a character's joints through a name mapping,
+// keeping the source's channels (nothing resampled).
 #include "import/apply_animation.h"
 
-#include "core/quaternion.h"
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 namespace import {
 namespace {
@@ -12,45 +14,110 @@ std::string firstNames(const std::vector<std::string>& names) {
     return names.size() > 8 ? s + ", ..." : s;
 }
 
+glm::dquat toDouble(const glm::quat& q) {
+    return glm::dquat(q.w, q.x, q.y, q.z);
+}
+
+// Joint j's bind transform relative to its parent p (-1: the bind pose itself), as the
+// rest of a clip node: forward kinematics (core/internal/clip_evaluation.cpp) maps the
+// local translation through the parent's world linear part R_p S_p, so it is
+// S_p^-1 R_p^-1 (x_j - x_p); the rotation is R_p^-1 R_j; the scale, what is left of S_j
+// after the parent's, R^T S_p R L = S_j, kept as L's diagonal (exact for the axis scales
+// bind poses have; a sheared bind keeps its nearest axis scale).
+core::LocalTransform bindOffset(const core::Pose& bind, int j, int p) {
+    const glm::dvec3 x(bind.positions[size_t(j)]);
+    const glm::dquat q = glm::normalize(toDouble(bind.orientations[size_t(j)]));
+    const glm::dmat3 sj(bind.scale(j));
+    if (p < 0) return {x, q, glm::dvec3(sj[0][0], sj[1][1], sj[2][2])};
+    const glm::dquat qp = glm::normalize(toDouble(bind.orientations[size_t(p)]));
+    const glm::dmat3 sp(bind.scale(p));
+    const glm::dquat r = glm::normalize(glm::conjugate(qp) * q);
+    const glm::dvec3 offset = glm::conjugate(qp) * (x - glm::dvec3(bind.positions[size_t(p)]));
+    if (!bind.hasScale()) return {offset, r, glm::dvec3(1.0)};  // rigid: exactly unit scale
+    const glm::dmat3 rm = glm::mat3_cast(r);
+    const glm::dmat3 local = glm::inverse(glm::transpose(rm) * sp * rm) * sj;
+    return {glm::inverse(sp) * offset, r, glm::dvec3(local[0][0], local[1][1], local[2][2])};
+}
+
+// The source clip with the character's joints: matched joints point at their source
+// joint's node, each unmatched one gets a node after the source's (parents first, so its
+// parent's node already exists).
+core::RawClip retarget(const core::Animation& clip, const core::Character& character,
+                       const core::JointMapping& mapping) {
+    core::RawClip raw = clip.toRawClip();
+    const std::vector<int> sourceNodes = std::move(raw.jointNodes);
+    const core::Skeleton& skeleton = character.skeleton;
+    raw.jointNodes.assign(size_t(skeleton.jointCount()), -1);
+    for (int j : skeleton.topologicalOrder()) {
+        if (const int s = mapping.sourceOf[size_t(j)]; s >= 0) {
+            raw.jointNodes[size_t(j)] = sourceNodes[size_t(s)];
+            continue;
+        }
+        const int p = skeleton.parent(j);
+        core::ClipNode node;
+        node.name = skeleton.name(j);
+        node.parent = p < 0 ? -1 : raw.jointNodes[size_t(p)];
+        node.rest = bindOffset(character.bindPose, j, p);
+        raw.jointNodes[size_t(j)] = int(raw.nodes.size());
+        raw.nodes.push_back(std::move(node));
+    }
+    return raw;
+}
+
+void warnAboutMapping(const core::JointMapping& m, core::Report& report, const std::string& file) {
+    std::vector<std::string> unmatched, suggested;
+    for (const core::JointPair& p : m.pairs) {
+        if (p.sourceJoint < 0) unmatched.push_back(p.characterName);
+        if (p.match == core::JointMatch::Suggested)
+            suggested.push_back(p.sourceName + " -> " + p.characterName);
+    }
+    if (!suggested.empty())
+        report.warning(
+            file, 0,
+            std::to_string(suggested.size()) +
+                " joints matched by name ignoring case and prefixes: " + firstNames(suggested));
+    if (!unmatched.empty())
+        report.warning(file, 0,
+                       std::to_string(unmatched.size()) +
+                           " character joints have no animated joint of that name (they keep their "
+                           "bind offset): " +
+                           firstNames(unmatched));
+    if (!m.unmatchedSource.empty())
+        report.warning(
+            file, 0,
+            std::to_string(m.unmatchedSource.size()) +
+                " animated joints are not in the character: " + firstNames(m.unmatchedSource));
+}
+
 }  // namespace
+
+core::JointMapping mapAnimationJoints(const ImportedScene& source,
+                                      const core::Character& character) {
+    return core::mapJoints(character, source.skeleton());
+}
 
 std::optional<AppliedAnimation> applyAnimation(const core::Skeleton& sourceSkeleton,
                                                const std::vector<core::Animation>& sourceClips,
                                                const core::Character& character,
+                                               const core::JointMapping& mapping,
                                                core::Report& report,
                                                const std::string& sourceFile) {
-    const core::Skeleton& target = character.skeleton;
-    AppliedAnimation out;
-    std::vector<int> sourceOf(static_cast<size_t>(target.jointCount()), -1);
-    std::vector<bool> used(static_cast<size_t>(sourceSkeleton.jointCount()), false);
-    for (int j = 0; j < target.jointCount(); ++j) {
-        const int s = sourceSkeleton.findJoint(target.name(j));
-        sourceOf[size_t(j)] = s;
-        if (s >= 0) {
-            used[size_t(s)] = true;
-            out.matchedJoints.push_back(target.name(j));
-        } else {
-            out.unmatchedCharacterJoints.push_back(target.name(j));
-        }
+    if (mapping.sourceOf.size() != size_t(character.skeleton.jointCount())) {
+        report.error(sourceFile, 0, "the joint mapping was made for another character");
+        return std::nullopt;
     }
-    for (int s = 0; s < sourceSkeleton.jointCount(); ++s)
-        if (!used[size_t(s)]) out.unmatchedSourceJoints.push_back(sourceSkeleton.name(s));
-    if (out.matchedJoints.empty()) {
+    for (int s : mapping.sourceOf)
+        if (s >= sourceSkeleton.jointCount()) {
+            report.error(sourceFile, 0, "the joint mapping was made for another source skeleton");
+            return std::nullopt;
+        }
+    if (mapping.matchedCount == 0) {
         report.error(sourceFile, 0, "no joint name of the animation matches the character's");
         return std::nullopt;
     }
-    if (!out.unmatchedCharacterJoints.empty())
-        report.warning(sourceFile, 0,
-                       std::to_string(out.unmatchedCharacterJoints.size()) +
-                           " character joints have no animated joint of that name (they keep their "
-                           "bind offset): " +
-                           firstNames(out.unmatchedCharacterJoints));
-    if (!out.unmatchedSourceJoints.empty())
-        report.warning(sourceFile, 0,
-                       std::to_string(out.unmatchedSourceJoints.size()) +
-                           " animated joints are not in the character: " +
-                           firstNames(out.unmatchedSourceJoints));
-    const core::Pose& bind = character.bindPose;
+    warnAboutMapping(mapping, report, sourceFile);
+    AppliedAnimation out;
+    out.mapping = mapping;
     for (const core::Animation& clip : sourceClips) {
         if (clip.jointCount() != sourceSkeleton.jointCount()) {
             report.error(sourceFile, 0,
@@ -59,39 +126,21 @@ std::optional<AppliedAnimation> applyAnimation(const core::Skeleton& sourceSkele
                              std::to_string(sourceSkeleton.jointCount()));
             return std::nullopt;
         }
-        core::RawAnimation raw;
-        raw.name = clip.name();
-        raw.keyRate = clip.keyRate();
-        for (int f = 0; f < clip.frameCount(); ++f) {
-            const core::Pose& src = clip.key(f);
-            core::Pose pose(target.jointCount());
-            for (int j : target.topologicalOrder()) {  // parents are posed before children
-                const size_t uj = size_t(j);
-                if (const int s = sourceOf[uj]; s >= 0) {
-                    pose.positions[uj] = src.positions[size_t(s)];
-                    pose.orientations[uj] = src.orientations[size_t(s)];
-                } else if (const int p = target.parent(j); p >= 0) {
-                    // Keep the bind transform relative to the parent: parent' * inv(parent) *
-                    // joint.
-                    const glm::quat rel =
-                        pose.orientations[size_t(p)] * glm::conjugate(bind.orientations[size_t(p)]);
-                    pose.orientations[uj] = core::normalizeSafe(rel * bind.orientations[uj]);
-                    pose.positions[uj] =
-                        pose.positions[size_t(p)] +
-                        core::applyRotation(rel, bind.positions[uj] - bind.positions[size_t(p)]);
-                } else {
-                    pose.positions[uj] = bind.positions[uj];
-                    pose.orientations[uj] = bind.orientations[uj];
-                }
-            }
-            raw.keys.push_back(std::move(pose));
-        }
         std::optional<core::Animation> built =
-            core::buildAnimation(std::move(raw), report, sourceFile);
+            core::buildClip(retarget(clip, character, mapping), report, sourceFile);
         if (!built) return std::nullopt;
         out.clips.push_back(std::move(*built));
     }
     return out;
+}
+
+std::optional<AppliedAnimation> applyAnimation(const core::Skeleton& sourceSkeleton,
+                                               const std::vector<core::Animation>& sourceClips,
+                                               const core::Character& character,
+                                               core::Report& report,
+                                               const std::string& sourceFile) {
+    return applyAnimation(sourceSkeleton, sourceClips, character,
+                          core::mapJoints(character, sourceSkeleton), report, sourceFile);
 }
 
 std::optional<AppliedAnimation> applyAnimation(const ImportedScene& source,

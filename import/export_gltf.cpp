@@ -158,13 +158,16 @@ aiMesh* buildMesh(const core::Character& c, Truncation& truncation) {
     return mesh;
 }
 
-// A clip as node channels: per joint, one translation and one rotation key per frame.
+// A clip as node channels: its world poses at its key rate (Animation::toRaw(): a seed
+// clip's own keys, a file's channels sampled on the grid), then per joint one translation
+// and one rotation key per frame.
 aiAnimation* buildAnimation(const core::Skeleton& s, const core::Animation& clip, const std::string& name) {
+    const core::RawAnimation keys = clip.toRaw();
     auto* anim = new aiAnimation;
     anim->mName = aiString(name);
-    anim->mTicksPerSecond = double(clip.keyRate());
-    anim->mDuration = double(clip.frameCount() - 1);
-    const unsigned joints = unsigned(s.jointCount()), frames = unsigned(clip.frameCount());
+    anim->mTicksPerSecond = double(keys.keyRate);
+    anim->mDuration = double(keys.keys.size() - 1);
+    const unsigned joints = unsigned(s.jointCount()), frames = unsigned(keys.keys.size());
     anim->mNumChannels = joints;
     anim->mChannels = new aiNodeAnim*[joints];
     for (unsigned j = 0; j < joints; ++j) {
@@ -176,7 +179,7 @@ aiAnimation* buildAnimation(const core::Skeleton& s, const core::Animation& clip
         for (unsigned k = 0; k < frames; ++k) {
             glm::vec3 p;
             glm::quat q;
-            localOf(s, clip.key(int(k)), int(j), p, q);
+            localOf(s, keys.keys[k], int(j), p, q);
             ch->mPositionKeys[k] = aiVectorKey(double(k), toAi(p));
             ch->mRotationKeys[k] = aiQuatKey(double(k), toAi(q));
         }

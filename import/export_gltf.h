@@ -17,8 +17,9 @@ namespace import {
 // Writes `character` as one skinned mesh (triangles, UV set 0, normals) bound to a node
 // hierarchy of its joints (node names = joint names, rest transforms = the bind pose),
 // with inverse bind matrices from the bind pose, and each clip as a glTF animation with a
-// translation and a rotation key per joint and key frame (local transforms computed from
-// the clip's world poses; times k / keyRate). Every clip must have the character's joint
+// translation and a rotation key per joint and frame of the clip's key-rate grid
+// (Animation::toRaw(): local transforms computed from the world poses there; times k /
+// keyRate; scale is not written). Every clip must have the character's joint
 // count (asserted). The format follows the extension: ".glb" binary, else ".gltf" + ".bin".
 // More than 4 influences per vertex are written as JOINTS_1/WEIGHTS_1 pairs only if
 // Assimp supports them; it does not (5.2.5), so vertices keep their 4 largest weights,

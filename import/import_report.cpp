@@ -5,6 +5,26 @@
 #include <sstream>
 
 namespace import {
+namespace {
+
+void formatClip(std::ostringstream& s, const ClipReport& c) {
+    s << "clip '" << c.name << "': " << c.durationSeconds << " s (ticks " << c.startTicks << ".."
+      << c.endTicks << " at " << c.ticksPerSecond << "/s"
+      << (c.ticksPerSecondGuessed ? ", guessed" : "") << "), " << c.keyCount << " keys, key rate "
+      << c.keyRate << "/s" << (c.keyRateFromKeys ? " (the keys' grid)" : "") << ", " << c.channels
+      << " channels on " << c.nodes << " nodes";
+    if (c.stepChannels + c.cubicSplineChannels > 0)
+        s << " (" << c.stepChannels << " step, " << c.cubicSplineChannels << " cubic spline)";
+    if (c.channelsReadFromFile > 0) s << ", " << c.channelsReadFromFile << " read from the file";
+    s << ", scale ";
+    if (c.scaledNodes > 0)
+        s << "animated on " << c.scaledNodes << " nodes (first '" << c.firstScaledNode << "')";
+    else
+        s << "constant";
+    s << (c.nonUniformScale ? ", non-uniform" : "") << '\n';
+}
+
+}  // namespace
 
 std::string formatImportReport(const ImportReport& r) {
     std::ostringstream s;
@@ -55,12 +75,7 @@ std::string formatImportReport(const ImportReport& r) {
         s << "not stated";
     s << " (" << r.axisNote << ")\n";
     if (!r.texture.empty()) s << "texture: " << r.texture << '\n';
-    for (const ClipReport& c : r.clips)
-        s << "clip '" << c.name << "': " << c.durationSeconds << " s (ticks " << c.startTicks
-          << ".." << c.endTicks << " at " << c.ticksPerSecond << "/s"
-          << (c.ticksPerSecondGuessed ? ", guessed" : "") << "), " << c.frameCount << " frames at "
-          << c.sampleRate << "/s" << (c.sampleRateFromKeys ? " (the keys' rate)" : "") << ", "
-          << c.channels << " channels, scale/shear deviation " << c.maxScaleShearDeviation << '\n';
+    for (const ClipReport& c : r.clips) formatClip(s, c);
     for (const std::string& a : r.approximations) s << "approximated: " << a << '\n';
     for (const std::string& n : r.formatNotes) s << "note: " << n << '\n';
     return s.str();

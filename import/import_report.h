@@ -35,17 +35,28 @@ struct ClipReport {
     double ticksPerSecond = 0.0;         // the rate used
     bool ticksPerSecondGuessed = false;  // the file said 0 (ImportOptions::defaultTicksPerSecond)
     double durationSeconds = 0.0;        // (endTicks - startTicks) / ticksPerSecond
-    float sampleRate = 0.0f;             // key frames per second of the built core::Animation
-    bool sampleRateFromKeys = false;     // all keys lie on that grid (they are reproduced exactly)
-    int frameCount = 0;
-    int channels = 0;         // node channels used
-    int channelsSkipped = 0;  // aimed at absent nodes, duplicated, or without keys
-    int keysReordered = 0;    // channels whose key times were not increasing
-    // Largest relative difference, over joints and frames, between a joint's animated
-    // 3x3 part and the rigid motion of its bind 3x3 part: 0 for rigid animation or a
-    // constant scale; above ~1e-3 the clip animates scale or shear, which core poses
-    // (position + rotation) cannot carry.
-    double maxScaleShearDeviation = 0.0;
+    // The clip is not resampled: its channels keep the file's keys. keyRate is only the
+    // step of the timeline and the default rate of exports that need a key grid.
+    float keyRate = 0.0f;          // core::Animation::keyRate()
+    bool keyRateFromKeys = false;  // every key lies on that grid
+    int keyCount = 0;              // distinct key times over all channels (Animation::frameCount())
+    int channels = 0;              // node channels used
+    int channelsSkipped = 0;       // aimed at absent nodes, duplicated, or without keys
+    int keysReordered = 0;         // channels whose key times were not increasing
+    int nodes = 0;                 // hierarchy nodes of the clip (the joints' nodes and ancestors)
+    // Component channels (translation, rotation or scale of one node) by interpolation;
+    // the others are linear (slerp for rotations).
+    int stepChannels = 0;
+    int cubicSplineChannels = 0;
+    // glTF: component channels read from the file itself, because Assimp 5.2.5 drops their
+    // interpolation (STEP, CUBICSPLINE tangents) or misreads them (integer rotations).
+    int channelsReadFromFile = 0;
+    // Where the clip animates scale (flows to the palette and DQS backends; seed-formula
+    // backends refuse such clips): nodes whose scale keys differ, the first of them, and
+    // whether any scale (a key or a rest value) differs between axes.
+    int scaledNodes = 0;
+    std::string firstScaledNode = {};
+    bool nonUniformScale = false;
 };
 
 struct IgnoredData {

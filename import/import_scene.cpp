@@ -1,4 +1,4 @@
-// importScene(): Assimp read, skin build, clip sampling, report. The conversion rules are
+// importScene(): Assimp read, skin build, clips, report. The conversion rules are
 // in docs/import.md; the pieces live in internal/.
 #include "import/import_scene.h"
 
@@ -16,7 +16,8 @@
 
 #include "core/mesh_stats.h"
 #include "import/internal/axis_conversion.h"
-#include "import/internal/clip_sampler.h"
+#include "import/internal/clip_builder.h"
+#include "import/internal/gltf_animation.h"
 #include "import/internal/scene_graph.h"
 #include "import/internal/skin_builder.h"
 #include "import/internal/texture_source.h"
@@ -187,11 +188,12 @@ void describeJoints(const JointSet& joints, const core::Character& character, Im
             lo = std::min(lo, glm::length(glm::dvec3(b[c]))),
             hi = std::max(hi, glm::length(glm::dvec3(b[c])));
     if (hi - lo > 1e-4 || std::abs(hi - 1.0) > 1e-4)
-        note(out, report, file,
-             "joint bind transforms carry scale (axis lengths " + std::to_string(lo) + ".." +
-                 std::to_string(hi) +
-                 "): kept in the influences' local coordinates, exact while a joint's scale does "
-                 "not change");
+        // Not an approximation any more (the bind pose carries it), but worth knowing.
+        out.formatNotes.push_back(
+            "joint bind transforms carry scale (axis lengths " + std::to_string(lo) + ".." +
+            std::to_string(hi) +
+            "): kept in the bind pose; seed-formula backends follow a joint only "
+            "while it keeps its bind scale");
     const std::vector<core::JointWeightStats> stats =
         core::jointWeightStats(character.mesh, character.skeleton.jointCount());
     for (int j = 0; j < character.skeleton.jointCount(); ++j)
@@ -216,10 +218,49 @@ void warnIgnored(const ImportReport& out, core::Report& report, const std::strin
                            n(ig.unattachedMeshes) + " meshes in no node");
 }
 
-std::vector<core::Animation> sampleClips(const aiScene& scene, const NodeTable& nodes,
-                                         const JointSet& joints, const ImportOptions& options,
-                                         const std::function<bool()>& cancelled, ImportReport& out,
-                                         core::Report& report, const std::string& file) {
+// One sentence per clip for what the report should point out.
+void describeClip(const ClipReport& clip, ImportReport& out, core::Report& report,
+                  const std::string& file) {
+    if (std::abs(clip.fileDurationTicks - clip.endTicks) > 1.0 && clip.keyCount > 1)
+        note(out, report, file,
+             "clip '" + clip.name + "': the file's duration (" +
+                 std::to_string(clip.fileDurationTicks) + " ticks) disagrees with its keys (" +
+                 std::to_string(clip.startTicks) + ".." + std::to_string(clip.endTicks) +
+                 "); the keys are used");
+    if (clip.ticksPerSecondGuessed)
+        note(out, report, file,
+             "clip '" + clip.name + "': ticks per second not given; " +
+                 std::to_string(clip.ticksPerSecond) + " assumed");
+}
+
+// glTF: the animation channels Assimp 5.2.5 reads wrong, read from the file (none for
+// other formats, or when the file's data cannot be read: then Assimp's keys, with a warning).
+std::vector<std::vector<internal::FileChannel>> fileChannels(const aiScene& scene,
+                                                             const std::filesystem::path& path,
+                                                             core::Report& report,
+                                                             const std::string& file) {
+    const std::string ext = lowerExtension(path);
+    if ((ext != "gltf" && ext != "glb") || scene.mNumAnimations == 0) return {};
+    auto channels = internal::readGltfChannels(path, report, file);
+    if (!channels) return {};
+    if (channels->size() != scene.mNumAnimations) {
+        report.warning(file, 0,
+                       "the file has " + std::to_string(channels->size()) +
+                           " animations, Assimp read " + std::to_string(scene.mNumAnimations) +
+                           ": its STEP and CUBICSPLINE samplers are read as linear");
+        return {};
+    }
+    return std::move(*channels);
+}
+
+std::vector<core::Animation> buildClips(const aiScene& scene, const NodeTable& nodes,
+                                        const JointSet& joints, const std::filesystem::path& path,
+                                        const ImportOptions& options,
+                                        const std::function<bool()>& cancelled, ImportReport& out,
+                                        core::Report& report) {
+    const std::string file = path.filename().string();
+    const std::vector<std::vector<internal::FileChannel>> fromFile =
+        fileChannels(scene, path, report, file);
     std::vector<core::Animation> clips;
     std::set<std::string> names;
     for (unsigned a = 0; scene.mAnimations && a < scene.mNumAnimations; ++a) {
@@ -231,26 +272,12 @@ std::vector<core::Animation> sampleClips(const aiScene& scene, const NodeTable& 
         clip.name = anim->mName.length > 0 ? anim->mName.C_Str() : "clip_" + std::to_string(a);
         for (int k = 2; names.count(clip.name); ++k)
             clip.name = std::string(anim->mName.C_Str()) + "_" + std::to_string(k);
-        std::optional<core::Animation> built =
-            internal::sampleClip(*anim, nodes, joints, options, cancelled, clip, report, file);
+        std::optional<core::Animation> built = internal::clipFromAnimation(
+            *anim, nodes, joints, options, fromFile.empty() ? nullptr : &fromFile[a], clip, report,
+            file);
         if (!built) continue;
         names.insert(clip.name);
-        if (clip.maxScaleShearDeviation > 1e-3)
-            note(
-                out, report, file,
-                "clip '" + clip.name + "': joints scale or shear by up to " +
-                    std::to_string(clip.maxScaleShearDeviation * 100.0) +
-                    "% relative to their bind transform; poses keep translation and rotation only");
-        if (std::abs(clip.fileDurationTicks - clip.endTicks) > 1.0 && clip.frameCount > 1)
-            note(out, report, file,
-                 "clip '" + clip.name + "': the file's duration (" +
-                     std::to_string(clip.fileDurationTicks) + " ticks) disagrees with its keys (" +
-                     std::to_string(clip.startTicks) + ".." + std::to_string(clip.endTicks) +
-                     "); the keys are used");
-        if (clip.ticksPerSecondGuessed)
-            note(out, report, file,
-                 "clip '" + clip.name + "': ticks per second not given; " +
-                     std::to_string(clip.ticksPerSecond) + " assumed");
+        describeClip(clip, out, report, file);
         clips.push_back(std::move(*built));
         out.clips.push_back(std::move(clip));
         if (options.progress)
@@ -350,6 +377,11 @@ std::optional<ImportedScene> importScene(const std::filesystem::path& path,
         note(out, report, file,
              std::to_string(nodes->duplicateNames) +
                  " nodes repeat an earlier node's name: bones and channels bind to the first");
+    if (nodes->reparented > 0)
+        out.formatNotes.push_back(
+            std::to_string(nodes->reparented) +
+            " nodes are listed under one node but name another as their parent "
+            "(Assimp's Half-Life MDL bones): the parent they name is used");
     if (!progress(0.5f)) return cancelledError();
 
     std::optional<JointSet> joints =
@@ -357,7 +389,7 @@ std::optional<ImportedScene> importScene(const std::filesystem::path& path,
     if (cancelled()) return cancelledError();
     if (!joints) return std::nullopt;
     if (!progress(0.75f)) return cancelledError();
-    result.clips = sampleClips(*scene, *nodes, *joints, options, cancelled, out, report, file);
+    result.clips = buildClips(*scene, *nodes, *joints, path, options, cancelled, out, report);
     if (cancelled()) return cancelledError();
     warnIgnored(result.report, report, file);
     if (!result.character && result.clips.empty()) {

@@ -22,7 +22,7 @@
 
 namespace import {
 
-inline constexpr float kDefaultSampleRate = 30.0f;      // clips whose keys are on no grid
+inline constexpr float kDefaultClipKeyRate = 30.0f;  // key rate of clips whose keys are on no grid
 // Longest clip imported (a week): a longer one comes from broken key times and is skipped
 // with a warning.
 inline constexpr double kMaxClipSeconds = 7.0 * 24.0 * 3600.0;
@@ -34,15 +34,16 @@ struct ImportOptions {
     // core::kMaxInfluences keeps what the file has (the mesh then has as many slots as
     // its most influenced vertex, at least 4).
     int maxInfluences = core::kSeedInfluences;
-    // Key frames per second of the built clips. 0: per clip, the rate of its keys when
-    // they all lie on one grid (raised to a multiple >= 24/s for sparse keys; at most
-    // 240/s; a rate within 1% of a frame of a whole number is rounded to it), else
-    // kDefaultSampleRate.
-    float sampleRate = 0.0f;
+    // Key rate of the built clips: the step of the timeline and the default rate of exports
+    // that need a key grid. Clips are never resampled: their channels keep the file's keys.
+    // 0: per clip, the rate of its keys when they all lie on one grid (raised to a multiple
+    // >= 24/s for sparse keys; at most 240/s; a rate within 1% of a frame of a whole number is
+    // rounded to it), else kDefaultClipKeyRate.
+    float keyRate = 0.0f;
     // Used when the file says mTicksPerSecond = 0 (the report marks it guessed).
     double defaultTicksPerSecond = kDefaultTicksPerSecond;
-    // Upper bound of frames * joints per clip; a longer clip is sampled at a lower rate
-    // (warning). Bounds memory for files declaring absurd durations.
+    // Upper bound of (key-rate grid keys) * joints per clip: what resampling a clip to world
+    // poses at its key rate (exports) produces. A longer clip gets a lower key rate (warning).
     long long maxClipSamples = 4'000'000;  // ~112 MB of poses
     // Hand Assimp aiProcess_Triangulate (ear clipping): right for concave polygons, but
     // the polygons are then lost. Off by default; the report counts non-convex polygons.
@@ -56,7 +57,7 @@ struct ImportOptions {
     // false, importScene() stops at its next check and returns nullopt with the error
     // "import cancelled". Assimp 5.2.5 ignores cancellation inside ReadFile() (it calls
     // the handler at 0 and 0.5 only and ignores the answer), so the parse runs to the end;
-    // the conversion after it checks between meshes, between clips and every 64 frames.
+    // the conversion after it checks between meshes and between clips.
     // `progress` gets 0..1 (0-0.5 Assimp's read, then the skin, then the clips) and is
     // called on the importing thread. Neither is owned; both may be null/empty.
     const std::atomic<bool>* cancel = nullptr;
@@ -87,8 +88,10 @@ struct ImportedScene {
     // (the node transforms without animation). Empty when `character` is set.
     core::Skeleton animationSkeleton;
     core::Pose animationRestPose;
-    // One per aiAnimation with node channels, in file order, names made unique. Each has
-    // the joint count of the character (or of animationSkeleton); time 0 = its first key.
+    // One per aiAnimation with node channels, in file order, names made unique: the file's
+    // local channels on the joints' nodes and their ancestors, not resampled (docs/import.md,
+    // Clips). Each has the joint count of the character (or of animationSkeleton); time 0
+    // = its first key.
     std::vector<core::Animation> clips;
     // The character's texture when its material names one that could be found (the
     // report's `texture` says what was looked for and what was found).

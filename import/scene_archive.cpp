@@ -12,7 +12,7 @@ namespace import {
 namespace {
 
 constexpr std::uint32_t kMagic = 0x53534b41;  // "AKSS"
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;         // 3: clips as channels, poses with scale
 
 class Writer {
 public:
@@ -112,9 +112,10 @@ void fields(A& a, WeightReport& w) {
 template <class A>
 void fields(A& a, ClipReport& c) {
     a(c.name), a(c.startTicks), a(c.endTicks), a(c.fileDurationTicks), a(c.ticksPerSecond);
-    a(c.ticksPerSecondGuessed), a(c.durationSeconds), a(c.sampleRate), a(c.sampleRateFromKeys);
-    a(c.frameCount), a(c.channels), a(c.channelsSkipped), a(c.keysReordered);
-    a(c.maxScaleShearDeviation);
+    a(c.ticksPerSecondGuessed), a(c.durationSeconds), a(c.keyRate), a(c.keyRateFromKeys);
+    a(c.keyCount), a(c.channels), a(c.channelsSkipped), a(c.keysReordered), a(c.nodes);
+    a(c.stepChannels), a(c.cubicSplineChannels), a(c.channelsReadFromFile), a(c.scaledNodes);
+    a(c.firstScaledNode), a(c.nonUniformScale);
 }
 template <class A>
 void fields(A& a, ImportReport& r) {
@@ -140,11 +141,21 @@ void fields(A& a, core::RawMesh& m) {
 }
 template <class A>
 void fields(A& a, core::Pose& p) {
-    a(p.positions), a(p.orientations);
+    a(p.positions), a(p.orientations), a(p.scales);
+}
+// Channels and nodes as core::buildClip() takes them: times and values (tangents
+// included) bit for bit; LocalTransform is plain doubles.
+template <class A, class V>
+void fields(A& a, core::Channel<V>& c) {
+    a(c.interpolation), a(c.times), a(c.values);
 }
 template <class A>
-void fields(A& a, core::RawAnimation& c) {
-    a(c.name), a(c.keyRate), a(c.keys);
+void fields(A& a, core::ClipNode& n) {
+    a(n.name), a(n.parent), a(n.rest), a(n.translation), a(n.rotation), a(n.scale);
+}
+template <class A>
+void fields(A& a, core::RawClip& c) {
+    a(c.name), a(c.duration), a(c.keyRate), a(c.ticksPerSecond), a(c.nodes), a(c.jointNodes);
 }
 
 // The scene in raw (editable, serialisable) form.
@@ -156,7 +167,7 @@ struct RawScene {
     core::Pose bindPose;
     core::RawSkeleton animationSkeleton;
     core::Pose animationRestPose;
-    std::vector<core::RawAnimation> clips;
+    std::vector<core::RawClip> clips;
     std::optional<ImportedTexture> texture;
     ImportReport report;
 };
@@ -177,7 +188,7 @@ RawScene toRaw(const ImportedScene& scene) {
     }
     if (scene.animationSkeleton.jointCount() > 0) raw.animationSkeleton = scene.animationSkeleton.toRaw();
     raw.animationRestPose = scene.animationRestPose;
-    for (const core::Animation& clip : scene.clips) raw.clips.push_back(clip.toRaw());
+    for (const core::Animation& clip : scene.clips) raw.clips.push_back(clip.toRawClip());
     raw.texture = scene.texture;
     raw.report = scene.report;
     return raw;
@@ -185,7 +196,29 @@ RawScene toRaw(const ImportedScene& scene) {
 
 // Rebuilds the core objects; their builders' diagnostics go to `scratch` (the objects
 // were valid when written, so a problem means a damaged archive).
+// A pose's scales are none or one per joint (core assumes it; the archive may be damaged).
+bool scalesFit(const core::Pose& p) {
+    return p.scales.empty() || p.scales.size() == p.positions.size();
+}
+
+// Interpolation values core knows (core::buildClip() checks everything else).
+bool interpolationsKnown(const core::RawClip& c) {
+    auto known = [](core::ChannelInterpolation i) {
+        return i == core::ChannelInterpolation::Step || i == core::ChannelInterpolation::Linear ||
+               i == core::ChannelInterpolation::CubicSpline;
+    };
+    for (const core::ClipNode& n : c.nodes)
+        if (!known(n.translation.interpolation) || !known(n.rotation.interpolation) ||
+            !known(n.scale.interpolation))
+            return false;
+    return true;
+}
+
 std::optional<ImportedScene> fromRaw(RawScene raw, core::Report& scratch) {
+    if (!scalesFit(raw.bindPose) || !scalesFit(raw.animationRestPose)) {
+        scratch.error({}, 0, "a pose's scales do not match its joints");
+        return std::nullopt;
+    }
     ImportedScene scene;
     if (raw.hasCharacter) {
         std::optional<core::Skeleton> skeleton = core::buildSkeleton(raw.skeleton, scratch);
@@ -204,8 +237,12 @@ std::optional<ImportedScene> fromRaw(RawScene raw, core::Report& scratch) {
         scene.animationSkeleton = std::move(*skeleton);
     }
     scene.animationRestPose = std::move(raw.animationRestPose);
-    for (core::RawAnimation& clip : raw.clips) {
-        std::optional<core::Animation> built = core::buildAnimation(std::move(clip), scratch);
+    for (core::RawClip& clip : raw.clips) {
+        if (!interpolationsKnown(clip)) {
+            scratch.error({}, 0, "clip '" + clip.name + "': unknown interpolation");
+            return std::nullopt;
+        }
+        std::optional<core::Animation> built = core::buildClip(std::move(clip), scratch);
         if (!built) return std::nullopt;
         scene.clips.push_back(std::move(*built));
     }

@@ -5,8 +5,10 @@
 // a magic word and a version guard against reading a stale or foreign file, nothing more.
 //
 // Everything round-trips exactly: the character (skeleton, mesh with every influence slot,
-// bind pose, name), the animation-only skeleton and rest pose, every clip, the texture and
-// the whole ImportReport. Reading rebuilds the core objects through their validating
+// bind pose with its scales, name), the animation-only skeleton and rest pose, every clip
+// as its channels (nodes, rest transforms, key times, values and cubic-spline tangents,
+// interpolation, duration, key rate, ticks per second), the texture and the whole
+// ImportReport. Reading rebuilds the core objects through their validating
 // builders, so a damaged archive gives an error, never an invalid object.
 
 #include <filesystem>

@@ -5,9 +5,20 @@
 namespace import::internal {
 namespace {
 
+// World positions and orientations turn; Pose::scales live in the joints' frames and stay.
 void rotatePose(core::Pose& pose, const glm::dquat& r) {
     for (glm::vec3& p : pose.positions) p = glm::vec3(r * glm::dvec3(p));
     for (glm::quat& q : pose.orientations) q = glm::quat(glm::normalize(r * glm::dquat(q)));
+}
+
+// A root node's local transform is its world transform: world' = R * world turns its rest
+// and its translation and rotation keys. Both maps are linear in the value, so cubic-spline
+// tangents turn the same way; scale is in the node's own frame and stays.
+void rotateRoot(core::ClipNode& node, const glm::dquat& r) {
+    node.rest.translation = r * node.rest.translation;
+    node.rest.rotation = r * node.rest.rotation;
+    for (glm::dvec3& v : node.translation.values) v = r * v;
+    for (glm::dquat& q : node.rotation.values) q = r * q;
 }
 
 }  // namespace
@@ -38,9 +49,10 @@ bool rotateScene(ImportedScene& scene, const glm::dquat& r, core::Report& report
     }
     rotatePose(scene.animationRestPose, r);
     for (core::Animation& clip : scene.clips) {
-        core::RawAnimation raw = clip.toRaw();
-        for (core::Pose& key : raw.keys) rotatePose(key, r);
-        std::optional<core::Animation> built = core::buildAnimation(std::move(raw), report, file);
+        core::RawClip raw = clip.toRawClip();
+        for (core::ClipNode& node : raw.nodes)
+            if (node.parent < 0) rotateRoot(node, r);
+        std::optional<core::Animation> built = core::buildClip(std::move(raw), report, file);
         if (!built) return false;
         clip = std::move(*built);
     }

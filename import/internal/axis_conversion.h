@@ -19,7 +19,8 @@ namespace import::internal {
 std::optional<glm::dquat> yUpRotation(const ImportReport& report, std::string& why);
 
 // Rotates everything world-space in `scene` by `r`: the bind positions, the bind pose, the
-// clips' key poses and the animation-only rest pose. Influence local positions live in
+// clips' root nodes (rest, translation and rotation keys with their tangents) and the
+// animation-only rest pose. Influence local positions live in
 // joint frames and do not change, so the deformed mesh is rotated exactly. False with an
 // error when a rebuilt object fails validation (it cannot for a valid scene).
 bool rotateScene(ImportedScene& scene, const glm::dquat& r, core::Report& report, const std::string& file);

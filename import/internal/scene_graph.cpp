@@ -2,7 +2,7 @@
 #include "import/internal/scene_graph.h"
 
 #include <cmath>
-#include <unordered_set>
+#include <unordered_map>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -28,6 +28,30 @@ bool isFinite(const glm::dmat4& m) {
     return true;
 }
 
+namespace {
+
+struct Item {
+    const aiNode* node;
+    int parent;
+    int depth;
+};
+
+// The node's parent: the node listing it as a child, unless its own mParent names another
+// node already in the table. Assimp 5.2.5's Half-Life MDL loader lists every bone under
+// one "<MDL_bones>" node but gives each bone transform relative to its parent bone, which
+// only mParent names. Taking an earlier node keeps parents before children.
+int parentOf(const Item& item, const std::unordered_map<const aiNode*, int>& seen, NodeTable& t) {
+    if (item.parent < 0 || !item.node->mParent ||
+        item.node->mParent == t.nodes[size_t(item.parent)])
+        return item.parent;
+    const auto it = seen.find(item.node->mParent);
+    if (it == seen.end() || it->second >= t.count() - 1) return item.parent;
+    ++t.reparented;
+    return it->second;
+}
+
+}  // namespace
+
 std::optional<NodeTable> flattenNodes(const aiNode* root, core::Report& report,
                                       const std::string& file) {
     if (!root) {
@@ -35,13 +59,8 @@ std::optional<NodeTable> flattenNodes(const aiNode* root, core::Report& report,
         return std::nullopt;
     }
     NodeTable t;
-    std::unordered_set<const aiNode*> seen;
+    std::unordered_map<const aiNode*, int> seen;  // node -> index
     // Explicit stack instead of recursion: a hostile depth cannot overflow ours.
-    struct Item {
-        const aiNode* node;
-        int parent;
-        int depth;
-    };
     std::vector<Item> stack{{root, -1, 0}};
     while (!stack.empty()) {
         const Item item = stack.back();
@@ -50,7 +69,7 @@ std::optional<NodeTable> flattenNodes(const aiNode* root, core::Report& report,
             report.error(file, 0, "a node of the scene graph is null");
             return std::nullopt;
         }
-        if (!seen.insert(item.node).second) {
+        if (!seen.emplace(item.node, t.count()).second) {
             report.error(file, 0,
                          "node '" + std::string(item.node->mName.C_Str()) +
                              "' is reached twice (a loop in the node hierarchy)");
@@ -62,7 +81,7 @@ std::optional<NodeTable> flattenNodes(const aiNode* root, core::Report& report,
         }
         const int index = t.count();
         t.nodes.push_back(item.node);
-        t.parents.push_back(item.parent);
+        t.parents.push_back(parentOf(item, seen, t));
         t.names.emplace_back(item.node->mName.C_Str());
         t.restLocal.push_back(toGlm(item.node->mTransformation));
         if (!t.byName.emplace(t.names.back(), index).second) ++t.duplicateNames;
@@ -109,6 +128,25 @@ RigidPart rigidPart(const glm::dmat4& m) {
     out.rotation = glm::normalize(glm::quat_cast(l));
     out.finite = std::isfinite(out.translation.x + out.translation.y + out.translation.z);
     return out;
+}
+
+core::Pose poseOfWorldMatrices(const std::vector<glm::dmat4>& bind) {
+    core::Pose pose(static_cast<int>(bind.size()));
+    std::vector<glm::mat3> scales(bind.size(), glm::mat3(1.0f));
+    bool scaled = false;
+    for (size_t j = 0; j < bind.size(); ++j) {
+        const RigidPart r = rigidPart(bind[j]);
+        pose.positions[j] = glm::vec3(r.translation);
+        pose.orientations[j] = glm::quat(r.rotation);
+        if (!r.finite) continue;
+        const glm::dmat3 s = glm::transpose(glm::mat3_cast(r.rotation)) * glm::dmat3(bind[j]);
+        scales[j] = glm::mat3(s);
+        for (int c = 0; c < 3; ++c)
+            for (int k = 0; k < 3; ++k)
+                scaled = scaled || std::abs(s[c][k] - (c == k ? 1.0 : 0.0)) > 1e-6;
+    }
+    if (scaled) pose.scales = std::move(scales);
+    return pose;
 }
 
 }  // namespace import::internal

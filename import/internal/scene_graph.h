@@ -13,6 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/pose.h"
 #include "core/report.h"
 
 namespace import::internal {
@@ -25,14 +26,17 @@ struct NodeTable {
     std::vector<glm::dmat4> restWorld;  // product of restLocal from the root down
     std::unordered_map<std::string, int> byName;  // first node in depth-first order
     int duplicateNames = 0;                       // nodes whose name an earlier node already has
+    int reparented = 0;  // nodes whose mParent is not the node listing them (its mParent is used)
 
     int find(const std::string& name) const;  // node index or -1
     int count() const { return static_cast<int>(nodes.size()); }
 };
 
-// Walks the hierarchy from `root`. Errors (nullopt): a null root or child pointer, a node
-// reached twice (a loop or a shared child), more than kMaxNodes nodes or a depth beyond
-// kMaxDepth (Assimp recurses too, so such files are rejected before it matters).
+// Walks the hierarchy from `root` (through mChildren; a node whose mParent names another,
+// earlier node takes that one as its parent: Assimp's Half-Life MDL bones). Errors (nullopt): a
+// null root or child pointer, a node reached twice (a loop or a shared child), more than kMaxNodes
+// nodes or a depth beyond kMaxDepth (Assimp recurses too, so such files are rejected before it
+// matters).
 inline constexpr int kMaxNodes = 1 << 20;
 inline constexpr int kMaxDepth = 1024;
 std::optional<NodeTable> flattenNodes(const aiNode* root, core::Report& report,
@@ -56,5 +60,12 @@ struct RigidPart {
 RigidPart rigidPart(const glm::dmat4& m);
 
 bool isFinite(const glm::dmat4& m);
+
+// The pose of world (bind) matrices: per joint the rigid part (rigidPart()) and, when some
+// joint's 3x3 part differs from its rotation by more than 1e-6, Pose::scales[j] =
+// transpose(R_j) * mat3(m_j), so that orientation * scale is the matrix's linear part and
+// pose * inverse(bind) with a clip's world scale is exact (core::skinningMatrix). A joint
+// that keeps its bind scale then has relative scale 1, which the seed-formula backends need.
+core::Pose poseOfWorldMatrices(const std::vector<glm::dmat4>& matrices);
 
 }  // namespace import::internal

@@ -6,7 +6,9 @@
 // world transform (identity for glTF skinned meshes, whose node transform the glTF 2.0
 // specification says to ignore). Core influences store the vertex in the joint's rigid
 // bind frame: local = conj(q_bind) (B * Offset * v - p_bind), which keeps any scale or
-// shear of B in the local coordinates (exact while the joint's scale does not change).
+// shear of B in the local coordinates (what the seed formula needs: exact while the
+// joint keeps its bind scale); the bind pose also carries that scale (poseOfWorldMatrices), for the
+// backends that apply pose * inverse(bind) to bind positions.
 #include "import/internal/skin_builder.h"
 
 #include <algorithm>
@@ -151,12 +153,7 @@ public:
             js.skeleton.parents.push_back(parent);
         }
         m_out.renamedJoints = sanitizeNames(js.skeleton.names);
-        js.bindPose.resize(static_cast<int>(js.bind.size()));
-        for (size_t j = 0; j < js.bind.size(); ++j) {
-            const RigidPart r = rigidPart(js.bind[j]);
-            js.bindPose.positions[j] = glm::vec3(r.translation);
-            js.bindPose.orientations[j] = glm::quat(r.rotation);
-        }
+        js.bindPose = poseOfWorldMatrices(js.bind);
         return js;
     }
 
@@ -482,12 +479,7 @@ JointSet animatedNodeJoints(const aiScene& scene, const NodeTable& nodes) {
         js.bind.push_back(nodes.restWorld[size_t(n)]);
     }
     sanitizeNames(js.skeleton.names);
-    js.bindPose.resize(static_cast<int>(js.node.size()));
-    for (size_t j = 0; j < js.bind.size(); ++j) {
-        const RigidPart r = rigidPart(js.bind[j]);
-        js.bindPose.positions[j] = glm::vec3(r.translation);
-        js.bindPose.orientations[j] = glm::quat(r.rotation);
-    }
+    js.bindPose = poseOfWorldMatrices(js.bind);
     return js;
 }
 

@@ -23,7 +23,7 @@ struct JointSet {
     core::RawSkeleton skeleton;
     std::vector<int> node;         // node index of each joint, -1 for a bone without node
     std::vector<glm::dmat4> bind;  // world bind matrix (may hold scale/shear)
-    core::Pose bindPose;           // rigid part of `bind`
+    core::Pose bindPose;           // rigid part of `bind`, plus its scale part when not 1
 };
 
 struct SkinBuild {

@@ -26,7 +26,7 @@ std::vector<std::string> workerArguments(const WorkerRequest& r) {
         "--memory-limit",     std::to_string(r.memoryLimit),
         "--cpu-limit",        number(r.cpuLimit),
         "--max-influences",   std::to_string(r.options.maxInfluences),
-        "--sample-rate",      number(r.options.sampleRate),
+        "--key-rate",         number(r.options.keyRate),
         "--ticks-per-second", number(r.options.defaultTicksPerSecond),
         "--max-clip-samples", std::to_string(r.options.maxClipSamples)};
     if (r.options.triangulate) args.push_back("--triangulate");
@@ -62,7 +62,8 @@ bool parseWorkerArguments(const std::vector<std::string>& args, WorkerRequest& r
         if (a == "--memory-limit") ok = parse(v, r.memoryLimit);
         else if (a == "--cpu-limit") ok = parse(v, r.cpuLimit);
         else if (a == "--max-influences") ok = parse(v, r.options.maxInfluences);
-        else if (a == "--sample-rate") ok = parse(v, r.options.sampleRate);
+        else if (a == "--key-rate")
+            ok = parse(v, r.options.keyRate);
         else if (a == "--ticks-per-second") ok = parse(v, r.options.defaultTicksPerSecond);
         else if (a == "--max-clip-samples") ok = parse(v, r.options.maxClipSamples);
         else {

@@ -1,12 +1,17 @@
 #pragma once
 // Expected values computed straight from Assimp's data structures, independently of
-// skinspect_import: node world transforms at exact key times (no interpolation) and
-// Assimp-convention skinning (sum w * World * Offset * v). Test-only.
+// skinspect_import and of core's sampling: node world transforms at any time (each
+// channel evaluated on its own keys: positions and scales lerped, rotations slerped on the
+// shortest arc, held before the first and after the last key; the hierarchy walked to the
+// root), and Assimp-convention skinning (sum w * World * Offset * v). Test-only.
 
 #include <assimp/scene.h>
 
-#include <map>
-#include <optional>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -19,95 +24,179 @@ inline const aiNode* findNode(const aiNode* n, const std::string& name) {
     return nullptr;
 }
 
-// The key of `keys` at exactly `time` (a lone key counts for all times); nullopt if none.
+inline glm::dvec3 toD(const aiVector3D& v) {
+    return {v.x, v.y, v.z};
+}
+inline glm::dquat toD(const aiQuaternion& q) {
+    return glm::normalize(glm::dquat(q.w, q.x, q.y, q.z));
+}
+
+inline glm::dmat4 toD(const aiMatrix4x4& m) {
+    glm::dmat4 out;
+    const ai_real* rows[4] = {&m.a1, &m.b1, &m.c1, &m.d1};
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) out[c][r] = rows[r][c];
+    return out;
+}
+
+// Shoemake's slerp written out, on the shortest arc; normalised lerp when the keys are
+// (nearly) the same rotation.
+inline glm::dquat slerp(const glm::dquat& a, glm::dquat b, double u) {
+    double d = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+    if (d < 0.0) b = -b, d = -d;
+    if (d > 1.0 - 1e-12) return glm::normalize(a * (1.0 - u) + b * u);
+    const double theta = std::acos(std::min(d, 1.0));
+    return glm::normalize(a * (std::sin((1.0 - u) * theta) / std::sin(theta)) +
+                          b * (std::sin(u * theta) / std::sin(theta)));
+}
+inline glm::dvec3 blend(const glm::dvec3& a, const glm::dvec3& b, double u) {
+    return a + (b - a) * u;
+}
+inline glm::dquat blend(const glm::dquat& a, const glm::dquat& b, double u) {
+    return slerp(a, b, u);
+}
+
+// A channel's value at `time` (ticks): its keys (sorted by time) held before the first
+// and after the last, blended in between.
 template <class Key>
-std::optional<decltype(Key::mValue)> exactKey(const Key* keys, unsigned count, double time) {
-    if (count == 1) return keys[0].mValue;
-    for (unsigned i = 0; i < count; ++i)
-        if (std::abs(keys[i].mTime - time) < 1e-6 * std::max(1.0, std::abs(time)))
-            return keys[i].mValue;
-    return std::nullopt;
+auto evaluate(const Key* keys, unsigned count, double time) {
+    const auto earlier = [](const Key& a, const Key& b) { return a.mTime < b.mTime; };
+    std::vector<Key> sorted;
+    if (!std::is_sorted(keys, keys + count, earlier)) {  // no test model has such keys
+        sorted.assign(keys, keys + count);
+        std::stable_sort(sorted.begin(), sorted.end(), earlier);
+        keys = sorted.data();
+    }
+    if (time <= keys[0].mTime) return toD(keys[0].mValue);
+    if (time >= keys[count - 1].mTime) return toD(keys[count - 1].mValue);
+    Key probe;
+    probe.mTime = time;
+    const size_t i = size_t(std::upper_bound(keys, keys + count, probe, earlier) - keys) - 1;
+    const double u = (time - keys[i].mTime) / (keys[i + 1].mTime - keys[i].mTime);
+    return blend(toD(keys[i].mValue), toD(keys[i + 1].mValue), u);
 }
 
-// Local transform of `node` at `time` (ticks) in `anim`; nullopt when a channel of the
-// node has keys but none at that time.
-inline std::optional<aiMatrix4x4> localAt(const aiNode* node, const aiAnimation& anim,
-                                          double time) {
-    for (unsigned c = 0; c < anim.mNumChannels; ++c) {
-        const aiNodeAnim* ch = anim.mChannels[c];
-        if (ch->mNodeName != node->mName) continue;
-        aiVector3D restS, restP;
-        aiQuaternion restR;
-        node->mTransformation.Decompose(restS, restR, restP);
-        auto p =
-            ch->mNumPositionKeys ? exactKey(ch->mPositionKeys, ch->mNumPositionKeys, time) : restP;
-        auto r =
-            ch->mNumRotationKeys ? exactKey(ch->mRotationKeys, ch->mNumRotationKeys, time) : restR;
-        auto s =
-            ch->mNumScalingKeys ? exactKey(ch->mScalingKeys, ch->mNumScalingKeys, time) : restS;
-        if (!p || !r || !s) return std::nullopt;
-        return aiMatrix4x4(*s, *r, *p);  // Assimp composes T * R * S
+// The first channel of `anim` with keys that names `node`, when `node` is the first node of
+// that name (a channel drives the first node of its name).
+inline const aiNodeAnim* channelOf(const aiNode* root, const aiNode* node,
+                                   const aiAnimation* anim) {
+    if (!anim || findNode(root, node->mName.C_Str()) != node) return nullptr;
+    for (unsigned c = 0; c < anim->mNumChannels; ++c) {
+        const aiNodeAnim* ch = anim->mChannels[c];
+        if (ch->mNodeName == node->mName &&
+            ch->mNumPositionKeys + ch->mNumRotationKeys + ch->mNumScalingKeys > 0)
+            return ch;
     }
-    return node->mTransformation;
+    return nullptr;
 }
 
-// World transform of `node` at `time`, walking up to the root.
-inline std::optional<aiMatrix4x4> worldAt(const aiNode* node, const aiAnimation* anim,
-                                          double time) {
-    aiMatrix4x4 world;
-    for (const aiNode* n = node; n; n = n->mParent) {
-        std::optional<aiMatrix4x4> local = anim ? localAt(n, *anim, time) : n->mTransformation;
-        if (!local) return std::nullopt;
-        world = *local * world;
-    }
+// T * R * S (Assimp's composition of a channel's components).
+inline glm::dmat4 compose(const glm::dvec3& t, const glm::dquat& r, const glm::dvec3& s) {
+    glm::dmat4 m(glm::mat3_cast(r));
+    for (int c = 0; c < 3; ++c) m[c] *= s[c];
+    m[3] = glm::dvec4(t, 1.0);
+    return m;
+}
+
+// Local transform of `node` at `time` (ticks); a component without keys keeps the node's
+// rest value (Assimp's own decomposition of mTransformation).
+inline glm::dmat4 localAt(const aiNode* root, const aiNode* node, const aiAnimation* anim,
+                          double time) {
+    const aiNodeAnim* ch = channelOf(root, node, anim);
+    if (!ch) return toD(node->mTransformation);
+    aiVector3D restS, restP;
+    aiQuaternion restR;
+    node->mTransformation.Decompose(restS, restR, restP);
+    const glm::dvec3 p =
+        ch->mNumPositionKeys ? evaluate(ch->mPositionKeys, ch->mNumPositionKeys, time) : toD(restP);
+    const glm::dquat r =
+        ch->mNumRotationKeys ? evaluate(ch->mRotationKeys, ch->mNumRotationKeys, time) : toD(restR);
+    const glm::dvec3 s =
+        ch->mNumScalingKeys ? evaluate(ch->mScalingKeys, ch->mNumScalingKeys, time) : toD(restS);
+    return compose(p, r, s);
+}
+
+// World transform of `node` at `time`, walking up to the root. `anim` may be null (rest).
+inline glm::dmat4 worldAt(const aiNode* root, const aiNode* node, const aiAnimation* anim,
+                          double time) {
+    glm::dmat4 world(1.0);
+    for (const aiNode* n = node; n; n = n->mParent) world = localAt(root, n, anim, time) * world;
     return world;
 }
 
-// Rotation of a world matrix (columns normalised), via Assimp's own matrix -> quaternion.
-inline aiQuaternion rotationOf(const aiMatrix4x4& m) {
-    aiVector3D s, p;
-    aiQuaternion r;
-    m.Decompose(s, r, p);
-    return r;
+// The clip's first key (clip time 0): the earliest key of any channel that has more than
+// one key (a lone key is a constant).
+inline double firstKeyTicks(const aiAnimation& anim) {
+    double first = INFINITY;
+    for (unsigned c = 0; c < anim.mNumChannels; ++c) {
+        const aiNodeAnim* ch = anim.mChannels[c];
+        if (ch->mNumPositionKeys > 1) first = std::min(first, ch->mPositionKeys[0].mTime);
+        if (ch->mNumRotationKeys > 1) first = std::min(first, ch->mRotationKeys[0].mTime);
+        if (ch->mNumScalingKeys > 1) first = std::min(first, ch->mScalingKeys[0].mTime);
+    }
+    return std::isfinite(first) ? first : 0.0;
 }
 
-// Assimp-convention skinned positions of every (first) skinned mesh instance, in the
-// order skinspect_import merges them (depth-first, pre-order nodes, file order).
-inline void collectInstances(const aiScene& scene, const aiNode* n, std::vector<const aiMesh*>& out,
-                             std::vector<unsigned>& seen) {
+struct Instance {
+    const aiMesh* mesh;
+    const aiNode* node;
+};
+
+// Mesh instances in the order the importer merges them: nodes depth-first, pre-order,
+// meshes in node order; a skinned mesh once, an unskinned one per node showing it.
+inline void collectInstances(const aiScene& scene, const aiNode* n, std::vector<Instance>& out,
+                             std::vector<unsigned>& skinnedSeen) {
     for (unsigned k = 0; k < n->mNumMeshes; ++k) {
         const unsigned m = n->mMeshes[k];
-        if (std::find(seen.begin(), seen.end(), m) != seen.end()) continue;
-        seen.push_back(m);
-        out.push_back(scene.mMeshes[m]);
+        const aiMesh* mesh = scene.mMeshes[m];
+        if (mesh->mNumVertices == 0 || mesh->mNumFaces == 0) continue;
+        if (mesh->mNumBones > 0) {
+            if (std::find(skinnedSeen.begin(), skinnedSeen.end(), m) != skinnedSeen.end()) continue;
+            skinnedSeen.push_back(m);
+        }
+        out.push_back({mesh, n});
     }
     for (unsigned i = 0; i < n->mNumChildren; ++i)
-        collectInstances(scene, n->mChildren[i], out, seen);
+        collectInstances(scene, n->mChildren[i], out, skinnedSeen);
 }
 
-// Skinned positions at `time`, weights normalised per vertex; empty when some bone's
-// node has no exact key there.
-inline std::vector<aiVector3D> skinAt(const aiScene& scene, const aiAnimation* anim, double time) {
-    std::vector<const aiMesh*> meshes;
+// Skinned positions at `time` (ticks) of every instance, weights normalised per vertex:
+// sum w World(bone) Offset v / sum w. Vertices no bone weighs, and meshes without bones,
+// follow their node: World(node) * inverse(Rest(node)) * M * v, with M the node's rest
+// world transform (the identity for glTF skinned meshes, whose node transform glTF
+// ignores). A bone without a node keeps its bind pose (World * Offset = M).
+inline std::vector<glm::dvec3> skinAt(const aiScene& scene, const aiAnimation* anim, double time,
+                                      bool gltf) {
+    std::vector<Instance> instances;
     std::vector<unsigned> seen;
-    collectInstances(scene, scene.mRootNode, meshes, seen);
-    std::vector<aiVector3D> out;
-    for (const aiMesh* mesh : meshes) {
-        std::vector<aiVector3D> sum(mesh->mNumVertices, aiVector3D(0, 0, 0));
-        std::vector<float> wsum(mesh->mNumVertices, 0.0f);
+    collectInstances(scene, scene.mRootNode, instances, seen);
+    const aiNode* root = scene.mRootNode;
+    std::vector<glm::dvec3> out;
+    for (const Instance& in : instances) {
+        const aiMesh* mesh = in.mesh;
+        const glm::dmat4 rest = worldAt(root, in.node, nullptr, 0.0);
+        const glm::dmat4 M = gltf && mesh->mNumBones > 0 ? glm::dmat4(1.0) : rest;
+        const glm::dmat4 rigid = worldAt(root, in.node, anim, time) * glm::inverse(rest) * M;
+        std::vector<glm::dvec3> sum(mesh->mNumVertices, glm::dvec3(0.0));
+        std::vector<double> wsum(mesh->mNumVertices, 0.0);
         for (unsigned b = 0; b < mesh->mNumBones; ++b) {
             const aiBone* bone = mesh->mBones[b];
-            std::optional<aiMatrix4x4> w =
-                worldAt(findNode(scene.mRootNode, bone->mName.C_Str()), anim, time);
-            if (!w) return {};
-            const aiMatrix4x4 m = *w * bone->mOffsetMatrix;
+            const aiNode* node = findNode(root, bone->mName.C_Str());
+            const glm::dmat4 m =
+                node ? worldAt(root, node, anim, time) * toD(bone->mOffsetMatrix) : M;
             for (unsigned k = 0; k < bone->mNumWeights; ++k) {
                 const aiVertexWeight& vw = bone->mWeights[k];
-                sum[vw.mVertexId] += (m * mesh->mVertices[vw.mVertexId]) * vw.mWeight;
+                if (!(vw.mWeight > 0.0f) || vw.mVertexId >= mesh->mNumVertices) continue;
+                sum[vw.mVertexId] +=
+                    glm::dvec3(m * glm::dvec4(toD(mesh->mVertices[vw.mVertexId]), 1.0)) *
+                    double(vw.mWeight);
                 wsum[vw.mVertexId] += vw.mWeight;
             }
         }
-        for (unsigned v = 0; v < mesh->mNumVertices; ++v) out.push_back(sum[v] / wsum[v]);
+        for (unsigned v = 0; v < mesh->mNumVertices; ++v)
+            out.push_back(wsum[v] > 0.0
+                              ? sum[v] / wsum[v]
+                              : glm::dvec3(rigid * glm::dvec4(toD(mesh->mVertices[v]), 1.0)));
     }
     return out;
 }

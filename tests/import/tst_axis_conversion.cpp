@@ -8,6 +8,7 @@
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 
+#include "core/sampling.h"
 #include "core/skinning/reference_skinning.h"
 #include "import/import_scene.h"
 #include "import/isolated_import.h"
@@ -66,12 +67,19 @@ private slots:
             QCOMPARE(b.mesh.influences()[k], a.mesh.influences()[k]);  // joint frames: unchanged
         QCOMPARE(yUp->clips.size(), zUp->clips.size());
         for (size_t c = 0; c < zUp->clips.size(); ++c) {
-            const int last = zUp->clips[c].frameCount() - 1;
-            std::vector<glm::dvec3> ya, yb;
-            core::referenceSkinLbs(a.mesh, zUp->clips[c].key(last), ya);
-            core::referenceSkinLbs(b.mesh, yUp->clips[c].key(last), yb);
-            for (size_t v = 0; v < ya.size(); ++v)
-                QVERIFY(glm::length(toYUp(glm::vec3(ya[v])) - yb[v]) <= tolerance);
+            // The last key and a time between keys: the rotated root channels give the
+            // rotated motion everywhere, not only at keys.
+            const core::Animation& clip = zUp->clips[c];
+            for (const double t : {clip.duration(false), 0.37 * clip.duration(false)}) {
+                core::Pose pa, pb;
+                core::sample(clip, t, {false}, pa);
+                core::sample(yUp->clips[c], t, {false}, pb);
+                std::vector<glm::dvec3> ya, yb;
+                core::referenceSkinLbs(a.mesh, pa, ya);
+                core::referenceSkinLbs(b.mesh, pb, yb);
+                for (size_t v = 0; v < ya.size(); ++v)
+                    QVERIFY(glm::length(toYUp(glm::vec3(ya[v])) - yb[v]) <= tolerance);
+            }
         }
         QCOMPARE(yUp->report.axisNote, std::string("the file says Z+ up: rotated to Y up (-90 degrees about X)"));
         QVERIFY(zUp->report.axisNote.find("no conversion") != std::string::npos);

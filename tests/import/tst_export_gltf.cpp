@@ -120,7 +120,8 @@ private slots:
             const core::Animation& ca = source->clips[i];
             const core::Animation& cb = back->clips[i];
             QCOMPARE(cb.name(), ca.name());
-            QCOMPARE(cb.frameCount(), ca.frameCount());
+            // The export writes the clip's world poses on its key-rate grid.
+            QCOMPARE(cb.frameCount(), int(ca.toRaw().keys.size()));
             QCOMPARE(cb.keyRate(), ca.keyRate());
             const double end = ca.duration(false);
             for (double t : {0.0, 0.37 * end, 0.5 * end, end}) {

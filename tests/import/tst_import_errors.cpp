@@ -91,7 +91,7 @@ private slots:
     void badSkins();
     void cancelled();
     void progressIsReported();
-    void sampleRateOption();
+    void keyRateOption();
     void staticMeshBindsRigidly();
     void halfLifeMdlIsFlagged();
     void supportedExtensions();
@@ -270,15 +270,22 @@ void TestImportErrors::progressIsReported() {
     QCOMPARE(seen.back(), 1.0f);
 }
 
-void TestImportErrors::sampleRateOption() {
+// The key-rate option sets the timeline step and the export grid only: the clip keeps the
+// file's 30 keys (0.9667 s at 30/s), and exporting it resamples at 60/s (59 poses).
+void TestImportErrors::keyRateOption() {
     import::ImportOptions options;
-    options.sampleRate = 60.0f;
+    options.keyRate = 60.0f;
     core::Report report;
     const auto s = load(modelPath("X/Testwuson.X"), report, options);
     QVERIFY(s);
     QCOMPARE(s->clips[0].keyRate(), 60.0f);
-    QCOMPARE(s->clips[0].frameCount(), 59);  // 0.9667 s at 60/s
-    QVERIFY(!s->report.clips[0].sampleRateFromKeys);
+    QCOMPARE(s->clips[0].frameCount(), 30);
+    QCOMPARE(s->clips[0].toRaw().keys.size(), size_t(59));
+    QVERIFY(!s->report.clips[0].keyRateFromKeys);
+    const auto plain = load(modelPath("X/Testwuson.X"), report);
+    QVERIFY(plain);
+    QCOMPARE(plain->clips[0].toRawClip().nodes.size(), s->clips[0].toRawClip().nodes.size());
+    QVERIFY(plain->clips[0].key(7) == s->clips[0].key(7));  // the same channels
 }
 
 // A model without bones opens: its mesh follows its node (one joint per mesh node).

@@ -8,7 +8,9 @@
 
 #include <memory>
 
-#include "import/internal/clip_sampler.h"
+#include "core/sampling.h"
+
+#include "import/internal/clip_builder.h"
 #include "import/internal/scene_graph.h"
 #include "import/internal/skin_builder.h"
 
@@ -52,6 +54,9 @@ private slots:
     void badChannelsAreSkippedAndCounted();
     void absurdKeyTimesAreSkippedNotAllocated_data();
     void absurdKeyTimesAreSkippedNotAllocated();
+    void clipKeepsJointNodesAndAncestors();
+    void channelsKeepTheirOwnKeys();
+    void decompositionIsAssimps();
 };
 
 void TestImportInternals::nodeLoopIsAnError() {
@@ -136,8 +141,7 @@ void TestImportInternals::badChannelsAreSkippedAndCounted() {
     const JointSet joints = animatedNodeJoints(*scene, *nodes);
     QCOMPARE(joints.skeleton.names, (std::vector<std::string>{"root", "j"}));
     import::ClipReport clip{.name = "clip c"};  // constructed: GCC 12 -Wrestrict misfires on assign
-    const auto built = sampleClip(
-        *anim, *nodes, joints, {}, [] { return false; }, clip, report, "clip");
+    const auto built = clipFromAnimation(*anim, *nodes, joints, {}, nullptr, clip, report, "clip");
     QVERIFY2(built, report.text().c_str());
     QCOMPARE(clip.channelsSkipped, 2);
     QCOMPARE(clip.keysReordered, 1);
@@ -145,7 +149,7 @@ void TestImportInternals::badChannelsAreSkippedAndCounted() {
     QCOMPARE(clip.ticksPerSecond, 25.0);
     QCOMPARE(clip.startTicks, 1.0);  // time 0 of the clip is its first key
     QCOMPARE(clip.endTicks, 3.0);
-    QCOMPARE(clip.sampleRate, 25.0f);
+    QCOMPARE(clip.keyRate, 25.0f);
     QCOMPARE(built->frameCount(), 3);
     for (int f = 0; f < 3; ++f)
         QCOMPARE(built->key(f).positions[1], glm::vec3(float(f + 1), 0.0f, 0.0f));
@@ -181,10 +185,125 @@ void TestImportInternals::absurdKeyTimesAreSkippedNotAllocated() {
     QVERIFY(nodes);
     const JointSet joints = animatedNodeJoints(*scene, *nodes);
     import::ClipReport clip{.name = "long"};
-    const auto built = sampleClip(
-        *anim, *nodes, joints, {}, [] { return false; }, clip, report, "mutated.gltf");
+    const auto built =
+        clipFromAnimation(*anim, *nodes, joints, {}, nullptr, clip, report, "mutated.gltf");
     QVERIFY(!built);
     QVERIFY2(QString::fromStdString(report.text()).contains("clip 'long' lasts"), report.text().c_str());
+}
+
+namespace {
+
+JointSet jointsOf(const NodeTable& nodes, std::vector<int> jointNodes) {
+    JointSet js;
+    for (int n : jointNodes) {
+        js.node.push_back(n);
+        js.skeleton.names.push_back(n >= 0 ? nodes.names[size_t(n)] : "loose");
+        js.skeleton.parents.push_back(-1);
+        js.bind.push_back(n >= 0 ? nodes.restWorld[size_t(n)]
+                                 : glm::dmat4(glm::dvec4(2, 0, 0, 0), glm::dvec4(0, 2, 0, 0),
+                                              glm::dvec4(0, 0, 2, 0), glm::dvec4(5, 0, 0, 1)));
+    }
+    js.bindPose = poseOfWorldMatrices(js.bind);
+    return js;
+}
+
+aiAnimation* animation(const char* node, std::vector<aiVectorKey> positions,
+                       std::vector<aiQuatKey> rotations) {
+    auto* anim = new aiAnimation();
+    anim->mTicksPerSecond = 1.0;
+    anim->mNumChannels = 1;
+    anim->mChannels = new aiNodeAnim* [1] { new aiNodeAnim() };
+    aiNodeAnim* ch = anim->mChannels[0];
+    ch->mNodeName = node;
+    ch->mNumPositionKeys = unsigned(positions.size());
+    ch->mPositionKeys = new aiVectorKey[positions.size()];
+    std::copy(positions.begin(), positions.end(), ch->mPositionKeys);
+    ch->mNumRotationKeys = unsigned(rotations.size());
+    ch->mRotationKeys = new aiQuatKey[rotations.size()];
+    std::copy(rotations.begin(), rotations.end(), ch->mRotationKeys);
+    return anim;
+}
+
+}  // namespace
+
+// root -> a -> b (a joint) and root -> c (animated, no joint below it): the clip holds
+// root, a and b; c's channel drives nothing and is pruned. A joint without node is a root
+// resting at its bind world transform (translation 5, scale 2).
+void TestImportInternals::clipKeepsJointNodesAndAncestors() {
+    auto scene = twoNodeScene();  // root -> j
+    aiNode* b = node("b", scene->mRootNode->mChildren[0], aiVector3D(0, 1, 0));
+    node("c", scene->mRootNode, aiVector3D(0, 0, 3));
+    (void)b;
+    std::unique_ptr<aiAnimation> anim(animation("c", {{0.0, {0, 0, 3}}, {1.0, {0, 0, 4}}}, {}));
+    core::Report report;
+    const auto nodes = flattenNodes(scene->mRootNode, report, "prune");
+    QVERIFY(nodes);
+    const JointSet joints = jointsOf(*nodes, {nodes->find("b"), -1});
+    import::ClipReport clip{.name = "prune"};
+    const auto built = clipFromAnimation(*anim, *nodes, joints, {}, nullptr, clip, report, "prune");
+    QVERIFY2(built, report.text().c_str());
+    QCOMPARE(int(built->nodes().size()), 4);
+    QCOMPARE(built->nodes()[0].name, std::string("root"));
+    QCOMPARE(built->nodes()[1].name, std::string("j"));
+    QCOMPARE(built->nodes()[2].name, std::string("b"));
+    QCOMPARE(built->nodes()[2].parent, 1);
+    QCOMPARE(built->nodes()[3].parent, -1);
+    QCOMPARE(built->nodes()[3].rest.translation, glm::dvec3(5, 0, 0));
+    QCOMPARE(built->nodes()[3].rest.scale, glm::dvec3(2, 2, 2));
+    QCOMPARE(std::vector<int>(built->jointNodes().begin(), built->jointNodes().end()),
+             (std::vector<int>{2, 3}));
+    QCOMPARE(clip.nodes, 4);
+    core::Pose pose;
+    core::sample(*built, 0.5, {false}, pose);
+    QCOMPARE(pose.positions[0], glm::vec3(1, 1, 0));  // rest of j (1, 0, 0) + b (0, 1, 0)
+    QCOMPARE(pose.positions[1], glm::vec3(5, 0, 0));
+    QVERIFY(pose.hasScale());
+    QCOMPARE(pose.scales[1], glm::mat3(2.0f));
+}
+
+// Positions keyed at 0 and 1 s, rotations at 0 and 2 s: each channel blends between its own
+// keys. At 0.5 s the position is halfway and the rotation a quarter of the way (22.5 of
+// 90 degrees about z); at 1.5 s the position holds its last key.
+void TestImportInternals::channelsKeepTheirOwnKeys() {
+    auto scene = twoNodeScene();
+    const aiQuaternion quarter(aiVector3D(0, 0, 1), float(M_PI / 2));
+    std::unique_ptr<aiAnimation> anim(animation("j", {{0.0, {1, 0, 0}}, {1.0, {3, 0, 0}}},
+                                                {{0.0, aiQuaternion()}, {2.0, quarter}}));
+    core::Report report;
+    const auto nodes = flattenNodes(scene->mRootNode, report, "own");
+    QVERIFY(nodes);
+    const JointSet joints = jointsOf(*nodes, {nodes->find("j")});
+    import::ClipReport clip{.name = "own"};
+    const auto built = clipFromAnimation(*anim, *nodes, joints, {}, nullptr, clip, report, "own");
+    QVERIFY2(built, report.text().c_str());
+    QCOMPARE(built->frameCount(), 3);  // key times 0, 1, 2
+    core::Pose pose;
+    core::sample(*built, 0.5, {false}, pose);
+    QVERIFY(glm::length(pose.positions[0] - glm::vec3(2, 0, 0)) < 1e-6f);
+    const glm::quat expected = glm::angleAxis(float(M_PI / 8), glm::vec3(0, 0, 1));
+    QVERIFY2(std::abs(glm::dot(pose.orientations[0], expected)) > 1.0f - 1e-6f,
+             qPrintable(QString::number(glm::angle(pose.orientations[0]))));
+    core::sample(*built, 1.5, {false}, pose);
+    QVERIFY(glm::length(pose.positions[0] - glm::vec3(3, 0, 0)) < 1e-6f);
+}
+
+// The rest split as Assimp splits it, mirrored matrices included (all scales negated).
+void TestImportInternals::decompositionIsAssimps() {
+    for (const aiVector3D scale :
+         {aiVector3D(1, 2, 3), aiVector3D(-1, 2, 3), aiVector3D(2, 2, -0.5f)}) {
+        const aiMatrix4x4 m(scale, aiQuaternion(aiVector3D(1, 2, 3).Normalize(), 0.7f),
+                            aiVector3D(4, 5, 6));
+        aiVector3D s, p;
+        aiQuaternion r;
+        m.Decompose(s, r, p);
+        const core::LocalTransform l = decomposeTransform(toGlm(m));
+        QVERIFY(glm::length(l.translation - glm::dvec3(p.x, p.y, p.z)) < 1e-6);
+        QVERIFY(glm::length(l.scale - glm::dvec3(s.x, s.y, s.z)) < 1e-5);
+        // Assimp 5.2.5's float quaternion comes out 2% short of unit length here: its direction
+        // counts.
+        QVERIFY(std::abs(glm::dot(l.rotation, glm::normalize(glm::dquat(r.w, r.x, r.y, r.z)))) >
+                1 - 1e-6);
+    }
 }
 
 QTEST_APPLESS_MAIN(TestImportInternals)

@@ -58,6 +58,20 @@ void compareScenes(const import::ImportedScene& a, const import::ImportedScene& 
         QCOMPARE(a.clips[i].keyRate(), b.clips[i].keyRate());
         QCOMPARE(a.clips[i].frameCount(), b.clips[i].frameCount());
         for (int k = 0; k < a.clips[i].frameCount(); ++k) QVERIFY(a.clips[i].key(k) == b.clips[i].key(k));
+        // The channels themselves: times, values, interpolation and rest transforms.
+        const core::RawClip x = a.clips[i].toRawClip(), y = b.clips[i].toRawClip();
+        QCOMPARE(x.duration, y.duration);
+        QCOMPARE(x.ticksPerSecond, y.ticksPerSecond);
+        QCOMPARE(x.jointNodes, y.jointNodes);
+        QCOMPARE(x.nodes.size(), y.nodes.size());
+        for (size_t n = 0; n < x.nodes.size(); ++n) {
+            QCOMPARE(x.nodes[n].name, y.nodes[n].name);
+            QCOMPARE(x.nodes[n].parent, y.nodes[n].parent);
+            QVERIFY(x.nodes[n].rest == y.nodes[n].rest);
+            QVERIFY(x.nodes[n].translation == y.nodes[n].translation &&
+                    x.nodes[n].rotation == y.nodes[n].rotation &&
+                    x.nodes[n].scale == y.nodes[n].scale);
+        }
     }
     QCOMPARE(a.texture.has_value(), b.texture.has_value());
     QCOMPARE(import::formatImportReport(a.report), import::formatImportReport(b.report));
