@@ -16,9 +16,11 @@ constexpr const char* kHelp =
     "usage: skinspect-cli COMMAND [ARGS]\n"
     "  info FILE...              counts, joint tree, frames and duration, weights, bind residual\n"
     "  check [--json] FILE...    validation report; exit 0 clean, 1 warnings, 2 errors\n"
-    "  skin --mesh M [--anim A] [--time T] [--backend NAME] [--once] [--nearest] --out OUT.obj\n"
+    "  skin --mesh M [--anim A] [--clip C] [--time T] [--backend NAME] [--once] [--nearest]\n"
+    "       [--interp local|world] [--blend CLIP2 [--blend-weight W]] [--allow-partial] --out OUT.obj\n"
     "                            the mesh deformed at clip time T, as OBJ with normals\n"
-    "  convert IN OUT            rewrite a seed file normalised (.basemesh, .skeleton, .animation)\n"
+    "  convert [--rate R] IN OUT rewrite a seed file normalised (.basemesh, .skeleton, .animation);\n"
+    "                            an imported IN with OUT.basemesh writes its clips beside it\n"
 #if SKIN_HAVE_IMPORT
     "  convert IN [ANIM...] OUT.gltf|OUT.glb\n"
     "                            a character and its clips as glTF 2.0 (IN: .basemesh or imported)\n"
@@ -31,11 +33,21 @@ constexpr const char* kHelp =
 #if SKIN_HAVE_RENDER
     "  render --mesh M [--anim A] [--time T] [--backend NAME] [--mode MODE] [--skeleton]\n"
     "         [--select JOINT] [--size WxH] [--texture PNG] [--frame clip|pose] [--timings]\n"
-    "         --out FRAME.png\n"
+    "         [skin's pose options] --out FRAME.png\n"
     "                            offscreen OpenGL image; MODE shaded | wireframe |\n"
     "                            weights:JOINT | dominant | influences | weight-error\n"
     "                            (JOINT: name or index). Needs a display: xvfb-run -a\n"
 #endif
+    "\n"
+    "Pose options (skin, render):\n"
+    "  --interp local|world      between keys: each joint's local channels (default) or the\n"
+    "                            keys' world poses blended (the seed lab's method)\n"
+    "  --blend CLIP2             crossfade with a second clip (name, index or file) at the\n"
+    "  --blend-weight W          same time in local joint space; W in [0, 1] (default 0.5)\n"
+    "  --allow-partial           apply an animation file (BVH, ...) whose joint names match\n"
+    "                            fewer than half of the character's animated joints\n"
+    "Seed-formula backends (rigid, lbs-seed) refuse clips that scale joints.\n"
+    "convert --rate R: clips written as .animation are resampled every 1/R s.\n"
     "\n"
     "FILE: .basemesh (its .skeleton beside it is read too), .skeleton, .animation.\n";
 

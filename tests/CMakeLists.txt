@@ -26,6 +26,19 @@ if(TARGET skinspect_import)
                                SKIN_ASSIMP_MODELS_DIR="/usr/share/assimp/models")
 endif()
 
+# skinspect-cli with clips: --interp, --blend, convert --rate, seed-backend refusals,
+# --allow-partial, unique clip names.
+skin_add_test(app ${CMAKE_CURRENT_SOURCE_DIR}/app/tst_cli_clips.cpp Qt6::Core)
+target_compile_definitions(tst_cli_clips PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>")
+add_dependencies(tst_cli_clips skinspect-cli)
+if(TARGET skinspect_import)
+    target_compile_definitions(tst_cli_clips PRIVATE SKIN_HAVE_IMPORT=1
+                               SKIN_ASSIMP_MODELS_DIR="/usr/share/assimp/models")
+endif()
+if(TARGET skinspect_render)
+    target_compile_definitions(tst_cli_clips PRIVATE SKIN_HAVE_RENDER=1)
+endif()
+
 # skinspect-cli bench end to end; with render/ it also runs a GPU backend (label gl).
 skin_add_test(app ${CMAKE_CURRENT_SOURCE_DIR}/app/tst_cli_bench.cpp Qt6::Core)
 target_compile_definitions(tst_cli_bench PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>")
@@ -68,7 +81,7 @@ endif()
 # ui: the Session and the models need no display (label ui); the main window tests drive
 # the real window with QTest input events and need one (labels ui;gl, xvfb-run in CI).
 if(TARGET skinspect_ui)
-    foreach(unit session joint_tree_model)
+    foreach(unit session session_playback joint_tree_model)
         skin_add_test(ui ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_${unit}.cpp skinspect_ui)
     endforeach()
     file(GLOB SKIN_UI_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_main_window*.cpp)
@@ -78,11 +91,14 @@ if(TARGET skinspect_ui)
         skin_add_test(ui ${test} skinspect_ui)
         set_tests_properties(ui.${unit} PROPERTIES LABELS "ui;gl")
     endforeach()
+    # The joint mapping dialog a load opens (a dialog: needs a display, label gl).
+    skin_add_test(ui ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_joint_mapping_dialog.cpp skinspect_ui)
+    set_tests_properties(ui.joint_mapping_dialog PROPERTIES LABELS "ui;gl")
     # The Benchmark dock runs real benchmarks, a GPU one among them, and the main window.
     skin_add_test(ui ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_benchmark_dock.cpp skinspect_ui)
     set_tests_properties(ui.benchmark_dock PROPERTIES LABELS "ui;gl")
     if(TARGET skinspect_import)  # SKIN_HAVE_IMPORT comes with skinspect_ui
-        foreach(target tst_session tst_main_window)
+        foreach(target tst_session tst_main_window tst_joint_mapping_dialog)
             target_compile_definitions(${target} PRIVATE SKIN_HAVE_IMPORT=1
                                        SKIN_ASSIMP_MODELS_DIR="/usr/share/assimp/models"
                                        SKIN_IMPORT_WORKER="$<TARGET_FILE:skinspect-import-worker>")
@@ -121,7 +137,7 @@ if(TARGET skinspect_import)
         target_compile_definitions(${target} PRIVATE SKIN_ASSIMP_MODELS_DIR="${SKIN_ASSIMP_MODELS_DIR}")
     endforeach()
     # The import in a child process runs the real worker executable.
-    foreach(target tst_isolated_import tst_import_textures tst_axis_conversion)
+    foreach(target tst_isolated_import tst_import_textures tst_axis_conversion tst_gltf_channels)
         target_compile_definitions(${target} PRIVATE SKIN_IMPORT_WORKER="$<TARGET_FILE:skinspect-import-worker>")
         add_dependencies(${target} skinspect-import-worker)
     endforeach()

@@ -69,9 +69,13 @@ void Session::openAnimations(const QStringList& paths) {
         return;
     }
     std::shared_ptr<const core::Character> character = m_character;
+    // Clips of files not read again stay: new clips are named apart from them ("Motion (2)").
+    QStringList kept;
+    for (const Clip& clip : m_clips)
+        if (!paths.contains(clip.path)) kept << QString::fromStdString(clip.animation->name());
     startLoad(tr("Loading %1…").arg(fileNameOf(paths.front())),
-              [character, paths](internal::LoadControl* control) {
-                  return internal::loadAnimationFiles(character, paths, control);
+              [character, paths, kept](internal::LoadControl* control) {
+                  return internal::loadAnimationFiles(character, paths, control, kept);
               });
 }
 

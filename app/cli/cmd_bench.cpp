@@ -33,7 +33,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: skinspect-cli bench [--mesh M] [--anim FILE] [--clip NAME|INDEX] [--vertices N,...]\n"
     "       [--backends A,B,...] [--frames F] [--runs R] [--warmup W] [--threads T,...]\n"
-    "       [--bandwidth GBPS] [--positions-only] [--json | --csv]\n"
+    "       [--bandwidth GBPS] [--positions-only] [--allow-partial] [--json | --csv]\n"
     "  N: a count with an optional k or M suffix (10k, 1.5M), or 'mesh' for the character as\n"
     "     loaded (default: mesh,10k,100k,1M,4M). T: threads, 0 = every hardware thread.\n"
     "  GBPS: memory copy bandwidth (GB/s, read + written) for the bound, instead of measuring it.\n";
@@ -223,7 +223,7 @@ int runBench(const std::vector<std::string>& args) {
     const Options o = parseOptions(args,
                                    {"mesh", "anim", "clip", "vertices", "backends", "frames", "runs", "warmup",
                                     "threads", "bandwidth"},
-                                   {"positions-only", "json", "csv"});
+                                   {"positions-only", "json", "csv", "allow-partial"});
     if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
     if (!o.positional.empty()) return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
     BenchRequest request;

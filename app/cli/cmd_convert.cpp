@@ -9,6 +9,12 @@
 // skinspect-cli convert IN [ANIM.animation...] OUT.gltf|OUT.glb: a character (a seed
 // .basemesh or an imported file) with its clips (an imported file's own, then the seed
 // animations named) written as glTF 2.0 through Assimp's exporter (import/export_gltf.h).
+//
+// --rate R (key frames per second, > 0): every clip written as .animation holds the clip's
+// world poses sampled every 1 / R seconds over its played-once duration, the last key
+// included (core::resampleToWorldKeys, local interpolation). Without it a seed clip is
+// written as it is and any other clip (an imported one: its channels keep their own key
+// times) is sampled at its keyRate().
 
 #include <cstdio>
 
@@ -19,6 +25,7 @@
 #include "core/io/basemesh_io.h"
 #include "core/io/character_io.h"
 #include "core/io/skeleton_io.h"
+#include "core/sampling.h"
 #if SKIN_HAVE_IMPORT
 #include "import/export_gltf.h"
 #endif
@@ -32,8 +39,17 @@ bool writeCharacter(const core::Character& c, const std::filesystem::path& out, 
     return core::io::writeSkeletonFile(core::skeletonPathFor(out), c.skeleton, &c.bindPose, report);
 }
 
+// `clip` as a seed .animation holds it: unchanged when it is a seed clip at that rate (or
+// no rate is asked for), else its world poses every 1 / rate s (rate 0: its keyRate()).
+std::optional<core::Animation> seedClip(core::Animation clip, float rate, std::span<const int> parents,
+                                        core::Report& report, const std::string& file) {
+    if (clip.isSeedGrid() && (rate == 0.0f || rate == clip.keyRate())) return clip;
+    core::RawAnimation raw = core::resampleToWorldKeys(clip, rate > 0.0f ? rate : clip.keyRate());
+    return core::buildAnimation(std::move(raw), parents, report, file);
+}
+
 // An imported character and its clips, written as seed files.
-int exportImported(const std::string& in, const std::string& out) {
+int exportImported(const std::string& in, const std::string& out, float rate) {
     std::vector<LoadedFile> files = loadFiles({in});
     LoadedFile& f = files.front();
     if (!f.character) {
@@ -41,8 +57,18 @@ int exportImported(const std::string& in, const std::string& out) {
         std::fprintf(stderr, "%s", f.report.text().c_str());
         return 2;
     }
+    std::vector<core::Animation> clips;
+    for (core::Animation& clip : f.clips) {
+        std::optional<core::Animation> seed =
+            seedClip(std::move(clip), rate, f.character->skeleton.parents(), f.report, in);
+        if (!seed) {
+            std::fprintf(stderr, "%s", f.report.text().c_str());
+            return 2;
+        }
+        clips.push_back(std::move(*seed));
+    }
     std::vector<std::filesystem::path> written;
-    const bool ok = core::io::writeSeedCharacter(out, *f.character, f.clips, f.report, &written);
+    const bool ok = core::io::writeSeedCharacter(out, *f.character, clips, f.report, &written);
     std::fprintf(ok ? stdout : stderr, "%s", f.report.text().c_str());
     if (!ok) return 2;
     for (const std::filesystem::path& p : written) std::printf("wrote %s\n", p.string().c_str());
@@ -85,39 +111,38 @@ int exportGltf(const std::vector<std::string>& inputs, const std::string& out) {
 
 }  // namespace
 
-int runConvert(const std::vector<std::string>& args) {
-    const Options o = parseOptions(args, {}, {});
-    if (o.error.empty() && o.positional.size() >= 2) {
-        // Every file convert may write: OUT, the .skeleton beside a .basemesh, a .gltf's .bin.
-        const std::filesystem::path out = o.positional.back();
-        std::vector<std::filesystem::path> outputs{out, core::skeletonPathFor(out),
-                                                   std::filesystem::path(out).replace_extension(".bin")};
-        const std::vector<std::filesystem::path> inputs(o.positional.begin(), o.positional.end() - 1);
-        if (const std::string clash = overwritesAnInput(outputs, inputs); !clash.empty()) {
-            std::fprintf(stderr, "skinspect-cli convert: %s\n", clash.c_str());
-            return 2;
-        }
+namespace {
+
+constexpr const char* kUsage =
+    "usage: skinspect-cli convert [--rate R] IN OUT\n"
+    "       skinspect-cli convert IN [ANIM.animation...] OUT.gltf|OUT.glb\n";
+
+// --rate: a finite number > 0, or 0 when not given. False with `error` set.
+bool readRate(const Options& o, float& rate, std::string& error) {
+    const std::optional<double> value = o.number("rate", error);
+    rate = 0.0f;
+    if (!error.empty()) return false;
+    if (!value) return true;
+    if (!(*value > 0.0 && *value <= 1e6)) {
+        error = "--rate: expected key frames per second, > 0 and at most 1e6, got " + *o.value("rate");
+        return false;
     }
-#if SKIN_HAVE_IMPORT
-    if (o.error.empty() && o.positional.size() >= 2 && import::isGltfExportPath(o.positional.back()))
-        return exportGltf({o.positional.begin(), o.positional.end() - 1}, o.positional.back());
-#endif
-    if (!o.error.empty() || o.positional.size() != 2) {
-        std::fprintf(stderr, "usage: skinspect-cli convert IN OUT\n"
-                             "       skinspect-cli convert IN [ANIM.animation...] OUT.gltf|OUT.glb\n%s\n",
-                     o.error.c_str());
-        return 2;
-    }
-    const std::string& in = o.positional[0];
-    const std::string& out = o.positional[1];
-    if (kindOf(in) == FileKind::Imported && kindOf(out) == FileKind::Mesh) return exportImported(in, out);
-    if (kindOf(in) != kindOf(out) || kindOf(out) == FileKind::Unknown) {
-        std::fprintf(stderr,
-                     "skinspect-cli convert: cannot convert %s to %s: both must be the same "
-                     "seed format (.basemesh, .skeleton or .animation)\n",
-                     in.c_str(), out.c_str());
-        return 2;
-    }
+    rate = static_cast<float>(*value);
+    return true;
+}
+
+// OUT's files must not be any of the inputs. Empty when none is.
+std::string outputClash(const Options& o) {
+    // Every file convert may write: OUT, the .skeleton beside a .basemesh, a .gltf's .bin.
+    const std::filesystem::path out = o.positional.back();
+    std::vector<std::filesystem::path> outputs{out, core::skeletonPathFor(out),
+                                               std::filesystem::path(out).replace_extension(".bin")};
+    const std::vector<std::filesystem::path> inputs(o.positional.begin(), o.positional.end() - 1);
+    return overwritesAnInput(outputs, inputs);
+}
+
+// IN and OUT of one seed format, normalised; an .animation resampled when `rate` > 0.
+int convertSeedFile(const std::string& in, const std::string& out, float rate) {
     std::vector<LoadedFile> files = loadFiles({in});
     LoadedFile& f = files.front();
     bool ok = f.ok();
@@ -126,11 +151,49 @@ int runConvert(const std::vector<std::string>& args) {
         const core::Pose* bind = f.skeleton->bindPose ? &*f.skeleton->bindPose : nullptr;
         ok = core::io::writeSkeletonFile(out, f.skeleton->skeleton, bind, f.report);
     }
-    if (f.animation) ok = core::io::writeAnimationFile(out, *f.animation, f.report);
+    if (f.animation) {
+        std::optional<core::Animation> seed = seedClip(std::move(*f.animation), rate, {}, f.report, in);
+        ok = seed && core::io::writeAnimationFile(out, *seed, f.report);
+    }
     std::fprintf(ok ? stdout : stderr, "%s", f.report.text().c_str());
     if (!ok) return 2;
     std::printf("wrote %s\n", out.c_str());
     return 0;
+}
+
+int fail(const std::string& message) {
+    std::fprintf(stderr, "skinspect-cli convert: %s\n", message.c_str());
+    return 2;
+}
+
+}  // namespace
+
+int runConvert(const std::vector<std::string>& args) {
+    const Options o = parseOptions(args, {"rate"}, {});
+    if (!o.error.empty() || o.positional.size() < 2) return fail(o.error + "\n" + kUsage);
+    if (const std::string clash = outputClash(o); !clash.empty()) return fail(clash);
+    float rate = 0.0f;
+    std::string error;
+    if (!readRate(o, rate, error)) return fail(error);
+    const std::string& in = o.positional.front();
+    const std::string& out = o.positional.back();
+    // A .animation is written only from an .animation, or beside an imported character's mesh.
+    const bool writesClips = kindOf(out) == FileKind::Animation ||
+                             (kindOf(in) == FileKind::Imported && kindOf(out) == FileKind::Mesh);
+#if SKIN_HAVE_IMPORT
+    if (import::isGltfExportPath(out)) {
+        if (rate > 0.0f) return fail("--rate: glTF keeps each clip's own key times; it applies to .animation output");
+        return exportGltf({o.positional.begin(), o.positional.end() - 1}, out);
+    }
+#endif
+    if (o.positional.size() != 2) return fail(std::string("expected IN and OUT\n") + kUsage);
+    if (rate > 0.0f && !writesClips) return fail("--rate: only clips written as .animation are resampled; " + out +
+                                                 " holds none");
+    if (kindOf(in) == FileKind::Imported && kindOf(out) == FileKind::Mesh) return exportImported(in, out, rate);
+    if (kindOf(in) != kindOf(out) || kindOf(out) == FileKind::Unknown)
+        return fail("cannot convert " + in + " to " + out +
+                    ": both must be the same seed format (.basemesh, .skeleton or .animation)");
+    return convertSeedFile(in, out, rate);
 }
 
 }  // namespace cli

@@ -1,12 +1,15 @@
 // skinspect-cli render --mesh M [--anim A] [--clip C] [--time T] [--backend B] [--mode MODE]
 //                      [--skeleton] [--select JOINT] [--size WxH] [--texture PNG]
 //                      [--yaw DEG] [--pitch DEG] [--samples N] [--repeat N] [--timings]
-//                      [--unlit] [--once] [--nearest] [--frame clip|pose] --out frame.png
+//                      [--unlit] [--once] [--nearest] [--frame clip|pose] [--interp local|world]
+//                      [--blend CLIP2 [--blend-weight W]] [--allow-partial] --out frame.png
 // Renders the character offscreen (OpenGL 3.3 core; under Xvfb on headless machines) and
 // writes the image. MODE: shaded | wireframe | weights:JOINT | dominant | influences |
 // weight-error; JOINT is a joint name or index. The camera frames the mesh over the whole
 // clip (the same view at every --time, and a travelling clip stays in frame), or with
-// --frame pose the rendered pose only.
+// --frame pose the rendered pose only. The pose options are choosePose()'s
+// (scene_loading.h); a seed-formula backend (the default gpu-lbs-seed) refuses a clip that
+// scales joints.
 
 #include <QImage>
 #include <QString>
@@ -30,7 +33,7 @@ constexpr const char* kUsage =
     "       [--mode shaded|wireframe|weights:JOINT|dominant|influences|weight-error]\n"
     "       [--skeleton] [--select JOINT] [--size WxH] [--texture PNG] [--yaw DEG] [--pitch DEG]\n"
     "       [--samples N] [--repeat N] [--timings] [--unlit] [--once] [--nearest] [--frame clip|pose]\n"
-    "       --out frame.png\n";
+    "       [--interp local|world] [--blend CLIP2 [--blend-weight W]] [--allow-partial] --out frame.png\n";
 
 int fail(const std::string& message) {
     std::fprintf(stderr, "skinspect-cli render: %s\n", message.c_str());
@@ -149,13 +152,14 @@ void printTimings(const render::FrameStats& s, const render::OffscreenContext& c
 int runRender(const std::vector<std::string>& args) {
     const Options o = parseOptions(args,
                                    {"mesh", "anim", "clip", "time", "backend", "mode", "select", "size", "out",
-                                    "texture", "yaw", "pitch", "samples", "repeat", "frame"},
-                                   {"skeleton", "timings", "unlit", "once", "nearest"});
+                                    "texture", "yaw", "pitch", "samples", "repeat", "frame", "interp", "blend",
+                                    "blend-weight"},
+                                   {"skeleton", "timings", "unlit", "once", "nearest", "allow-partial"});
     if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
     if (!o.value("mesh") || !o.value("out")) return fail(std::string("--mesh and --out are required\n") + kUsage);
     if (!o.positional.empty()) return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
     std::vector<std::filesystem::path> inputs{*o.value("mesh")};
-    for (const char* name : {"anim", "texture"})
+    for (const char* name : {"anim", "texture", "blend"})
         if (const auto file = o.value(name)) inputs.push_back(*file);
     if (const std::string clash = overwritesAnInput({*o.value("out")}, inputs); !clash.empty()) return fail(clash);
     core::Report report;
@@ -165,13 +169,15 @@ int runRender(const std::vector<std::string>& args) {
     render::RenderOptions options;
     std::string error = readRenderOptions(o, character->skeleton, options);
     if (!error.empty()) return fail(error);
-    if (!render::allBackends().find(options.backend)) return fail("unknown backend '" + options.backend + "'");
+    const core::BackendInfo* backend = render::allBackends().find(options.backend);
+    if (!backend) return fail("unknown backend '" + options.backend + "'");
     core::Pose pose;
     std::string what, textureUsed;
     std::optional<core::Bounds> clipBounds;
     const std::string frame = o.value("frame").value_or("clip");
     if (frame != "clip" && frame != "pose") return fail("--frame: expected clip or pose, got '" + frame + "'");
-    if (!choosePose(o, *loaded, pose, what, error, frame == "clip" ? &clipBounds : nullptr)) return fail(error);
+    if (!choosePose(o, *loaded, pose, what, error, frame == "clip" ? &clipBounds : nullptr, backend->module))
+        return fail(error);
     if (clipBounds) {
         render::OrbitCamera camera;
         camera.yawDeg = options.yawDeg;

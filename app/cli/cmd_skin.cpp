@@ -1,8 +1,10 @@
 // skinspect-cli skin --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend NAME]
-//                    [--once] [--nearest] --out OUT.obj
+//                    [--once] [--nearest] [--interp local|world] [--blend CLIP2]
+//                    [--blend-weight W] [--allow-partial] --out OUT.obj
 // Writes the mesh deformed at clip time T (seconds from the clip's start) as OBJ with
 // normals. M is a .basemesh or any file the importer reads; the clip comes from --anim, or
-// from M itself (imported files), else the bind pose is used (scene_loading.h).
+// from M itself (imported files), else the bind pose is used (scene_loading.h). A
+// seed-formula backend (rigid, lbs-seed) refuses a clip that scales joints.
 
 #include <cstdio>
 
@@ -22,8 +24,9 @@ namespace cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: skinspect-cli skin --mesh M [--anim A] [--clip NAME|INDEX] [--time T] "
-    "[--backend NAME] [--once] [--nearest] --out OUT.obj\n";
+    "usage: skinspect-cli skin --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend NAME]\n"
+    "       [--once] [--nearest] [--interp local|world] [--blend CLIP2 [--blend-weight W]]\n"
+    "       [--allow-partial] --out OUT.obj\n";
 
 int fail(const std::string& message) {
     std::fprintf(stderr, "skinspect-cli skin: %s\n", message.c_str());
@@ -46,12 +49,15 @@ const core::BackendRegistry& backendRegistry() {
 }
 
 int runSkin(const std::vector<std::string>& args) {
-    const Options o = parseOptions(args, {"mesh", "anim", "clip", "time", "backend", "out"}, {"once", "nearest"});
+    const Options o = parseOptions(args,
+                                   {"mesh", "anim", "clip", "time", "backend", "out", "interp", "blend", "blend-weight"},
+                                   {"once", "nearest", "allow-partial"});
     if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
     if (!o.value("mesh") || !o.value("out")) return fail(std::string("--mesh and --out are required\n") + kUsage);
     if (!o.positional.empty()) return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
     std::vector<std::filesystem::path> inputs{*o.value("mesh")};
-    if (const auto anim = o.value("anim")) inputs.push_back(*anim);
+    for (const char* name : {"anim", "blend"})  // --blend may name a clip rather than a file
+        if (const auto file = o.value(name)) inputs.push_back(*file);
     if (const std::string clash = overwritesAnInput({*o.value("out")}, inputs); !clash.empty()) return fail(clash);
     std::string error;
 
@@ -59,28 +65,29 @@ int runSkin(const std::vector<std::string>& args) {
     std::optional<LoadedCharacter> loaded = loadAnyCharacter(*o.value("mesh"), report);
     if (!loaded) return fail(report.text());
     const core::Character* character = &loaded->character;
-    core::Pose pose;
-    std::string what;
-    if (!choosePose(o, *loaded, pose, what, error)) return fail(error);
-
     const core::BackendRegistry& registry = backendRegistry();
     const std::string backendName = o.value("backend").value_or("cpu-lbs-seed");
+    const core::BackendInfo* info = registry.find(backendName);
+    if (!info) {
+        std::string names;
+        for (const core::BackendInfo& b : registry.list()) names += " " + b.name;
+        return fail("unknown backend '" + backendName + "' (available:" + names + ")");
+    }
+    core::Pose pose;
+    std::string what;
+    if (!choosePose(o, *loaded, pose, what, error, nullptr, info->module)) return fail(error);
+
 #if SKIN_HAVE_RENDER
     // GPU backends skin in the current OpenGL context: make one first (it must outlive the
     // backend, hence declared before it).
     std::unique_ptr<render::OffscreenContext> context;
-    if (const core::BackendInfo* info = registry.find(backendName);
-        info && info->device == core::SkinningDevice::Gpu) {
+    if (info->device == core::SkinningDevice::Gpu) {
         context = makeOffscreenContext(error);
         if (!context) return fail(error);
     }
 #endif
     std::unique_ptr<core::SkinningBackend> backend = registry.create(backendName);
-    if (!backend) {
-        std::string names;
-        for (const core::BackendInfo& info : registry.list()) names += " " + info.name;
-        return fail("unknown backend '" + backendName + "' (available:" + names + ")");
-    }
+    if (!backend) return fail("backend " + backendName + " could not be created");
     if (!backend->prepare(*character, report)) return fail(report.text());
     const size_t count = static_cast<size_t>(character->mesh.vertexCount());
     std::vector<glm::vec3> positions(count), normals(count);

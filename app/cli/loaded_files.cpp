@@ -1,5 +1,6 @@
 #include "app/cli/loaded_files.h"
 
+#include "core/clip_names.h"
 #include "core/io/animation_io.h"
 #if SKIN_HAVE_IMPORT
 #include "import/import_scene.h"
@@ -46,6 +47,20 @@ void importInto(LoadedFile& f) {
 #endif
 }
 
+// Clip names unique over the whole command line, in file order ("Motion", "Motion (2)"):
+// --clip, info and exports must be able to tell two files' clips apart.
+void makeClipNamesUnique(std::vector<LoadedFile>& files) {
+    std::vector<std::string> used;
+    auto rename = [&used](core::Animation& clip) {
+        clip.setName(core::uniqueClipName(used, clip.name()));
+        used.push_back(clip.name());
+    };
+    for (LoadedFile& f : files) {
+        for (core::Animation& clip : f.clips) rename(clip);
+        if (f.animation) rename(*f.animation);
+    }
+}
+
 }  // namespace
 
 const core::Character* firstCharacter(const std::vector<LoadedFile>& files) {
@@ -81,6 +96,7 @@ std::vector<LoadedFile> loadFiles(const std::vector<std::string>& paths) {
             !core::checkAnimationFits(*character, *f.animation, f.path, f.report))
             f.animation.reset();
     }
+    makeClipNamesUnique(files);
     return files;
 }
 

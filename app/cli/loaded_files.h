@@ -33,7 +33,8 @@ struct LoadedFile {
 };
 
 // Loads every path. Meshes come first (with their .skeleton); each animation is read with
-// the joint count of the first character that loaded, and checked against it.
+// the joint count of the first character that loaded, and checked against it. Clip names
+// are made unique over all files, in order (core::uniqueClipName: "Motion", "Motion (2)").
 std::vector<LoadedFile> loadFiles(const std::vector<std::string>& paths);
 
 // The first loaded character among `files`, or nullptr.

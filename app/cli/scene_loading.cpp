@@ -2,6 +2,9 @@
 
 #include <charconv>
 #include <filesystem>
+#include <initializer_list>
+
+#include <glm/common.hpp>
 
 #include "core/io/animation_io.h"
 #include "core/sampling.h"
@@ -21,10 +24,32 @@ std::optional<import::ImportedScene> importFile(const std::string& path, core::R
     options.convertToYUp = true;  // as the app shows it
     return import::importSceneIsolated(path, options, report);
 }
+
+// The clips of an imported file applied by joint name; a mapping that needs confirmation
+// is refused unless `allowPartial` (the command line's --allow-partial).
+bool applyImported(const std::string& path, const core::Character& c, bool allowPartial,
+                   std::vector<core::Animation>& clips, core::Report& report) {
+    std::optional<import::ImportedScene> scene = importFile(path, report);
+    if (!scene) return false;
+    const std::string file = std::filesystem::path(path).filename().string();
+    const core::JointMapping mapping = import::mapAnimationJoints(*scene, c);
+    if (mapping.needsConfirmation && mapping.matchedCount > 0 && !allowPartial) {
+        report.error(file, 0,
+                     "the joint mapping needs confirmation: " + core::describeMapping(mapping) +
+                         ". Matching rule: " + core::suggestionRuleText() +
+                         ". Pass --allow-partial to apply it anyway (unmatched joints keep their bind offset)");
+        return false;
+    }
+    std::optional<import::AppliedAnimation> applied =
+        import::applyAnimation(scene->skeleton(), scene->clips, c, mapping, report, file);
+    if (!applied) return false;
+    clips = std::move(applied->clips);
+    return true;
+}
 #endif
 
 // Clips from --anim FILE, fitted to `loaded.character`.
-bool clipsFromFile(const std::string& path, const LoadedCharacter& loaded,
+bool clipsFromFile(const std::string& path, const LoadedCharacter& loaded, bool allowPartial,
                    std::vector<core::Animation>& clips, core::Report& report) {
     const core::Character& c = loaded.character;
     if (isSeedFile(path)) {
@@ -36,14 +61,9 @@ bool clipsFromFile(const std::string& path, const LoadedCharacter& loaded,
         return true;
     }
 #if SKIN_HAVE_IMPORT
-    std::optional<import::ImportedScene> scene = importFile(path, report);
-    if (!scene) return false;
-    std::optional<import::AppliedAnimation> applied =
-        import::applyAnimation(*scene, c, report, std::filesystem::path(path).filename().string());
-    if (!applied) return false;
-    clips = std::move(applied->clips);
-    return true;
+    return applyImported(path, c, allowPartial, clips, report);
 #else
+    (void)allowPartial;
     report.error(path, 0, "not a seed .animation, and this build cannot import other formats");
     return false;
 #endif
@@ -59,6 +79,122 @@ int findClip(const std::vector<core::Animation>& clips, const std::string& selec
     if (ec != std::errc() || ptr != end || index < 0 || index >= static_cast<int>(clips.size()))
         return -1;
     return index;
+}
+
+// The clips --clip and --blend choose from: those of --anim (read into `storage`), else the
+// character's own.
+bool clipList(const Options& o, LoadedCharacter& loaded, std::vector<core::Animation>& storage,
+              const std::vector<core::Animation>*& clips, std::string& error) {
+    clips = &loaded.clips;
+    const auto animPath = o.value("anim");
+    if (!animPath) return true;
+    core::Report report;
+    storage.clear();
+    if (!clipsFromFile(*animPath, loaded, o.has("allow-partial"), storage, report)) {
+        error = report.text();
+        return false;
+    }
+    clips = &storage;
+    return true;
+}
+
+std::string clipNames(const std::vector<core::Animation>& clips) {
+    std::string names;
+    for (const core::Animation& a : clips) names += " " + a.name();
+    return names;
+}
+
+// --clip among `clips` (default: the first); null when there are none.
+bool pickClip(const Options& o, const std::vector<core::Animation>& clips, const core::Animation*& clip,
+              std::string& error) {
+    clip = nullptr;
+    if (clips.empty()) {
+        if (o.value("clip")) error = "--clip: the character has no clips";
+        return error.empty();
+    }
+    const int index = o.value("clip") ? findClip(clips, *o.value("clip")) : 0;
+    if (index < 0) {
+        error = "--clip: no clip '" + *o.value("clip") + "' (clips:" + clipNames(clips) + ")";
+        return false;
+    }
+    clip = &clips[static_cast<size_t>(index)];
+    return true;
+}
+
+// --once, --nearest and --interp local|world.
+bool readSampleOptions(const Options& o, core::SampleOptions& options, std::string& error) {
+    options.looping = !o.has("once");
+    options.interpolation = o.has("nearest") ? core::Interpolation::Nearest : core::Interpolation::Slerp;
+    const std::string space = o.value("interp").value_or("local");
+    if (space != "local" && space != "world") {
+        error = "--interp: expected local or world, got '" + space + "'";
+        return false;
+    }
+    options.space = space == "world" ? core::InterpolationSpace::World : core::InterpolationSpace::Local;
+    return true;
+}
+
+struct Blend {
+    const core::Animation* clip = nullptr;
+    float weight = 0.5f;
+};
+
+// --blend CLIP2 (a clip of `clips` by name or index, else a file read like --anim, whose
+// first clip is taken into `storage`) and --blend-weight W.
+bool chooseBlend(const Options& o, const LoadedCharacter& loaded, const std::vector<core::Animation>& clips,
+                 std::vector<core::Animation>& storage, Blend& blend, std::string& error) {
+    const std::optional<double> weight = o.number("blend-weight", error);
+    if (!error.empty()) return false;
+    const auto selector = o.value("blend");
+    if (!selector) {
+        if (weight) error = "--blend-weight needs --blend CLIP2";
+        return error.empty();
+    }
+    if (weight && !(*weight >= 0.0 && *weight <= 1.0)) {
+        error = "--blend-weight: expected a number from 0 to 1, got " + *o.value("blend-weight");
+        return false;
+    }
+    blend.weight = static_cast<float>(weight.value_or(0.5));
+    if (const int index = findClip(clips, *selector); index >= 0) {
+        blend.clip = &clips[static_cast<size_t>(index)];
+        return true;
+    }
+    if (!std::filesystem::is_regular_file(*selector)) {
+        error = "--blend: no clip or file '" + *selector + "' (clips:" + clipNames(clips) + ")";
+        return false;
+    }
+    core::Report report;
+    if (!clipsFromFile(*selector, loaded, o.has("allow-partial"), storage, report) || storage.empty()) {
+        error = storage.empty() && !report.hasErrors() ? "--blend: " + *selector + " holds no clip" : report.text();
+        return false;
+    }
+    blend.clip = &storage.front();
+    return true;
+}
+
+// Every clip the pose uses must suit the backend's method (seed formulas assume rigid joints).
+bool acceptedBy(const core::MethodModule& method, const core::Character& character,
+                std::initializer_list<const core::Animation*> clips, std::string& error) {
+    core::Report report;
+    for (const core::Animation* clip : clips)
+        if (clip && !core::acceptsClip(method, character, *clip, report)) {
+            error = report.text();
+            return false;
+        }
+    return true;
+}
+
+// `pose` (the first clip's) crossfaded with `other` at the same time, in local joint space.
+void blendInto(const core::Skeleton& skeleton, const core::Animation& other, double time,
+               const core::SampleOptions& options, float weight, core::Pose& pose) {
+    core::Pose second, mixed;
+    core::sample(other, time, options, second);
+    core::blendPoses(skeleton.parents(), skeleton.topologicalOrder(), pose, second, weight, mixed);
+    pose = std::move(mixed);
+}
+
+core::Bounds united(const core::Bounds& a, const core::Bounds& b) {
+    return {glm::min(a.min, b.min), glm::max(a.max, b.max)};
 }
 
 }  // namespace
@@ -98,51 +234,43 @@ std::optional<LoadedCharacter> loadAnyCharacter(const std::string& meshPath, cor
 }
 
 bool choosePose(const Options& o, LoadedCharacter& loaded, core::Pose& pose, std::string& what,
-                std::string& error, std::optional<core::Bounds>* clipBounds) {
+                std::string& error, std::optional<core::Bounds>* clipBounds, const core::MethodModule* method) {
     pose = loaded.character.bindPose;
     what = "bind pose";
     const double time = o.number("time", error).value_or(0.0);
-    if (!error.empty()) return false;
-    std::vector<core::Animation> fromFile;
-    const core::Animation* clip = nullptr;
-    if (!chooseClip(o, loaded, fromFile, clip, error)) return false;
-    if (!clip) return true;  // no clips: the bind pose
-    const core::Animation& anim = *clip;
     core::SampleOptions options;
-    options.looping = !o.has("once");
-    options.interpolation = o.has("nearest") ? core::Interpolation::Nearest : core::Interpolation::Slerp;
-    core::sample(anim, time, options, pose);
-    if (clipBounds) *clipBounds = core::clipBounds(loaded.character, anim);
-    what = "'" + anim.name() + "' at " + std::to_string(time) + " s";
+    if (!error.empty() || !readSampleOptions(o, options, error)) return false;
+    std::vector<core::Animation> fromFile, blendFile;
+    const std::vector<core::Animation>* clips = nullptr;
+    const core::Animation* clip = nullptr;
+    Blend blend;
+    if (!clipList(o, loaded, fromFile, clips, error) || !pickClip(o, *clips, clip, error) ||
+        !chooseBlend(o, loaded, *clips, blendFile, blend, error))
+        return false;
+    if (!clip) {  // no clips: the bind pose
+        if (blend.clip) error = "--blend: the character has no clip to blend with";
+        return error.empty();
+    }
+    if (method && !acceptedBy(*method, loaded.character, {clip, blend.clip}, error)) return false;
+    core::sample(*clip, time, options, pose);
+    what = "'" + clip->name() + "' at " + std::to_string(time) + " s";
+    if (blend.clip) {
+        blendInto(loaded.character.skeleton, *blend.clip, time, options, blend.weight, pose);
+        what += " blended with '" + blend.clip->name() + "' by " + std::to_string(blend.weight);
+    }
+    if (options.space == core::InterpolationSpace::World) what += ", world-space interpolation";
+    if (clipBounds) {
+        *clipBounds = core::clipBounds(loaded.character, *clip);
+        if (blend.clip) *clipBounds = united(**clipBounds, core::clipBounds(loaded.character, *blend.clip));
+    }
     return true;
 }
 
 bool chooseClip(const Options& o, LoadedCharacter& loaded, std::vector<core::Animation>& storage,
                 const core::Animation*& clip, std::string& error) {
+    const std::vector<core::Animation>* clips = nullptr;
     clip = nullptr;
-    const std::vector<core::Animation>* clips = &loaded.clips;
-    if (const auto animPath = o.value("anim")) {
-        core::Report report;
-        storage.clear();
-        if (!clipsFromFile(*animPath, loaded, storage, report)) {
-            error = report.text();
-            return false;
-        }
-        clips = &storage;
-    }
-    if (clips->empty()) {
-        if (o.value("clip")) error = "--clip: the character has no clips";
-        return error.empty();
-    }
-    const int index = o.value("clip") ? findClip(*clips, *o.value("clip")) : 0;
-    if (index < 0) {
-        error = "--clip: no clip '" + *o.value("clip") + "' (clips:";
-        for (const core::Animation& a : *clips) error += " " + a.name();
-        error += ")";
-        return false;
-    }
-    clip = &(*clips)[static_cast<size_t>(index)];
-    return true;
+    return clipList(o, loaded, storage, clips, error) && pickClip(o, *clips, clip, error);
 }
 
 }  // namespace cli

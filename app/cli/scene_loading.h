@@ -13,6 +13,7 @@
 #include "core/clip_bounds.h"
 #include "core/pose.h"
 #include "core/report.h"
+#include "core/skinning/method_module.h"
 #if SKIN_HAVE_IMPORT
 #include "import/import_scene.h"
 #endif
@@ -35,17 +36,27 @@ bool isSeedFile(const std::string& path);
 // nullopt with errors in `report`.
 std::optional<LoadedCharacter> loadAnyCharacter(const std::string& meshPath, core::Report& report);
 
-// The pose for the command line's --anim / --clip / --time / --once / --nearest:
+// The pose for the command line's --anim / --clip / --time / --once / --nearest / --interp /
+// --blend / --blend-weight / --allow-partial:
 //   --anim FILE   a seed .animation, or an imported file whose clips are applied to the
-//                 character by joint name (BVH motion capture, say);
+//                 character by joint name (BVH motion capture, say); a mapping that matches
+//                 fewer than half of the animated joints is refused without --allow-partial;
 //   --clip NAME|INDEX  which of the chosen clips (default: the first);
-//   neither       the character's own first clip if it has one, else the bind pose.
+//   neither       the character's own first clip if it has one, else the bind pose;
+//   --interp local|world  core::SampleOptions::space (default local);
+//   --blend CLIP2 a second clip (a name or index among the same clips, else a file read like
+//                 --anim, its first clip) sampled at the same time and crossfaded with the
+//                 first in local joint space (core::blendPoses) by --blend-weight W in
+//                 [0, 1] (default 0.5; 0 gives the first clip exactly, 1 the second).
 // `what` describes the result ("'walk' at 0.5 s"). `clipBounds` (optional) receives the
-// bounds of the mesh over the chosen clip (core::clipBounds), left empty for the bind pose.
-// False with `error` set.
+// bounds of the mesh over the chosen clip (core::clipBounds; both clips when blending), left
+// empty for the bind pose. `method` (optional) is the backend's skinning method: a clip it
+// cannot deform exactly (core::acceptsClip: seed-formula methods and clips that scale
+// joints) is refused with its message. False with `error` set.
 bool choosePose(const Options& options, LoadedCharacter& loaded, core::Pose& pose,
                 std::string& what, std::string& error,
-                std::optional<core::Bounds>* clipBounds = nullptr);
+                std::optional<core::Bounds>* clipBounds = nullptr,
+                const core::MethodModule* method = nullptr);
 
 // The whole clip --anim / --clip select, as choosePose() picks it, for commands that cycle
 // through a clip (bench): `clip` is null when there is none (bind pose). Clips read from

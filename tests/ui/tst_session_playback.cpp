@@ -4,6 +4,7 @@
 // themselves, never from the Session.
 
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include "core/sampling.h"
@@ -37,6 +38,7 @@ private slots:
     void blendByWeight();
     void blendEndsWithTheClipList();
     void crossfadeFollowsTheWallClock();
+    void clipNamesStayUniqueAcrossRequests();
 };
 
 void TestSessionPlayback::interpolationSpace() {
@@ -120,6 +122,23 @@ void TestSessionPlayback::crossfadeFollowsTheWallClock() {
     QCOMPARE(session.blendClip(), -1);
     QCOMPARE(session.time(), 0.5);
     QVERIFY(session.pose() == sampled(wave, 0.5, core::InterpolationSpace::Local));
+}
+
+void TestSessionPlayback::clipNamesStayUniqueAcrossRequests() {
+    ui::Session session;
+    QVERIFY(openBody(session));
+    QTemporaryDir dir;
+    const QString copy = dir.filePath(QStringLiteral("walk.animation"));  // another walk
+    QVERIFY(QFile::copy(shipped("anim/walk.animation"), copy));
+    session.openAnimations({copy});
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(session.clips().size(), size_t(3));
+    QCOMPARE(session.clips()[0].animation->name(), std::string("walk"));
+    QCOMPARE(session.clips()[2].animation->name(), std::string("walk (2)"));
+    session.openAnimations({copy});  // read again: replaces itself, keeps its name
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(session.clips().size(), size_t(3));
+    QCOMPARE(session.clips()[2].animation->name(), std::string("walk (2)"));
 }
 
 QTEST_GUILESS_MAIN(TestSessionPlayback)

@@ -5,6 +5,7 @@
 #include <QImage>
 #include <QImageReader>
 
+#include "ui/internal/joint_mapping_dialog.h"
 #include "ui/internal/loading.h"
 
 #if SKIN_HAVE_IMPORT
@@ -69,6 +70,30 @@ QImage decodeTexture(const import::ImportedTexture& t, QString& source, QString&
                     .arg(source, format.isEmpty() ? tr("its format") : format,
                          QString::fromLatin1(QImageReader::supportedImageFormats().join(' ')));
     return image;
+}
+
+// The scene's clips applied to `character`, once a mapping that matches fewer than half of
+// its animated joints has been confirmed by the user (nullopt with an error otherwise).
+std::optional<import::AppliedAnimation> applyConfirmed(const import::ImportedScene& scene,
+                                                       const core::Character& character, const QString& path,
+                                                       LoadControl* control, core::Report& report) {
+    const QString name = QFileInfo(path).fileName();
+    const std::string file = name.toStdString();
+    if (scene.clips.empty()) {
+        report.error(file, 0, "no animation in this file");
+        return std::nullopt;
+    }
+    const core::JointMapping mapping = import::mapAnimationJoints(scene, character);
+    // No match at all is an error applyAnimation() reports; nothing to ask about.
+    if (mapping.needsConfirmation && mapping.matchedCount > 0 &&
+        !confirmMapping({name, QString::fromStdString(character.name), mapping}, control)) {
+        report.error(file, 0,
+                     control && control->cancel.load()
+                         ? std::string("import cancelled")
+                         : "not applied: the joint mapping was not confirmed (" + core::describeMapping(mapping) + ")");
+        return std::nullopt;
+    }
+    return import::applyAnimation(scene.skeleton(), scene.clips, character, mapping, report, file);
 }
 
 void appendReport(LoadOutcome& outcome, const QString& path, const import::ImportReport& report) {
@@ -149,8 +174,7 @@ bool importCharacterFile(const QString& path, LoadControl* control, LoadOutcome&
     outcome.warnings += warningsOf(report);
     appendReport(outcome, path, scene->report);
     const QString absolute = QFileInfo(path).absoluteFilePath();
-    for (core::Animation& clip : scene->clips)
-        outcome.clips.push_back({std::make_shared<const core::Animation>(std::move(clip)), absolute});
+    appendClips(outcome, std::move(scene->clips), absolute);
     if (scene->texture) {
         QString source, error;
         outcome.texture = decodeTexture(*scene->texture, source, error);
@@ -169,17 +193,12 @@ bool importCharacterFile(const QString& path, LoadControl* control, LoadOutcome&
 }
 
 bool importAnimationFile(const core::Character& character, const QString& path, LoadControl* control,
-                         LoadOutcome& outcome) {
+                         LoadOutcome& outcome, std::vector<core::Animation>& clips) {
 #if SKIN_HAVE_IMPORT
     core::Report report;
     auto scene = importFile(path, control, report);
     std::optional<import::AppliedAnimation> applied;
-    if (scene && !report.hasErrors()) {
-        if (scene->clips.empty())
-            report.error(QFileInfo(path).fileName().toStdString(), 0, "no animation in this file");
-        else
-            applied = import::applyAnimation(*scene, character, report, QFileInfo(path).fileName().toStdString());
-    }
+    if (scene && !report.hasErrors()) applied = applyConfirmed(*scene, character, path, control, report);
     if (!applied || report.hasErrors()) {
         const QString warnings = outcome.warnings;
         outcome = failureOf(path, report);
@@ -188,13 +207,12 @@ bool importAnimationFile(const core::Character& character, const QString& path, 
     }
     if (report.hasWarnings()) outcome.warnings += warningsOf(report) + '\n';
     appendReport(outcome, path, scene->report);
-    const QString absolute = QFileInfo(path).absoluteFilePath();
-    for (core::Animation& clip : applied->clips)
-        outcome.clips.push_back({std::make_shared<const core::Animation>(std::move(clip)), absolute});
+    clips = std::move(applied->clips);
     return true;
 #else
     (void)character;
     (void)control;
+    (void)clips;
     outcome.failedFile = path;
     outcome.message = tr("%1: this build cannot import it").arg(QFileInfo(path).fileName());
     return false;

@@ -7,6 +7,7 @@
 #include <QStringList>
 #include <atomic>
 #include <memory>
+#include <vector>
 
 #include "core/character.h"
 #include "ui/session.h"
@@ -33,11 +34,14 @@ QString characterFileFilter();
 QString animationFileFilter();
 
 // Imports `path` as the character (its clips with it). Fails when the file has no character.
-// Fills character, characterPath, clips, warnings, importReport; not texture or ok.
+// Fills character, characterPath, clips, warnings, importReport, texture; not ok.
 bool importCharacterFile(const QString& path, LoadControl* control, LoadOutcome& outcome);
-// Imports `path` and applies its clips to `character` by joint name; appends to
-// outcome.clips, outcome.warnings and outcome.importReport. False (failure fields set) on error.
+// Imports `path` and applies its clips to `character` by joint name (core/joint_mapping.h)
+// into `clips`; appends to outcome.warnings and outcome.importReport. When fewer than half
+// of the character's animated joints match, the user is asked first (confirmMapping(),
+// joint_mapping_dialog.h: a dialog on the GUI thread while this worker waits); Cancel, or no
+// one to ask, fails the file. False (failure fields set) on error.
 bool importAnimationFile(const core::Character& character, const QString& path, LoadControl* control,
-                         LoadOutcome& outcome);
+                         LoadOutcome& outcome, std::vector<core::Animation>& clips);
 
 }  // namespace ui::internal

@@ -4,6 +4,7 @@
 #include <QFile>
 #include <QFileInfo>
 
+#include "core/clip_names.h"
 #include "core/io/animation_io.h"
 #include "ui/internal/import_loading.h"
 
@@ -15,11 +16,13 @@ QString toQString(const std::string& s) { return QString::fromStdString(s); }
 
 // Reads each animation for `character`; appends to outcome.clips. False on the first error.
 bool readClips(const core::Character& character, const QStringList& paths, LoadControl* control,
-               LoadOutcome& outcome) {
+               LoadOutcome& outcome, const QStringList& keptClipNames) {
     const int jointCount = character.skeleton.jointCount();
     for (const QString& path : paths) {
+        std::vector<core::Animation> clips;
         if (isImportFile(path)) {
-            if (!importAnimationFile(character, path, control, outcome)) return false;
+            if (!importAnimationFile(character, path, control, outcome, clips)) return false;
+            appendClips(outcome, std::move(clips), QFileInfo(path).absoluteFilePath(), keptClipNames);
             continue;
         }
         core::Report report;
@@ -35,13 +38,25 @@ bool readClips(const core::Character& character, const QStringList& paths, LoadC
             return false;
         }
         if (report.hasWarnings()) outcome.warnings += warningsOf(report) + '\n';
-        outcome.clips.push_back(
-            {std::make_shared<const core::Animation>(std::move(*animation)), QFileInfo(path).absoluteFilePath()});
+        clips.push_back(std::move(*animation));
+        appendClips(outcome, std::move(clips), QFileInfo(path).absoluteFilePath(), keptClipNames);
     }
     return true;
 }
 
 }  // namespace
+
+void appendClips(LoadOutcome& outcome, std::vector<core::Animation> clips, const QString& path,
+                 const QStringList& keptClipNames) {
+    std::vector<std::string> used;
+    for (const QString& name : keptClipNames) used.push_back(name.toStdString());
+    for (const Clip& clip : outcome.clips) used.push_back(clip.animation->name());
+    for (core::Animation& clip : clips) {
+        clip.setName(core::uniqueClipName(used, clip.name()));
+        used.push_back(clip.name());
+        outcome.clips.push_back({std::make_shared<const core::Animation>(std::move(clip)), path});
+    }
+}
 
 // Fills the outcome's failure fields from `report` (which holds an error).
 LoadOutcome failureOf(const QString& file, const core::Report& report) {
@@ -97,7 +112,7 @@ LoadOutcome loadCharacterFiles(const QString& meshPath, const QStringList& anima
     const QString absolute = QFileInfo(meshPath).absoluteFilePath();
     for (const QString& path : animations)
         if (QFileInfo(path).absoluteFilePath() != absolute && !others.contains(path)) others << path;
-    if (!readClips(*shared, others, control, outcome)) return outcome;
+    if (!readClips(*shared, others, control, outcome, {})) return outcome;
     outcome.character = std::move(shared);
     outcome.characterPath = absolute;
     if (outcome.texture.isNull()) outcome.texturePath = findTexture(meshPath);  // imports bring their own
@@ -112,12 +127,13 @@ LoadOutcome loadCharacterFiles(const QString& meshPath, const QStringList& anima
 }
 
 LoadOutcome loadAnimationFiles(std::shared_ptr<const core::Character> character,
-                               const QStringList& animations, LoadControl* control) {
+                               const QStringList& animations, LoadControl* control,
+                               const QStringList& keptClipNames) {
     LoadOutcome outcome;
     QStringList unique;
     for (const QString& path : animations)
         if (!unique.contains(path)) unique << path;
-    if (!readClips(*character, unique, control, outcome)) return outcome;
+    if (!readClips(*character, unique, control, outcome, keptClipNames)) return outcome;
     outcome.clipsCheckedAgainst = std::move(character);
     outcome.ok = true;
     outcome.warnings = outcome.warnings.trimmed();
