@@ -8,6 +8,7 @@
 #include <QtTest>
 
 #include "core/sampling.h"
+#include "scaled_gltf.h"
 #include "test_config.h"
 #include "ui/session.h"
 
@@ -39,6 +40,9 @@ private slots:
     void blendEndsWithTheClipList();
     void crossfadeFollowsTheWallClock();
     void clipNamesStayUniqueAcrossRequests();
+#if SKIN_HAVE_IMPORT
+    void seedBackendFallsBackOnAScaledClip();
+#endif
 };
 
 void TestSessionPlayback::interpolationSpace() {
@@ -140,6 +144,39 @@ void TestSessionPlayback::clipNamesStayUniqueAcrossRequests() {
     QCOMPARE(session.clips().size(), size_t(3));
     QCOMPARE(session.clips()[2].animation->name(), std::string("walk (2)"));
 }
+
+#if SKIN_HAVE_IMPORT
+// The seed formula assumes rigid joints: on a clip that scales one, the Session moves to the
+// matrix palette of the same device and says which joint; choosing the seed backend again
+// is refused the same way; a backend that takes scale clears the notice.
+void TestSessionPlayback::seedBackendFallsBackOnAScaledClip() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("grow.gltf"));
+    QVERIFY(scaled_gltf::writeFile(file, scaled_gltf::scaledTriangleGltf()));
+    ui::Session session;
+    session.setBackendName(QStringLiteral("gpu-lbs-seed"));
+    QSignalSpy notice(&session, &ui::Session::backendNoticeChanged);
+    QSignalSpy ok(&session, &ui::Session::loadSucceeded);
+    session.openCharacter(file);
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(ok.count(), 1);
+    QVERIFY(session.currentAnimation() && session.currentAnimation()->hasScale());
+    QCOMPARE(session.backendName(), QStringLiteral("gpu-lbs-palette"));
+    QCOMPARE(notice.count(), 1);
+    QVERIFY2(session.backendNotice().contains("'bone'") && session.backendNotice().contains("gpu-lbs-palette"),
+             qPrintable(session.backendNotice()));
+    session.setBackendName(QStringLiteral("cpu-lbs-seed"));
+    QCOMPARE(session.backendName(), QStringLiteral("cpu-lbs-palette"));
+    QVERIFY(session.backendNotice().contains("cpu-lbs-palette"));
+    session.setBackendName(QStringLiteral("cpu-dqs"));
+    QCOMPARE(session.backendName(), QStringLiteral("cpu-dqs"));
+    QVERIFY(session.backendNotice().isEmpty());
+    // The deformed mesh follows the scale: at 0.5 s the bone is scaled by 1.5, so the vertex
+    // (1, 0, 0) is at (1.5, 0, 0).
+    session.setTime(0.5);
+    QVERIFY(glm::length(session.deformedPositions()[0] - glm::vec3(1.5f, 0.0f, 0.0f)) < 1e-5f);
+}
+#endif
 
 QTEST_GUILESS_MAIN(TestSessionPlayback)
 #include "tst_session_playback.moc"
