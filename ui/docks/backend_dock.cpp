@@ -45,8 +45,7 @@ BackendDock::BackendDock(QWidget* parent)
     layout->addWidget(m_backends);
     m_notice = new QLabel;
     m_notice->setObjectName(QStringLiteral("backendNotice"));
-    m_notice->setWordWrap(true);
-    m_notice->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_notice->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // elided to the width
     m_notice->setStyleSheet(QStringLiteral("color: #b35c00;"));
     m_notice->hide();
     layout->addWidget(m_notice);
@@ -134,8 +133,22 @@ void BackendDock::setSession(Session* session) {
 
 void BackendDock::onNoticeChanged() {
     const QString notice = m_session ? m_session->backendNotice() : QString();
-    m_notice->setText(notice);
+    // One line, so the dock keeps its layout; the whole text is the tooltip (and goes to the
+    // status bar).
+    m_notice->setToolTip(notice);
     m_notice->setVisible(!notice.isEmpty());
+    elideNotice();
+}
+
+void BackendDock::elideNotice() {
+    const QString notice = m_notice->toolTip();
+    const int width = std::max(80, m_notice->width());
+    m_notice->setText(m_notice->fontMetrics().elidedText(QStringLiteral("⚠ ") + notice, Qt::ElideRight, width));
+}
+
+void BackendDock::resizeEvent(QResizeEvent* event) {
+    QDockWidget::resizeEvent(event);
+    if (m_notice->isVisible()) elideNotice();
 }
 
 void BackendDock::refreshBackends() {

@@ -36,6 +36,8 @@ private:
     void onAntialiasingChanged(int samples);
     QLabel* statLabel(const QString& name);
     void onNoticeChanged();
+    void elideNotice();
+    void resizeEvent(QResizeEvent* event) override;
 
     QPointer<Session> m_session;
     QComboBox* m_backends;

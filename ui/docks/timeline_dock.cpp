@@ -86,6 +86,9 @@ void TimelineDock::createWidgets() {
     m_speed->setSuffix(QStringLiteral(" ×"));
     m_speed->setValue(1.0);
     m_speed->setToolTip(tr("Playback speed; negative values play backwards"));
+    // Typed values take effect on Enter or focus loss: applying every keystroke ("0.2" of
+    // "0.25") rewrote the text under the cursor and lost the rest of what was typed.
+    m_speed->setKeyboardTracking(false);
     m_loop = new QCheckBox(tr("Loop"));
     m_loop->setObjectName(QStringLiteral("loopCheck"));
     m_loop->setChecked(true);
@@ -114,6 +117,7 @@ void TimelineDock::createWidgets() {
     m_blendWeight->setSingleStep(0.1);
     m_blendWeight->setDecimals(2);
     m_blendWeight->setToolTip(tr("Weight of the second clip: 0 shows the current clip alone, 1 the second clip alone"));
+    m_blendWeight->setKeyboardTracking(false);
     m_crossfadeSeconds = new QDoubleSpinBox;
     m_crossfadeSeconds->setObjectName(QStringLiteral("crossfadeSpin"));
     m_crossfadeSeconds->setRange(0.0, 10.0);
@@ -122,6 +126,7 @@ void TimelineDock::createWidgets() {
     m_crossfadeSeconds->setSuffix(tr(" s"));
     m_crossfadeSeconds->setValue(0.5);
     m_crossfadeSeconds->setToolTip(tr("Length of the crossfade"));
+    m_crossfadeSeconds->setKeyboardTracking(false);
     m_crossfade = new QAction(tr("Crossfade"), this);
     m_crossfade->setObjectName(QStringLiteral("crossfadeAction"));
     m_crossfade->setToolTip(tr("Blend from the current clip to the second one over the chosen time, then play it"));
