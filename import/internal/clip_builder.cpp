@@ -21,20 +21,34 @@ namespace {
 using VecChannel = core::Channel<glm::dvec3>;
 using RotChannel = core::Channel<glm::dquat>;
 
+// Keys dropped while cleaning: not finite (time or value). The first
+// one is named in the clip's warning (glTF-Validator reports such keys one by one).
+struct DroppedKeys {
+    int count = 0;
+    std::string first;  // "node 'x', rotation key 3"
+};
+
 struct NodeChannels {
     int node = -1;  // NodeTable index
     VecChannel translation;
     RotChannel rotation;
     VecChannel scale;
+    // Keys cleaning dropped, per component (translation, rotation, scale): reported unless
+    // the file's own channel replaces the component (applyFileChannels()).
+    DroppedKeys dropped[3];
 };
 
 glm::dvec3 toGlm(const aiVector3D& v) {
     return {v.x, v.y, v.z};
 }
+// A non-finite rotation stays NaN, so cleanKeys() drops (and counts) it. A zero one is the
+// identity: Assimp 5.2.5 hands zeros for glTF's normalised-integer rotations, which the
+// glTF sampler reader replaces afterwards (gltf_animation.h).
 glm::dquat toGlm(const aiQuaternion& q) {
     const glm::dquat g(q.w, q.x, q.y, q.z);  // aiQuaternion and glm both take (w, x, y, z)
     const double len = glm::length(g);
-    return std::isfinite(len) && len > 1e-12 ? g / len : glm::dquat(1.0, 0.0, 0.0, 0.0);
+    if (!std::isfinite(len)) return g;
+    return len > 1e-12 ? g / len : glm::dquat(1.0, 0.0, 0.0, 0.0);
 }
 bool finite(const glm::dvec3& v) {
     return std::isfinite(v.x + v.y + v.z);
@@ -43,14 +57,31 @@ bool finite(const glm::dquat& q) {
     return std::isfinite(q.x + q.y + q.z + q.w);
 }
 
-// Copies keys (times in ticks), dropping non-finite ones; sorts them when times do not
-// increase (bad-inputs 42), keeping the last of equal times. True when it reordered.
+// Scale keys with a negative component (mirroring), counted with the first named; zero
+// components are core::buildClip()'s warning.
+void countNonPositiveScales(const VecChannel& scale, const std::string& where, DroppedKeys& found) {
+    for (size_t i = 0; i < scale.values.size(); ++i) {
+        const glm::dvec3& s = scale.values[i];
+        if ((s.x < 0.0 || s.y < 0.0 || s.z < 0.0) && found.count++ == 0)
+            found.first = where + "scale key " + std::to_string(i);
+    }
+}
+
+// Copies keys (times in ticks), dropping non-finite ones into
+// `dropped`; sorts them when times do not increase (bad-inputs 42), keeping the last of
+// equal times. True when it reordered.
 template <class Key, class V>
-bool cleanKeys(const Key* keys, unsigned count, core::Channel<V>& out) {
+bool cleanKeys(const Key* keys, unsigned count, core::Channel<V>& out, DroppedKeys& dropped,
+               const std::string& where) {
     std::vector<std::pair<double, V>> k;
     for (unsigned i = 0; keys && i < count; ++i) {
         const V v = toGlm(keys[i].mValue);
-        if (std::isfinite(keys[i].mTime) && finite(v)) k.emplace_back(keys[i].mTime, v);
+        if (std::isfinite(keys[i].mTime) && finite(v)) {
+            k.emplace_back(keys[i].mTime, v);
+        } else if (dropped.count++ == 0) {
+            dropped.first = where + " key " + std::to_string(i) +
+                            (std::isfinite(keys[i].mTime) ? " (value)" : " (time)");
+        }
     }
     bool sorted = true;
     for (size_t i = 1; i < k.size(); ++i) sorted = sorted && k[i].first > k[i - 1].first;
@@ -76,6 +107,7 @@ std::vector<NodeChannels> channelsOf(const aiAnimation& anim, const NodeTable& n
     std::vector<NodeChannels> out;
     std::unordered_set<int> seen;
     std::string firstMissing;
+    DroppedKeys nonPositive;
     for (unsigned c = 0; anim.mChannels && c < anim.mNumChannels; ++c) {
         const aiNodeAnim* ch = anim.mChannels[c];
         const int node = ch ? nodes.find(ch->mNodeName.C_Str()) : -1;
@@ -88,9 +120,13 @@ std::vector<NodeChannels> channelsOf(const aiAnimation& anim, const NodeTable& n
         }
         NodeChannels n;
         n.node = node;
-        bool reordered = cleanKeys(ch->mPositionKeys, ch->mNumPositionKeys, n.translation);
-        reordered |= cleanKeys(ch->mRotationKeys, ch->mNumRotationKeys, n.rotation);
-        reordered |= cleanKeys(ch->mScalingKeys, ch->mNumScalingKeys, n.scale);
+        const std::string name = "node '" + core::boundedMessage(ch->mNodeName.C_Str()) + "', ";
+        bool reordered = cleanKeys(ch->mPositionKeys, ch->mNumPositionKeys, n.translation,
+                                   n.dropped[0], name + "translation");
+        reordered |= cleanKeys(ch->mRotationKeys, ch->mNumRotationKeys, n.rotation, n.dropped[1],
+                               name + "rotation");
+        reordered |= cleanKeys(ch->mScalingKeys, ch->mNumScalingKeys, n.scale, n.dropped[2], name + "scale");
+        countNonPositiveScales(n.scale, name, nonPositive);
         clip.keysReordered += reordered ? 1 : 0;
         out.push_back(std::move(n));
     }
@@ -105,6 +141,11 @@ std::vector<NodeChannels> channelsOf(const aiAnimation& anim, const NodeTable& n
         report.warning(file, 0,
                        at + "key times of " + std::to_string(clip.keysReordered) +
                            " channels were not increasing and were sorted");
+    if (nonPositive.count > 0)
+        report.warning(file, 0,
+                       at + std::to_string(nonPositive.count) +
+                           " scale keys are negative (the joint is mirrored); first: " +
+                           nonPositive.first);
     clip.channels = static_cast<int>(out.size());
     return out;
 }
@@ -128,16 +169,34 @@ void applyFileChannels(const std::vector<FileChannel>& fileChannels, const NodeT
         switch (f.path) {
             case ChannelPath::Translation:
                 it->translation = f.vector;
+                it->dropped[0] = {};
                 break;
             case ChannelPath::Rotation:
                 it->rotation = f.rotation;
+                it->dropped[1] = {};
                 break;
             case ChannelPath::Scale:
                 it->scale = f.vector;
+                it->dropped[2] = {};
                 break;
         }
         ++clip.channelsReadFromFile;
     }
+}
+
+// One warning for the keys cleaning dropped in the channels kept from Assimp.
+void warnDroppedKeys(const std::vector<NodeChannels>& channels, const ClipReport& clip,
+                     core::Report& report, const std::string& file) {
+    DroppedKeys all;
+    for (const NodeChannels& n : channels)
+        for (const DroppedKeys& d : n.dropped) {
+            if (d.count > 0 && all.count == 0) all.first = d.first;
+            all.count += d.count;
+        }
+    if (all.count > 0)
+        report.warning(file, 0,
+                       "clip '" + clip.name + "': " + std::to_string(all.count) +
+                           " keys dropped (not finite); first: " + all.first);
 }
 
 template <class F>
@@ -273,6 +332,7 @@ std::optional<core::Animation> clipFromAnimation(const aiAnimation& anim, const 
     clip.fileDurationTicks = anim.mDuration;
     forEachChannel(channels, [&](auto& c) { toSeconds(c, tps); });
     if (fileChannels) applyFileChannels(*fileChannels, nodes, channels, clip);
+    warnDroppedKeys(channels, clip, report, file);
     double start = 0.0, end = 0.0;
     if (!keySpan(channels, start, end)) start = end = 0.0;  // only lone keys: a static pose
     clip.startTicks = start * tps;

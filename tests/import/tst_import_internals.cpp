@@ -52,6 +52,7 @@ private slots:
     void nodeLoopIsAnError();
     void badWeightsAreSkippedAndCounted();
     void badChannelsAreSkippedAndCounted();
+    void brokenKeysAreDroppedAndNamed();
     void absurdKeyTimesAreSkippedNotAllocated_data();
     void absurdKeyTimesAreSkippedNotAllocated();
     void clipKeepsJointNodesAndAncestors();
@@ -154,6 +155,47 @@ void TestImportInternals::badChannelsAreSkippedAndCounted() {
     for (int f = 0; f < 3; ++f)
         QCOMPARE(built->key(f).positions[1], glm::vec3(float(f + 1), 0.0f, 0.0f));
     QVERIFY(report.hasWarnings());
+}
+
+// Keys glTF-Validator would flag: a NaN time, an all-NaN rotation, a negative scale. The
+// clip keeps its good keys (a zero rotation reads as the identity); the warnings name the
+// clip, node, channel and key.
+void TestImportInternals::brokenKeysAreDroppedAndNamed() {
+    auto scene = twoNodeScene();
+    auto* anim = new aiAnimation();
+    anim->mTicksPerSecond = 1.0;
+    anim->mNumChannels = 1;
+    anim->mChannels = new aiNodeAnim* [1] { new aiNodeAnim() };
+    aiNodeAnim* ch = anim->mChannels[0];
+    ch->mNodeName = "j";
+    ch->mNumPositionKeys = 3;
+    ch->mPositionKeys = new aiVectorKey[3]{{0.0, {0, 0, 0}}, {std::nan(""), {1, 0, 0}}, {2.0, {2, 0, 0}}};
+    ch->mNumRotationKeys = 3;
+    const float nan = std::nanf("");
+    ch->mRotationKeys = new aiQuatKey[3]{{0.0, aiQuaternion(1, 0, 0, 0)},
+                                         {1.0, aiQuaternion(nan, nan, nan, nan)},
+                                         {2.0, aiQuaternion(0, 0, 0, 0)}};
+    ch->mNumScalingKeys = 2;
+    ch->mScalingKeys = new aiVectorKey[2]{{0.0, {1, 1, 1}}, {2.0, {-1, 1, 1}}};
+    scene->mNumAnimations = 1;
+    scene->mAnimations = new aiAnimation* [1] { anim };
+    core::Report report;
+    const auto nodes = flattenNodes(scene->mRootNode, report, "broken.gltf");
+    QVERIFY(nodes);
+    const JointSet joints = animatedNodeJoints(*scene, *nodes);
+    import::ClipReport clip{.name = "kick"};
+    const auto built = clipFromAnimation(*anim, *nodes, joints, {}, nullptr, clip, report, "broken.gltf");
+    QVERIFY2(built, report.text().c_str());
+    const QString text = QString::fromStdString(report.text());
+    QVERIFY2(text.contains("clip 'kick': 2 keys dropped") &&
+                 text.contains("node 'j', translation key 1 (time)"),
+             qPrintable(text));
+    QVERIFY2(text.contains("1 scale keys are negative") && text.contains("node 'j', scale key 1"), qPrintable(text));
+    const auto nodesOfClip = built->nodes();
+    const auto j = std::find_if(nodesOfClip.begin(), nodesOfClip.end(), [](const core::ClipNode& n) { return n.name == "j"; });
+    QVERIFY(j != nodesOfClip.end());
+    QCOMPARE(j->translation.times.size(), size_t(2));
+    QCOMPARE(j->rotation.times.size(), size_t(2));
 }
 
 // A key time of 1e30 ticks (a mutated file) once overflowed the frame count's integer
