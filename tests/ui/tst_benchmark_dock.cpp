@@ -464,17 +464,6 @@ void TestBenchmarkDock::closingWindowMidRunJoins() {
     QVERIFY(watched.isNull());
 }
 
-int main(int argc, char** argv) {
-    // Without any display, start on the offscreen platform so initTestCase() can skip with
-    // a reason instead of the QApplication aborting (CI runs under xvfb-run: no skip there).
-    if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
-        qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QSurfaceFormat::setDefaultFormat(ui::ViewportWidget::surfaceFormat());
-    QApplication app(argc, argv);
-    TestBenchmarkDock test;
-    QTEST_SET_MAIN_SOURCE_PATH
-    return QTest::qExec(&test, argc, argv);
-}
+SKIN_WINDOW_TEST_MAIN(TestBenchmarkDock)
 
 #include "tst_benchmark_dock.moc"

@@ -146,17 +146,6 @@ void TestMainWindowClips::scaledClipMovesToThePaletteAndSaysSo() {
 }
 #endif
 
-int main(int argc, char** argv) {
-    // Without any display, start offscreen so initTestCase() can skip with a reason (CI
-    // runs under xvfb-run: no skip there).
-    if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
-        qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QSurfaceFormat::setDefaultFormat(ui::ViewportWidget::surfaceFormat());
-    QApplication app(argc, argv);
-    TestMainWindowClips test;
-    QTEST_SET_MAIN_SOURCE_PATH
-    return QTest::qExec(&test, argc, argv);
-}
+SKIN_WINDOW_TEST_MAIN(TestMainWindowClips)
 
 #include "tst_main_window_clips.moc"
