@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "core/assert.h"
+#include "core/skinning/lbs_palette.h"
+#include "core/skinning/method_module.h"
 #include "core/skinning/seed_form.h"
 
 namespace core {
@@ -15,9 +17,18 @@ Bounds clipBounds(const Character& character, const Animation& clip, int maxKeys
     SKIN_ASSERT(maxKeys >= 2, "core::clipBounds(): maxKeys must be at least 2");
     Bounds b{character.mesh.boundsMin(), character.mesh.boundsMax()};
     const int n = character.mesh.vertexCount();
-    std::unique_ptr<SkinningBackend> cpu = makeCpuLbsSeedBackend();
+    // The seed formula ignores scale: a clip that scales joints is bounded with the matrix
+    // palette, which takes it (when the character has the bind-position form it needs).
     Report report;
-    if (n == 0 || !cpu->prepare(character, report)) return b;
+    std::unique_ptr<SkinningBackend> cpu;
+    if (findScaledJoint(character, clip)) {
+        cpu = makeCpuLbsPaletteBackend();
+        if (!cpu->prepare(character, report)) cpu.reset();
+    }
+    if (!cpu) {
+        cpu = makeCpuLbsSeedBackend();
+        if (n == 0 || !cpu->prepare(character, report)) return b;
+    }
     std::vector<glm::vec3> positions(static_cast<size_t>(n));
     const int frames = clip.frameCount();
     const int samples = std::min(frames, maxKeys);

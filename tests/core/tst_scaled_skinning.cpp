@@ -4,7 +4,8 @@
 // that matrix does, under uniform and non-uniform scale; linear blend of two scaled joints
 // is the weighted sum of the two matrices; a bind pose that carries the same scale as the
 // pose (FBX armatures at x100) deforms like a rigid one on every backend, the seed formula
-// included; the seed-formula methods refuse a clip that scales a joint and name it.
+// included; the seed-formula methods refuse a clip that scales a joint and name it; clip
+// bounds (the camera's framing) hold the scaled mesh.
 
 #include <QtTest>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/animation.h"
+#include "core/clip_bounds.h"
 #include "core/skinning/method_module.h"
 #include "core/skinning/seed_form.h"
 #include "core/skinning_backend.h"
@@ -122,6 +124,7 @@ private slots:
     void linearBlendOfScaledJoints();
     void bindScaleEqualToPoseScaleIsRigid();
     void seedFormulaRefusesScaledClips();
+    void clipBoundsHoldTheScaledMesh();
 };
 
 void TestScaledSkinning::oneJointVerticesFollowTheMatrix_data() {
@@ -188,6 +191,15 @@ void TestScaledSkinning::seedFormulaRefusesScaledClips() {
     registerCpuBackends(registry);
     QVERIFY(acceptsClip(*registry.find("cpu-lbs-palette")->module, c, grows, report));
     QVERIFY(acceptsClip(*registry.find("cpu-dqs")->module, c, grows, report));
+}
+
+// The camera frames a clip by its bounds: with joint 1 scaled by 2 about (1, 0, 0), vertex 0
+// (1.5, 0.2, 0.1) goes to (2, 0.4, 0.2), which the seed formula (ignoring scale) misses.
+void TestScaledSkinning::clipBoundsHoldTheScaledMesh() {
+    const Character c = twoJoints(rigidBind());
+    const Bounds b = clipBounds(c, scalingClip(2.0));
+    QVERIFY2(std::abs(b.max.x - 2.0f) < 1e-5f && std::abs(b.max.y - 0.4f) < 1e-5f,
+             qPrintable(QStringLiteral("max %1 %2").arg(b.max.x).arg(b.max.y)));
 }
 
 QTEST_APPLESS_MAIN(TestScaledSkinning)
