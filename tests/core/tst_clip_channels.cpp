@@ -255,6 +255,7 @@ void TestClipChannels::seedClipsGiveBackTheFileAtEveryKey() {
                 QVERIFY2(d > 1.0 - 1e-6, qPrintable(QStringLiteral("%1 key %2 joint %3").arg(name).arg(k).arg(j)));
             }
         }
+        qInfo("%s: %d keys, worst |p - file| %.3g m", name, a->frameCount(), worst);
         QVERIFY2(worst <= 1e-6, qPrintable(QStringLiteral("%1: %2 m").arg(name).arg(worst)));
     }
 }
@@ -281,6 +282,8 @@ void TestClipChannels::localInterpolationKeepsBoneLengths() {
             worldChange = std::max(worldChange, std::abs(length(world) - length(key)));
         }
     }
+    qInfo("walk, halfway between keys: largest bone length change %.3g m local, %.3g m world",
+          localChange, worldChange);
     QVERIFY2(localChange < 1e-5, qPrintable(QString::number(localChange)));
     QVERIFY2(worldChange > 1e-4, qPrintable(QString::number(worldChange)));  // world lerp shortens bones
 }
