@@ -149,7 +149,8 @@ const core::Animation* Session::blendAnimation() const {
 }
 
 void Session::setBlendClip(int index) {
-    if (index < -1 || index >= static_cast<int>(m_clips.size()) || index == m_currentClip) index = -1;
+    if (index < -1 || index >= static_cast<int>(m_clips.size()) || index == m_currentClip)
+        index = -1;
     if (index == m_blendClip) return;
     m_crossfadeSeconds = 0.0;
     m_blendClip = index;
@@ -244,16 +245,19 @@ void Session::checkBackendFitsClip() {
     if (core::acceptsClip(*chosen->module, *m_character, *animation, report)) return;
     // A seed-formula backend on a clip that scales joints: the matrix palette of the same
     // device plays it exactly. The notice leads with what happened (it is shown on one line).
-    const char* fallback = chosen->device == core::SkinningDevice::Gpu ? "gpu-lbs-palette" : "cpu-lbs-palette";
+    const char* fallback =
+        chosen->device == core::SkinningDevice::Gpu ? "gpu-lbs-palette" : "cpu-lbs-palette";
     if (!backends().find(fallback)) return;
     const std::optional<core::ScaledJoint> scaled = core::findScaledJoint(*m_character, *animation);
-    const QString joint = scaled ? QString::fromStdString(m_character->skeleton.name(scaled->joint)) : QString();
-    m_backendNotice = tr("Switched to %1: clip '%2' scales joint '%3' (by up to %4 at %5 s) and %6 (%7) assumes "
-                         "rigid joints.")
-                          .arg(QString::fromLatin1(fallback), QString::fromStdString(animation->name()), joint)
-                          .arg(scaled ? scaled->largest : 0.0, 0, 'g', 3)
-                          .arg(scaled ? scaled->time : 0.0, 0, 'g', 4)
-                          .arg(m_backendName, QString::fromLatin1(chosen->module->label));
+    const QString joint =
+        scaled ? QString::fromStdString(m_character->skeleton.name(scaled->joint)) : QString();
+    m_backendNotice =
+        tr("Switched to %1: clip '%2' scales joint '%3' (by up to %4 at %5 s) and %6 (%7) assumes "
+           "rigid joints.")
+            .arg(QString::fromLatin1(fallback), QString::fromStdString(animation->name()), joint)
+            .arg(scaled ? scaled->largest : 0.0, 0, 'g', 3)
+            .arg(scaled ? scaled->time : 0.0, 0, 'g', 4)
+            .arg(m_backendName, QString::fromLatin1(chosen->module->label));
     m_backendName = QString::fromLatin1(fallback);
     prepareCpuBackend();
     emit backendNameChanged(m_backendName);

@@ -34,7 +34,9 @@ glm::dquat mixValue(const glm::dquat& a, glm::dquat b, double u) {
     return glm::normalize(std::sin((1.0 - u) * theta) / s * a + std::sin(u * theta) / s * b);
 }
 
-glm::dvec3 finish(const glm::dvec3& v) { return v; }
+glm::dvec3 finish(const glm::dvec3& v) {
+    return v;
+}
 glm::dquat finish(const glm::dquat& q) {
     const double len = glm::length(q);
     return len > 1e-300 ? q / len : glm::dquat(1.0, 0.0, 0.0, 0.0);
@@ -61,9 +63,12 @@ const V& valueAt(const Channel<V>& c, size_t key) {
 template <class V>
 V between(const Channel<V>& c, size_t i, double u, double span) {
     switch (c.interpolation) {
-        case ChannelInterpolation::Step: return valueAt(c, i);
-        case ChannelInterpolation::CubicSpline: return hermite(c, i, u, span);
-        case ChannelInterpolation::Linear: break;
+        case ChannelInterpolation::Step:
+            return valueAt(c, i);
+        case ChannelInterpolation::CubicSpline:
+            return hermite(c, i, u, span);
+        case ChannelInterpolation::Linear:
+            break;
     }
     return mixValue(valueAt(c, i), valueAt(c, i + 1), u);
 }
@@ -76,7 +81,7 @@ V evaluate(const Channel<V>& c, const V& rest, const EvaluationPoint& at) {
         return mixValue(valueAt(c, size_t(at.current)), valueAt(c, size_t(at.next)), at.ratio);
     }
     const auto& t = c.times;
-    if (at.time <= t.front()) return valueAt(c, 0);  // before the first key: held
+    if (at.time <= t.front()) return valueAt(c, 0);            // before the first key: held
     if (at.time >= t.back()) return valueAt(c, t.size() - 1);  // after the last: held
     const size_t i = size_t(std::upper_bound(t.begin(), t.end(), at.time) - t.begin()) - 1;
     const double span = t[i + 1] - t[i];
@@ -86,7 +91,9 @@ V evaluate(const Channel<V>& c, const V& rest, const EvaluationPoint& at) {
     return between(c, i, u, span);
 }
 
-glm::dmat3 rotationMatrix(const glm::dquat& q) { return glm::mat3_cast(glm::normalize(q)); }
+glm::dmat3 rotationMatrix(const glm::dquat& q) {
+    return glm::mat3_cast(glm::normalize(q));
+}
 
 }  // namespace
 
@@ -115,8 +122,9 @@ void forwardKinematics(const Animation& clip, Scratch& s, Pose& out) {
         if (parent < 0) {
             s.position[n] = l.translation;
             s.orientation[n] = l.rotation;
-            if (scaled) s.scale[n] = glm::dmat3(glm::dvec3(l.scale.x, 0, 0), glm::dvec3(0, l.scale.y, 0),
-                                                glm::dvec3(0, 0, l.scale.z));
+            if (scaled)
+                s.scale[n] = glm::dmat3(glm::dvec3(l.scale.x, 0, 0), glm::dvec3(0, l.scale.y, 0),
+                                        glm::dvec3(0, 0, l.scale.z));
             continue;
         }
         const auto p = size_t(parent);
@@ -137,8 +145,10 @@ void forwardKinematics(const Animation& clip, Scratch& s, Pose& out) {
     }
     const auto joints = clip.jointNodes();
     out.resize(static_cast<int>(joints.size()));
-    if (scaled) out.scales.resize(joints.size());
-    else out.scales.clear();
+    if (scaled)
+        out.scales.resize(joints.size());
+    else
+        out.scales.clear();
     for (size_t j = 0; j < joints.size(); ++j) {
         const auto n = size_t(joints[j]);
         out.positions[j] = glm::vec3(s.position[n]);

@@ -13,12 +13,12 @@ namespace core::internal {
 // Where a channel is evaluated: either a time (each channel searches its own keys) or, for
 // seed clips whose channels all share the clip's key grid, two key indices and a ratio.
 struct EvaluationPoint {
-    double time = 0.0;      // seconds, placed in the clip (wrapped or clamped)
-    bool onGrid = false;    // use current / next / ratio instead of `time`
+    double time = 0.0;    // seconds, placed in the clip (wrapped or clamped)
+    bool onGrid = false;  // use current / next / ratio instead of `time`
     int current = 0;
     int next = 0;
-    double ratio = 0.0;     // 0 means exactly key `current`
-    bool stepped = false;   // Interpolation::Nearest: every channel holds its key
+    double ratio = 0.0;    // 0 means exactly key `current`
+    bool stepped = false;  // Interpolation::Nearest: every channel holds its key
 };
 
 // Per-thread buffers of the walk, reused between calls.

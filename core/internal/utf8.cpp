@@ -5,6 +5,19 @@ namespace core::internal {
 
 namespace {
 
+// Lead bytes of well-formed sequences with their length and the allowed range of the second
+// byte (Unicode table 3-7): E0 and F0 exclude overlong forms, ED the surrogates, F4 what lies
+// above U+10FFFF.
+struct Lead {
+    unsigned char first, last;
+    std::size_t length;
+    unsigned char lo, hi;
+};
+constexpr Lead kLeads[] = {{0xC2, 0xDF, 2, 0x80, 0xBF}, {0xE0, 0xE0, 3, 0xA0, 0xBF},
+                           {0xE1, 0xEC, 3, 0x80, 0xBF}, {0xED, 0xED, 3, 0x80, 0x9F},
+                           {0xEE, 0xEF, 3, 0x80, 0xBF}, {0xF0, 0xF0, 4, 0x90, 0xBF},
+                           {0xF1, 0xF3, 4, 0x80, 0xBF}, {0xF4, 0xF4, 4, 0x80, 0x8F}};
+
 // Length of the well-formed sequence starting at text[i], or 0 when it is ill-formed. For
 // an ill-formed one, `bad` receives the length of its maximal subpart (at least 1).
 std::size_t sequenceAt(std::string_view text, std::size_t i, std::size_t& bad) {
@@ -12,25 +25,18 @@ std::size_t sequenceAt(std::string_view text, std::size_t i, std::size_t& bad) {
     const unsigned char b0 = byte(i);
     bad = 1;
     if (b0 < 0x80) return 1;
-    std::size_t length = 0;
-    unsigned char lo = 0x80, hi = 0xBF;  // range of the second byte
-    if (b0 >= 0xC2 && b0 <= 0xDF) length = 2;
-    else if (b0 == 0xE0) { length = 3; lo = 0xA0; }
-    else if (b0 >= 0xE1 && b0 <= 0xEC) length = 3;
-    else if (b0 == 0xED) { length = 3; hi = 0x9F; }  // no surrogates
-    else if (b0 >= 0xEE && b0 <= 0xEF) length = 3;
-    else if (b0 == 0xF0) { length = 4; lo = 0x90; }
-    else if (b0 >= 0xF1 && b0 <= 0xF3) length = 4;
-    else if (b0 == 0xF4) { length = 4; hi = 0x8F; }  // nothing above U+10FFFF
-    else return 0;
-    for (std::size_t k = 1; k < length; ++k) {
+    const Lead* lead = nullptr;
+    for (const Lead& l : kLeads)
+        if (b0 >= l.first && b0 <= l.last) lead = &l;
+    if (!lead) return 0;
+    for (std::size_t k = 1; k < lead->length; ++k) {
         if (i + k >= text.size()) return 0;
         const unsigned char b = byte(i + k);
-        const bool ok = k == 1 ? (b >= lo && b <= hi) : (b >= 0x80 && b <= 0xBF);
+        const bool ok = k == 1 ? (b >= lead->lo && b <= lead->hi) : (b >= 0x80 && b <= 0xBF);
         if (!ok) return 0;
         bad = k + 1;  // the subpart so far is a valid prefix
     }
-    return length;
+    return lead->length;
 }
 
 }  // namespace

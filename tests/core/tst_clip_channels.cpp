@@ -60,7 +60,12 @@ Pose at(const Animation& a, double t, InterpolationSpace space = InterpolationSp
 void expectNear(const glm::vec3& got, const glm::dvec3& want, double tolerance = 1e-6) {
     QVERIFY2(glm::length(glm::dvec3(got) - want) <= tolerance,
              qPrintable(QStringLiteral("(%1 %2 %3) vs (%4 %5 %6)")
-                            .arg(got.x).arg(got.y).arg(got.z).arg(want.x).arg(want.y).arg(want.z)));
+                            .arg(got.x)
+                            .arg(got.y)
+                            .arg(got.z)
+                            .arg(want.x)
+                            .arg(want.y)
+                            .arg(want.z)));
 }
 
 // The numbers of a seed .animation file, read without the code under test: the first line
@@ -137,15 +142,33 @@ void TestClipChannels::refusesInvalidClips() {
     RawClip raw = twoNodes();
     ClipNode& b = raw.nodes[1];
     switch (defect) {
-        case 0: raw.nodes.clear(); break;
-        case 1: raw.nodes[0].parent = 1; break;
-        case 2: raw.jointNodes[0] = 5; break;
-        case 3: b.translation = vec3Channel(ChannelInterpolation::Linear, {0.5, 0.5}, {{}, {}}); break;
-        case 4: b.translation = vec3Channel(ChannelInterpolation::Linear, {std::nan("")}, {{}}); break;
-        case 5: b.translation = vec3Channel(ChannelInterpolation::CubicSpline, {0, 1}, {{}, {}}); break;
-        case 6: b.translation = vec3Channel(ChannelInterpolation::Linear, {0}, {{std::nan(""), 0, 0}}); break;
-        case 7: b.rotation = {ChannelInterpolation::Linear, {0}, {glm::dquat(0, 0, 0, 0)}}; break;
-        case 8: b.translation = vec3Channel(ChannelInterpolation::Linear, {0, 3}, {{}, {}}); break;
+        case 0:
+            raw.nodes.clear();
+            break;
+        case 1:
+            raw.nodes[0].parent = 1;
+            break;
+        case 2:
+            raw.jointNodes[0] = 5;
+            break;
+        case 3:
+            b.translation = vec3Channel(ChannelInterpolation::Linear, {0.5, 0.5}, {{}, {}});
+            break;
+        case 4:
+            b.translation = vec3Channel(ChannelInterpolation::Linear, {std::nan("")}, {{}});
+            break;
+        case 5:
+            b.translation = vec3Channel(ChannelInterpolation::CubicSpline, {0, 1}, {{}, {}});
+            break;
+        case 6:
+            b.translation = vec3Channel(ChannelInterpolation::Linear, {0}, {{std::nan(""), 0, 0}});
+            break;
+        case 7:
+            b.rotation = {ChannelInterpolation::Linear, {0}, {glm::dquat(0, 0, 0, 0)}};
+            break;
+        case 8:
+            b.translation = vec3Channel(ChannelInterpolation::Linear, {0, 3}, {{}, {}});
+            break;
     }
     Report report;
     QVERIFY(!buildClip(std::move(raw), report));
@@ -178,16 +201,21 @@ void TestClipChannels::stepHoldsEachKey() {
 
 void TestClipChannels::linearAndSlerpBetweenKeys() {
     RawClip raw = twoNodes();
-    raw.nodes[0].rotation = {ChannelInterpolation::Linear, {0, 2},
-                             {glm::dquat(1, 0, 0, 0), glm::angleAxis(kPi / 2, glm::dvec3(0, 0, 1))}};
-    raw.nodes[1].translation = vec3Channel(ChannelInterpolation::Linear, {0, 2}, {{1, 0, 0}, {3, 0, 0}});
+    raw.nodes[0].rotation = {
+        ChannelInterpolation::Linear,
+        {0, 2},
+        {glm::dquat(1, 0, 0, 0), glm::angleAxis(kPi / 2, glm::dvec3(0, 0, 1))}};
+    raw.nodes[1].translation =
+        vec3Channel(ChannelInterpolation::Linear, {0, 2}, {{1, 0, 0}, {3, 0, 0}});
     const Animation a = build(std::move(raw));
     // t = 1: the root has turned 45 degrees about z, the child's offset is (2, 0, 0).
     const Pose p = at(a, 1.0);
     const double c = std::sqrt(0.5);
     expectNear(p.positions[1], {2 * c, 2 * c, 0});
-    const glm::dquat q(p.orientations[0].w, p.orientations[0].x, p.orientations[0].y, p.orientations[0].z);
-    QVERIFY(std::abs(std::abs(glm::dot(q, glm::angleAxis(kPi / 4, glm::dvec3(0, 0, 1)))) - 1.0) < 1e-6);
+    const glm::dquat q(p.orientations[0].w, p.orientations[0].x, p.orientations[0].y,
+                       p.orientations[0].z);
+    QVERIFY(std::abs(std::abs(glm::dot(q, glm::angleAxis(kPi / 4, glm::dvec3(0, 0, 1)))) - 1.0) <
+            1e-6);
     // Times outside the keys hold the first and the last (played once).
     expectNear(at(a, 2.0).positions[1], {0, 3, 0});
 }
@@ -196,8 +224,9 @@ void TestClipChannels::cubicSplineMatchesHermiteByHand() {
     // Keys at 0 s (value 0, out-tangent 1 / s) and 2 s (value 1, in-tangent 0). At u = 0.5:
     // (u^3 - 2u^2 + u) * 2 * 1 + (-2u^3 + 3u^2) * 1 = 0.25 + 0.5 = 0.75.
     RawClip raw = twoNodes(false);
-    raw.nodes[0].translation = vec3Channel(ChannelInterpolation::CubicSpline, {0, 2},
-                                           {{0, 0, 0}, {0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {1, 0, 0}, {0, 0, 0}});
+    raw.nodes[0].translation =
+        vec3Channel(ChannelInterpolation::CubicSpline, {0, 2},
+                    {{0, 0, 0}, {0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {1, 0, 0}, {0, 0, 0}});
     const Animation a = build(std::move(raw));
     expectNear(at(a, 1.0).positions[0], {0.75, 0, 0});
     // u = 0.25: (1/64 - 1/8 + 1/4) * 2 + (-2/64 + 3/16) = 0.28125 + 0.15625 = 0.4375.
@@ -215,7 +244,8 @@ void TestClipChannels::forwardKinematicsRotatesAndScales() {
     expectNear(p.positions[1], {0, 2, 0});
     QVERIFY(p.hasScale());
     for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) QVERIFY(std::abs(p.scales[1][c][r] - (c == r ? 2.0f : 0.0f)) < 1e-6f);
+        for (int r = 0; r < 3; ++r)
+            QVERIFY(std::abs(p.scales[1][c][r] - (c == r ? 2.0f : 0.0f)) < 1e-6f);
 }
 
 void TestClipChannels::nonUniformParentScaleShearsTheChild() {
@@ -235,7 +265,8 @@ void TestClipChannels::nonUniformParentScaleShearsTheChild() {
 void TestClipChannels::seedClipsGiveBackTheFileAtEveryKey() {
     const Skeleton skeleton = shippedSkeleton();
     for (const char* name : {"walk", "run", "jump", "wave", "idle", "twist", "bind_pose"}) {
-        const std::string path = std::string(SKIN_SHIPPED_DATA_DIR) + "/anim/" + name + ".animation";
+        const std::string path =
+            std::string(SKIN_SHIPPED_DATA_DIR) + "/anim/" + name + ".animation";
         Report report;
         std::optional<Animation> a =
             io::readAnimationFile(path, skeleton.jointCount(), report, skeleton.parents());
@@ -246,13 +277,16 @@ void TestClipChannels::seedClipsGiveBackTheFileAtEveryKey() {
         double worst = 0.0;
         for (int k = 0; k < a->frameCount(); ++k) {
             Pose pose;
-            sample(*a, double(k) / a->keyRate(), {true, Interpolation::Slerp, InterpolationSpace::Local}, pose);
+            sample(*a, double(k) / a->keyRate(),
+                   {true, Interpolation::Slerp, InterpolationSpace::Local}, pose);
             for (int j = 0; j < skeleton.jointCount(); ++j) {
                 const auto& v = file.lines[size_t(k * skeleton.jointCount() + j)];
-                worst = std::max(worst, glm::length(glm::dvec3(pose.positions[size_t(j)]) - glm::dvec3(v[0], v[1], v[2])));
+                worst = std::max(worst, glm::length(glm::dvec3(pose.positions[size_t(j)]) -
+                                                    glm::dvec3(v[0], v[1], v[2])));
                 const glm::quat q = pose.orientations[size_t(j)];
                 const double d = std::abs(q.x * v[3] + q.y * v[4] + q.z * v[5] + q.w * v[6]);
-                QVERIFY2(d > 1.0 - 1e-6, qPrintable(QStringLiteral("%1 key %2 joint %3").arg(name).arg(k).arg(j)));
+                QVERIFY2(d > 1.0 - 1e-6,
+                         qPrintable(QStringLiteral("%1 key %2 joint %3").arg(name).arg(k).arg(j)));
             }
         }
         qInfo("%s: %d keys, worst |p - file| %.3g m", name, a->frameCount(), worst);
@@ -263,8 +297,9 @@ void TestClipChannels::seedClipsGiveBackTheFileAtEveryKey() {
 void TestClipChannels::localInterpolationKeepsBoneLengths() {
     const Skeleton skeleton = shippedSkeleton();
     Report report;
-    std::optional<Animation> a = io::readAnimationFile(std::string(SKIN_SHIPPED_DATA_DIR) + "/anim/walk.animation",
-                                                       skeleton.jointCount(), report, skeleton.parents());
+    std::optional<Animation> a =
+        io::readAnimationFile(std::string(SKIN_SHIPPED_DATA_DIR) + "/anim/walk.animation",
+                              skeleton.jointCount(), report, skeleton.parents());
     QVERIFY(a);
     double localChange = 0.0, worldChange = 0.0;
     for (int k = 0; k + 1 < a->frameCount(); ++k) {
@@ -285,15 +320,18 @@ void TestClipChannels::localInterpolationKeepsBoneLengths() {
     qInfo("walk, halfway between keys: largest bone length change %.3g m local, %.3g m world",
           localChange, worldChange);
     QVERIFY2(localChange < 1e-5, qPrintable(QString::number(localChange)));
-    QVERIFY2(worldChange > 1e-4, qPrintable(QString::number(worldChange)));  // world lerp shortens bones
+    QVERIFY2(worldChange > 1e-4,
+             qPrintable(QString::number(worldChange)));  // world lerp shortens bones
 }
 
 void TestClipChannels::blendWeightsZeroAndOneAreEachClip() {
     const Skeleton skeleton = shippedSkeleton();
     Report report;
     const std::string dir = std::string(SKIN_SHIPPED_DATA_DIR) + "/anim/";
-    std::optional<Animation> walk = io::readAnimationFile(dir + "walk.animation", skeleton.jointCount(), report, skeleton.parents());
-    std::optional<Animation> wave = io::readAnimationFile(dir + "wave.animation", skeleton.jointCount(), report, skeleton.parents());
+    std::optional<Animation> walk = io::readAnimationFile(
+        dir + "walk.animation", skeleton.jointCount(), report, skeleton.parents());
+    std::optional<Animation> wave = io::readAnimationFile(
+        dir + "wave.animation", skeleton.jointCount(), report, skeleton.parents());
     QVERIFY(walk && wave);
     const Pose a = at(*walk, 0.37), b = at(*wave, 0.37);
     Pose out;
@@ -314,13 +352,15 @@ void TestClipChannels::blendHalfwayIsTheLocalSlerp() {
     blendPoses(parents, order, a, b, 0.5f, out);
     expectNear(out.positions[1], {1, 0, 0});
     const glm::quat q = out.orientations[1];
-    QVERIFY(std::abs(std::abs(glm::dot(q, glm::angleAxis(float(kPi / 4), glm::vec3(0, 0, 1)))) - 1.0f) < 1e-6f);
+    QVERIFY(std::abs(std::abs(glm::dot(q, glm::angleAxis(float(kPi / 4), glm::vec3(0, 0, 1)))) -
+                     1.0f) < 1e-6f);
 }
 
 void TestClipChannels::resamplesToWorldKeys() {
     RawClip raw = twoNodes();
     raw.duration = 1.0;
-    raw.nodes[1].translation = vec3Channel(ChannelInterpolation::Linear, {0, 1}, {{1, 0, 0}, {2, 0, 0}});
+    raw.nodes[1].translation =
+        vec3Channel(ChannelInterpolation::Linear, {0, 1}, {{1, 0, 0}, {2, 0, 0}});
     const Animation a = build(std::move(raw));
     const RawAnimation keys = resampleToWorldKeys(a, 10.0f);
     QCOMPARE(keys.keys.size(), size_t(11));  // 0, 0.1, ..., 1.0

@@ -39,7 +39,8 @@ Character twoJoints(const Pose& bind) {
         // Local coordinates of each influence: x in the joint's bind frame, scale included
         // (conj(q) (x - p) with the bind's own scale part applied, as the importer does).
         for (int j = 0; j < 2; ++j) {
-            const glm::vec3 local = glm::inverse(glm::mat3_cast(bind.orientations[size_t(j)])) * (x - bind.positions[size_t(j)]);
+            const glm::vec3 local = glm::inverse(glm::mat3_cast(bind.orientations[size_t(j)])) *
+                                    (x - bind.positions[size_t(j)]);
             raw.influences.push_back({std::uint16_t(j), j == 1 ? w1[v] : 1.0f - w1[v], local});
         }
     }
@@ -66,7 +67,8 @@ Pose scaledPose(const glm::vec3& scale) {
     pose.scales.assign(2, glm::mat3(1.0f));
     pose.positions[1] = {1.0f, 0.5f, 0.0f};
     pose.orientations[1] = glm::angleAxis(float(std::numbers::pi / 6), glm::vec3(0, 0, 1));
-    pose.scales[1] = glm::mat3(glm::vec3(scale.x, 0, 0), glm::vec3(0, scale.y, 0), glm::vec3(0, 0, scale.z));
+    pose.scales[1] =
+        glm::mat3(glm::vec3(scale.x, 0, 0), glm::vec3(0, scale.y, 0), glm::vec3(0, 0, scale.z));
     return pose;
 }
 
@@ -98,7 +100,9 @@ std::vector<glm::vec3> skin(const std::string& backend, const Character& c, cons
     return positions;
 }
 
-double distance(const glm::vec3& a, const glm::dvec3& b) { return glm::length(glm::dvec3(a) - b); }
+double distance(const glm::vec3& a, const glm::dvec3& b) {
+    return glm::length(glm::dvec3(a) - b);
+}
 
 // A clip of the two joints that scales joint 1 by `s` at its single key.
 Animation scalingClip(double s) {
@@ -171,7 +175,8 @@ void TestScaledSkinning::bindScaleEqualToPoseScaleIsRigid() {
     for (const char* b : {"cpu-lbs-seed", "cpu-rigid", "cpu-lbs-palette", "cpu-dqs"}) {
         const std::vector<glm::vec3> want = skin(b, plain, rigid), got = skin(b, scaled, pose);
         for (int v = 0; v < 3; ++v)
-            QVERIFY2(glm::length(want[size_t(v)] - got[size_t(v)]) < 1e-5f, qPrintable(QStringLiteral("%1 vertex %2").arg(b).arg(v)));
+            QVERIFY2(glm::length(want[size_t(v)] - got[size_t(v)]) < 1e-5f,
+                     qPrintable(QStringLiteral("%1 vertex %2").arg(b).arg(v)));
     }
 }
 
@@ -185,7 +190,8 @@ void TestScaledSkinning::seedFormulaRefusesScaledClips() {
     QVERIFY(!findScaledJoint(c, same));
     Report report;
     QVERIFY(!acceptsClip(kLbsSeedMethod, c, grows, report));
-    QVERIFY2(QString::fromStdString(report.firstError()).contains("'j1'"), report.firstError().c_str());
+    QVERIFY2(QString::fromStdString(report.firstError()).contains("'j1'"),
+             report.firstError().c_str());
     QVERIFY(acceptsClip(kLbsSeedMethod, c, same, report));
     BackendRegistry registry;
     registerCpuBackends(registry);

@@ -23,18 +23,18 @@ class TestUtf8Names : public QObject {
 private slots:
     void wellFormed() {
         QCOMPARE(firstInvalidUtf8("hips"), npos);
-        QCOMPARE(firstInvalidUtf8("h\xC3\xA9ros"), npos);               // é
-        QCOMPARE(firstInvalidUtf8("\xE2\x82\xAC"), npos);               // €
-        QCOMPARE(firstInvalidUtf8("\xF0\x9F\x98\x80"), npos);           // U+1F600
-        QCOMPARE(firstInvalidUtf8("\xF4\x8F\xBF\xBF"), npos);           // U+10FFFF
+        QCOMPARE(firstInvalidUtf8("h\xC3\xA9ros"), npos);      // é
+        QCOMPARE(firstInvalidUtf8("\xE2\x82\xAC"), npos);      // €
+        QCOMPARE(firstInvalidUtf8("\xF0\x9F\x98\x80"), npos);  // U+1F600
+        QCOMPARE(firstInvalidUtf8("\xF4\x8F\xBF\xBF"), npos);  // U+10FFFF
     }
     void illFormed() {
-        QCOMPARE(firstInvalidUtf8("ab\x80"), size_t(2));                // lone continuation
-        QCOMPARE(firstInvalidUtf8("\xC0\xAF"), size_t(0));              // overlong '/'
-        QCOMPARE(firstInvalidUtf8("x\xE0\x80\xAF"), size_t(1));         // overlong, 3 bytes
-        QCOMPARE(firstInvalidUtf8("\xED\xA0\x80"), size_t(0));          // surrogate D800
-        QCOMPARE(firstInvalidUtf8("\xF4\x90\x80\x80"), size_t(0));      // above U+10FFFF
-        QCOMPARE(firstInvalidUtf8("abc\xE2\x82"), size_t(3));           // truncated at the end
+        QCOMPARE(firstInvalidUtf8("ab\x80"), size_t(2));            // lone continuation
+        QCOMPARE(firstInvalidUtf8("\xC0\xAF"), size_t(0));          // overlong '/'
+        QCOMPARE(firstInvalidUtf8("x\xE0\x80\xAF"), size_t(1));     // overlong, 3 bytes
+        QCOMPARE(firstInvalidUtf8("\xED\xA0\x80"), size_t(0));      // surrogate D800
+        QCOMPARE(firstInvalidUtf8("\xF4\x90\x80\x80"), size_t(0));  // above U+10FFFF
+        QCOMPARE(firstInvalidUtf8("abc\xE2\x82"), size_t(3));       // truncated at the end
         QCOMPARE(firstInvalidUtf8("\xFF"), size_t(0));
     }
     void replacesMaximalSubparts() {
@@ -46,7 +46,10 @@ private slots:
         QCOMPARE(firstInvalidUtf8(replaceInvalidUtf8("\xFF\xFE\xE0\x80")), npos);
     }
     void skeletonNamesAreReplacedWithAWarning() {
-        RawSkeleton raw{{"root", "arm\xFF" "1"}, {-1, 0}};
+        RawSkeleton raw{{"root",
+                         "arm\xFF"
+                         "1"},
+                        {-1, 0}};
         Report report;
         std::optional<Skeleton> s = buildSkeleton(raw, report, "bad.skeleton");
         QVERIFY(s);

@@ -26,7 +26,9 @@
 #include "ui/window_test_setup.h"
 
 namespace {
-QString shipped(const char* file) { return QStringLiteral(SKIN_SHIPPED_DATA_DIR "/") + QLatin1String(file); }
+QString shipped(const char* file) {
+    return QStringLiteral(SKIN_SHIPPED_DATA_DIR "/") + QLatin1String(file);
+}
 }  // namespace
 
 class TestMainWindowClips : public QObject {

@@ -14,7 +14,9 @@
 
 namespace {
 
-QString shipped(const char* file) { return QStringLiteral(SKIN_SHIPPED_DATA_DIR "/") + QLatin1String(file); }
+QString shipped(const char* file) {
+    return QStringLiteral(SKIN_SHIPPED_DATA_DIR "/") + QLatin1String(file);
+}
 
 // The shipped body with walk and wave, on a fake wall clock.
 bool openBody(ui::Session& session) {
@@ -60,7 +62,8 @@ void TestSessionPlayback::interpolationSpace() {
     QVERIFY(session.pose() == sampled(walk, mid, core::InterpolationSpace::World));
     QVERIFY(!(session.pose() == sampled(walk, mid, core::InterpolationSpace::Local)));
     session.setTime(10.0 / walk.keyRate());  // at a key both spaces agree
-    QVERIFY(session.pose() == sampled(walk, 10.0 / walk.keyRate(), core::InterpolationSpace::Local));
+    QVERIFY(session.pose() ==
+            sampled(walk, 10.0 / walk.keyRate(), core::InterpolationSpace::Local));
 }
 
 void TestSessionPlayback::blendByWeight() {
@@ -81,7 +84,8 @@ void TestSessionPlayback::blendByWeight() {
     QVERIFY(session.pose() == sampled(wave, 0.73, core::InterpolationSpace::Local));
     session.setBlendWeight(0.4);
     core::Pose expected;
-    core::blendPoses(s.parents(), s.topologicalOrder(), sampled(walk, 0.73, core::InterpolationSpace::Local),
+    core::blendPoses(s.parents(), s.topologicalOrder(),
+                     sampled(walk, 0.73, core::InterpolationSpace::Local),
                      sampled(wave, 0.73, core::InterpolationSpace::Local), 0.4f, expected);
     QVERIFY(session.pose() == expected);
     session.setBlendWeight(7.0);  // clamped
@@ -163,7 +167,8 @@ void TestSessionPlayback::seedBackendFallsBackOnAScaledClip() {
     QVERIFY(session.currentAnimation() && session.currentAnimation()->hasScale());
     QCOMPARE(session.backendName(), QStringLiteral("gpu-lbs-palette"));
     QCOMPARE(notice.count(), 1);
-    QVERIFY2(session.backendNotice().contains("'bone'") && session.backendNotice().contains("gpu-lbs-palette"),
+    QVERIFY2(session.backendNotice().contains("'bone'") &&
+                 session.backendNotice().contains("gpu-lbs-palette"),
              qPrintable(session.backendNotice()));
     session.setBackendName(QStringLiteral("cpu-lbs-seed"));
     QCOMPARE(session.backendName(), QStringLiteral("cpu-lbs-palette"));
