@@ -6,12 +6,26 @@ option(SKIN_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(SKIN_WERROR "Treat warnings as errors" OFF)
 option(SKIN_CORE_ONLY "Build only the core, its tests and the CLI (no GUI/GL parts)" OFF)
 set(SKIN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(SKIN_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; docs/core.md, Fuzzing)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+# Fuzzing instruments everything (the core is what is fuzzed) for libFuzzer's coverage and
+# runs it under ASan + UBSan; only the fuzz targets link libFuzzer's main() (fuzz/).
+if(SKIN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SKIN_FUZZ=ON needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID} "
+            "(${CMAKE_CXX_COMPILER}). Configure a fresh build folder with "
+            "-DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 "
+            "(Debian: apt-get install clang-14 libclang-rt-14-dev).")
+  endif()
+  set(SKIN_SANITIZE address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 add_compile_options(-Wall -Wextra -Wshadow)
@@ -51,4 +65,7 @@ if(SKIN_BUILD_TESTS)
 endif()
 if(SKIN_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SKIN_FUZZ)
+  add_subdirectory(fuzz)
 endif()

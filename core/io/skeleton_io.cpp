@@ -53,6 +53,11 @@ std::string label(size_t index, std::string_view name) {
 bool Reader::readJoint(internal::TextScanner& sc, Joint& j) {
     const std::string where = label(joints.size(), j.name = sc.readToken());
     j.line = sc.line();
+    // A leading U+FEFF (a second BOM, or one after blank lines) would be an invisible part
+    // of the name that the writer then puts at the file's start, where it reads as the BOM:
+    // the name would change on write -> read (found by fuzz/fuzz_skeleton).
+    if (j.name.substr(0, 3) == "\xEF\xBB\xBF")
+        return fail(j.line, where + ": the name starts with U+FEFF (a byte-order mark)");
     const auto shapeError = [&] {
         return fail(j.line, where +
                                 ": expected 'name parent' or 'name parent px py pz qx qy "

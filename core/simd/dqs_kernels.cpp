@@ -32,7 +32,9 @@ namespace simd {
 namespace HWY_NAMESPACE {
 namespace {
 
-#if HWY_TARGET == HWY_SCALAR
+// EMU128 (Highway's portable fallback, which clang builds where GCC builds SCALAR) has no
+// x86 registers for the in-block permutes either: it takes the per-vertex path too.
+#if HWY_TARGET == HWY_SCALAR || HWY_TARGET == HWY_EMU128
 
 void SkinDqsRangeImpl(const DqsKernelArgs& a, size_t begin, size_t end) {
     for (size_t v = begin; v < end; ++v) skinDqsVertex(a, v);
@@ -295,7 +297,7 @@ void SkinDqsRangeImpl(const DqsKernelArgs& a, size_t begin, size_t end) {
         if (!packedGroup(d4, a, v, v + 1 == end)) skinDqsVertex(a, v);
 }
 
-#endif  // HWY_TARGET == HWY_SCALAR
+#endif  // HWY_TARGET == HWY_SCALAR || HWY_TARGET == HWY_EMU128
 
 }  // namespace
 

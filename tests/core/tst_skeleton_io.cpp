@@ -28,6 +28,8 @@ class TestSkeletonIo : public QObject {
 private slots:
     void rejectsBadInput_data();
     void rejectsBadInput();
+    void rejectsNameStartingWithBom_data();
+    void rejectsNameStartingWithBom();
     void normalisesBindQuaternion();
     void readsBindPose();
     void readsLaterParentsWithoutBind();
@@ -76,6 +78,31 @@ void TestSkeletonIo::rejectsBadInput() {
     QVERIFY(report.hasErrors());
     const QString text = QString::fromStdString(report.text());
     QVERIFY2(text.contains(expected), qPrintable(text));
+}
+
+// Found by fuzz/fuzz_skeleton: a U+FEFF at the start of a name (a second BOM, or one after
+// blank lines) was kept in the name, and writing then reading the skeleton lost it.
+void TestSkeletonIo::rejectsNameStartingWithBom_data() {
+    QTest::addColumn<QByteArray>("text");
+    QTest::addColumn<QString>("expected");
+    const QString message = "joint 0 '\uFEFFhand': the name starts with U+FEFF";
+    QTest::newRow("second-bom") << QByteArray("\xEF\xBB\xBF\xEF\xBB\xBFhand -1\n")
+                                << "bom.skeleton:1: " + message;
+    QTest::newRow("bom-after-blank-lines")
+        << QByteArray("\r\r\xEF\xBB\xBFhand -1\n") << "bom.skeleton:3: " + message;
+}
+
+void TestSkeletonIo::rejectsNameStartingWithBom() {
+    QFETCH(QByteArray, text);
+    QFETCH(QString, expected);
+    Report report;
+    QVERIFY(!io::readSkeleton(text.toStdString(), "bom.skeleton", report));
+    QVERIFY2(QString::fromStdString(report.text()).contains(expected), report.text().c_str());
+    // One BOM at the start of the file is still fine.
+    Report one;
+    const auto s = io::readSkeleton("\xEF\xBB\xBFhand -1\n", "bom.skeleton", one);
+    QVERIFY2(s, one.text().c_str());
+    QCOMPARE(s->skeleton.name(0), std::string("hand"));
 }
 
 void TestSkeletonIo::normalisesBindQuaternion() {
