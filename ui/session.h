@@ -273,7 +273,8 @@ private:
     double m_crossfadeStart = 0.0;    // wall time
     double m_crossfadeFrom = 0.0;     // the weight the crossfade started from
     core::Pose m_pose;
-    core::Pose m_blendPose;
+    core::Pose m_clipPose;   // the current clip's sample, while blending
+    core::Pose m_blendPose;  // the blend clip's sample
     QElapsedTimer m_clock;
     std::function<double()> m_wallClock;
     QTimer m_playTimer;

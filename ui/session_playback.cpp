@@ -220,13 +220,16 @@ void Session::updatePose() {
         m_pose = core::Pose();
     } else if (const core::Animation* animation = currentAnimation()) {
         const core::SampleOptions options{isLooping(), m_interpolation, m_interpolationSpace};
-        core::sample(*animation, time(), options, m_pose);
         const core::Animation* other = blendAnimation();
-        if (other && other->jointCount() == m_pose.jointCount() && m_blendWeight > 0.0) {
+        if (other && other->jointCount() == animation->jointCount() && m_blendWeight > 0.0) {
+            // Both clips into buffers kept across frames, then the blend: nothing allocates.
+            core::sample(*animation, time(), options, m_clipPose);
             core::sample(*other, time(), options, m_blendPose);
             const core::Skeleton& s = m_character->skeleton;
-            core::blendPoses(s.parents(), s.topologicalOrder(), core::Pose(m_pose), m_blendPose,
+            core::blendPoses(s.parents(), s.topologicalOrder(), m_clipPose, m_blendPose,
                              static_cast<float>(m_blendWeight), m_pose);
+        } else {
+            core::sample(*animation, time(), options, m_pose);
         }
     } else {
         m_pose = m_character->bindPose;
@@ -241,22 +244,22 @@ void Session::checkBackendFitsClip() {
     const core::Animation* animation = currentAnimation();
     const core::BackendInfo* chosen = backends().find(m_backendName.toStdString());
     if (!m_character || !animation || !chosen || !chosen->module) return;
-    core::Report report;
-    if (core::acceptsClip(*chosen->module, *m_character, *animation, report)) return;
+    // The check of core::acceptsClip(), done here to name the joint in the notice.
+    if (!chosen->module->rigidJointsOnly) return;
+    const std::optional<core::ScaledJoint> scaled = core::findScaledJoint(*m_character, *animation);
+    if (!scaled) return;
     // A seed-formula backend on a clip that scales joints: the matrix palette of the same
     // device plays it exactly. The notice leads with what happened (it is shown on one line).
     const char* fallback =
         chosen->device == core::SkinningDevice::Gpu ? "gpu-lbs-palette" : "cpu-lbs-palette";
     if (!backends().find(fallback)) return;
-    const std::optional<core::ScaledJoint> scaled = core::findScaledJoint(*m_character, *animation);
-    const QString joint =
-        scaled ? QString::fromStdString(m_character->skeleton.name(scaled->joint)) : QString();
+    const QString joint = QString::fromStdString(m_character->skeleton.name(scaled->joint));
     m_backendNotice =
         tr("Switched to %1: clip '%2' scales joint '%3' (by up to %4 at %5 s) and %6 (%7) assumes "
            "rigid joints.")
             .arg(QString::fromLatin1(fallback), QString::fromStdString(animation->name()), joint)
-            .arg(scaled ? scaled->largest : 0.0, 0, 'g', 3)
-            .arg(scaled ? scaled->time : 0.0, 0, 'g', 4)
+            .arg(scaled->largest, 0, 'g', 3)
+            .arg(scaled->time, 0, 'g', 4)
             .arg(m_backendName, QString::fromLatin1(chosen->module->label));
     m_backendName = QString::fromLatin1(fallback);
     prepareCpuBackend();
