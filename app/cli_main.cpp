@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/io/atomic_file.h"
 #include "app/cli/commands.h"
+#include "core/io/atomic_file.h"
 
 namespace {
 
@@ -17,13 +17,16 @@ constexpr const char* kHelp =
     "  info FILE...              counts, joint tree, frames and duration, weights, bind residual\n"
     "  check [--json] FILE...    validation report; exit 0 clean, 1 warnings, 2 errors\n"
     "  skin --mesh M [--anim A] [--clip C] [--time T] [--backend NAME] [--once] [--nearest]\n"
-    "       [--interp local|world] [--blend CLIP2 [--blend-weight W]] [--allow-partial] --out OUT.obj\n"
+    "       [--interp local|world] [--blend CLIP2 [--blend-weight W]] [--allow-partial] --out "
+    "OUT.obj\n"
     "                            the mesh deformed at clip time T, as OBJ with normals\n"
-    "  convert [--rate R] IN OUT rewrite a seed file normalised (.basemesh, .skeleton, .animation);\n"
+    "  convert [--rate R] IN OUT rewrite a seed file normalised (.basemesh, .skeleton, "
+    ".animation);\n"
     "                            an imported IN with OUT.basemesh writes its clips beside it\n"
 #if SKIN_HAVE_IMPORT
     "  convert IN [ANIM...] OUT.gltf|OUT.glb\n"
-    "                            a character and its clips as glTF 2.0 (IN: .basemesh or imported)\n"
+    "                            a character and its clips as glTF 2.0 (IN: .basemesh or "
+    "imported)\n"
 #endif
     "  backends                  list the skinning backends\n"
     "  bench [--mesh M] [--anim A] [--vertices N,...] [--backends A,B,...] [--frames F]\n"

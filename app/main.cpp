@@ -43,7 +43,8 @@ struct Options {
 // The shipped data: next to the executable (installed or in the build tree), else the source.
 QString findDataDirectory() {
     const QString exe = QCoreApplication::applicationDirPath();
-    const QStringList candidates = {exe + "/data_skinning", exe + "/../data_skinning", exe + "/../../data_skinning",
+    const QStringList candidates = {exe + "/data_skinning", exe + "/../data_skinning",
+                                    exe + "/../../data_skinning",
                                     exe + "/../share/skinspect/data_skinning",
                                     QStringLiteral(SKIN_SOURCE_DIR "/data_skinning")};
     for (const QString& dir : candidates)
@@ -56,46 +57,64 @@ QStringList defaultFiles(const QString& data) {
     QStringList files{data + "/mesh/body.basemesh"};
     const QString walk = data + "/anim/walk.animation";
     if (QFileInfo::exists(walk)) files << walk;
-    for (const QFileInfo& clip : QDir(data + "/anim").entryInfoList({"*.animation"}, QDir::Files, QDir::Name))
-        if (clip.absoluteFilePath() != QFileInfo(walk).absoluteFilePath()) files << clip.absoluteFilePath();
+    for (const QFileInfo& clip :
+         QDir(data + "/anim").entryInfoList({"*.animation"}, QDir::Files, QDir::Name))
+        if (clip.absoluteFilePath() != QFileInfo(walk).absoluteFilePath())
+            files << clip.absoluteFilePath();
     return files;
 }
 
 std::optional<Mode> parseMode(const QString& name) {
-    const std::optional<render::DisplayMode> mode = render::displayModeFromString(name.toStdString());
+    const std::optional<render::DisplayMode> mode =
+        render::displayModeFromString(name.toStdString());
     if (!mode) return std::nullopt;
     switch (*mode) {
-        case render::DisplayMode::Shaded: return Mode::Shaded;
-        case render::DisplayMode::Wireframe: return Mode::Wireframe;
-        case render::DisplayMode::Weights: return Mode::WeightHeatmap;
-        case render::DisplayMode::Dominant: return Mode::DominantJoint;
-        case render::DisplayMode::Influences: return Mode::InfluenceCount;
-        case render::DisplayMode::WeightError: return Mode::WeightError;
+        case render::DisplayMode::Shaded:
+            return Mode::Shaded;
+        case render::DisplayMode::Wireframe:
+            return Mode::Wireframe;
+        case render::DisplayMode::Weights:
+            return Mode::WeightHeatmap;
+        case render::DisplayMode::Dominant:
+            return Mode::DominantJoint;
+        case render::DisplayMode::Influences:
+            return Mode::InfluenceCount;
+        case render::DisplayMode::WeightError:
+            return Mode::WeightError;
     }
     return std::nullopt;
 }
 
 bool parse(const QApplication& app, Options& options) {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Skinspect: inspect skinned animated characters."));
+    parser.setApplicationDescription(
+        QStringLiteral("Skinspect: inspect skinned animated characters."));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument("mesh", "Character mesh (.basemesh); its .skeleton is read from beside it.", "[MESH]");
-    parser.addPositionalArgument("animations", "Animations (.animation) for the character.", "[ANIM…]");
-    const QCommandLineOption mode("mode", "Display mode: shaded, wireframe, weights, dominant, influences, weight-error.", "mode");
+    parser.addPositionalArgument(
+        "mesh", "Character mesh (.basemesh); its .skeleton is read from beside it.", "[MESH]");
+    parser.addPositionalArgument("animations", "Animations (.animation) for the character.",
+                                 "[ANIM…]");
+    const QCommandLineOption mode(
+        "mode", "Display mode: shaded, wireframe, weights, dominant, influences, weight-error.",
+        "mode");
     const QCommandLineOption joint("joint", "Select a joint (name or index).", "joint");
     const QCommandLineOption vertex("vertex", "Pick a vertex (index).", "index");
-    const QCommandLineOption time("time", "Show this time (seconds) of the first clip, paused.", "seconds");
-    const QCommandLineOption backend("backend", "Skinning backend (see the Backend panel).", "name");
+    const QCommandLineOption time("time", "Show this time (seconds) of the first clip, paused.",
+                                  "seconds");
+    const QCommandLineOption backend("backend", "Skinning backend (see the Backend panel).",
+                                     "name");
     const QCommandLineOption noSkeleton("no-skeleton", "Hide the skeleton overlay.");
     const QCommandLineOption paused("paused", "Do not start playing.");
     const QCommandLineOption size("size", "Window size, e.g. 1280x800.", "WxH");
-    const QCommandLineOption grab("grab-window", "Save the whole window as PNG once loaded, then quit.", "file");
+    const QCommandLineOption grab("grab-window",
+                                  "Save the whole window as PNG once loaded, then quit.", "file");
     parser.addOptions({mode, joint, vertex, time, backend, noSkeleton, paused, size, grab});
     parser.process(app);
     options.files = parser.positionalArguments();
     if (parser.isSet(mode) && !(options.mode = parseMode(parser.value(mode)))) {
-        std::fprintf(stderr, "skinspect: unknown display mode '%s'\n", qPrintable(parser.value(mode)));
+        std::fprintf(stderr, "skinspect: unknown display mode '%s'\n",
+                     qPrintable(parser.value(mode)));
         return false;
     }
     options.joint = parser.value(joint);
@@ -118,7 +137,8 @@ void applyOptions(ui::MainWindow& window, const Options& options) {
     if (!options.joint.isEmpty() && session.character()) {
         bool isIndex = false;
         const int index = options.joint.toInt(&isIndex);
-        session.setSelectedJoint(isIndex ? index : session.character()->skeleton.findJoint(options.joint.toStdString()));
+        session.setSelectedJoint(
+            isIndex ? index : session.character()->skeleton.findJoint(options.joint.toStdString()));
     }
     if (options.vertex >= 0) session.setSelectedVertex(options.vertex);
     if (options.time) session.setTime(*options.time);
@@ -156,12 +176,14 @@ int main(int argc, char** argv) {
     QStringList files = options.files;
     if (files.isEmpty() && !data.isEmpty()) files = defaultFiles(data);
     if (!files.isEmpty()) {
-        QObject::connect(window.session(), &ui::Session::loadSucceeded, &window,
-                         [&window, options] { applyOptions(window, options); }, Qt::SingleShotConnection);
+        QObject::connect(
+            window.session(), &ui::Session::loadSucceeded, &window,
+            [&window, options] { applyOptions(window, options); }, Qt::SingleShotConnection);
         window.openFiles(files);
     } else {
-        window.statusBar()->showMessage(QObject::tr("The shipped character (data_skinning/) was not found: "
-                                                    "open a .basemesh with File ▸ Open Character…"));
+        window.statusBar()->showMessage(
+            QObject::tr("The shipped character (data_skinning/) was not found: "
+                        "open a .basemesh with File ▸ Open Character…"));
     }
     window.show();
     if (!options.grabPath.isEmpty()) {

@@ -21,8 +21,12 @@ bool finite(const glm::vec3& v) {
 bool finite(const glm::quat& q) {
     return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w);
 }
-bool finite(const glm::dvec3& v) { return std::isfinite(v.x + v.y + v.z); }
-bool finite(const glm::dquat& q) { return std::isfinite(q.x + q.y + q.z + q.w); }
+bool finite(const glm::dvec3& v) {
+    return std::isfinite(v.x + v.y + v.z);
+}
+bool finite(const glm::dquat& q) {
+    return std::isfinite(q.x + q.y + q.z + q.w);
+}
 
 std::string where(int frame, size_t joint) {
     return "frame " + std::to_string(frame) + ", joint " + std::to_string(joint) + ": ";
@@ -89,8 +93,8 @@ bool checkTimes(const Channel<V>& c, const std::string& at, Report& report,
         const double t = c.times[k];
         if (!std::isfinite(t) || t < 0.0 || (k > 0 && !(t > c.times[k - 1]))) {
             char text[96];
-            std::snprintf(text, sizeof text, "key %zu: time %.9g is not finite, >= 0 and increasing",
-                          k, t);
+            std::snprintf(text, sizeof text,
+                          "key %zu: time %.9g is not finite, >= 0 and increasing", k, t);
             report.error(file, 0, at + text);
             return false;
         }
@@ -126,7 +130,8 @@ bool checkNode(ClipNode& n, size_t index, const std::string& clip, ChannelFixes&
                Report& report, const std::string& file) {
     const std::string at = channelWhere(clip, index, n, "node");
     if (n.parent < -1 || n.parent >= static_cast<int>(index)) {
-        report.error(file, 0, at + "parent " + std::to_string(n.parent) + " is not an earlier node");
+        report.error(file, 0,
+                     at + "parent " + std::to_string(n.parent) + " is not an earlier node");
         return false;
     }
     if (!finite(n.rest.translation) || !finite(n.rest.rotation) || !finite(n.rest.scale) ||
@@ -146,7 +151,8 @@ bool checkNode(ClipNode& n, size_t index, const std::string& clip, ChannelFixes&
         return false;
     for (const glm::dvec3& s : n.scale.values)
         if (s.x == 0.0 || s.y == 0.0 || s.z == 0.0) {
-            if (fixes.zeroScales++ == 0) fixes.firstZeroScale = n.name.empty() ? std::to_string(index) : n.name;
+            if (fixes.zeroScales++ == 0)
+                fixes.firstZeroScale = n.name.empty() ? std::to_string(index) : n.name;
         }
     return true;
 }
@@ -182,9 +188,11 @@ std::vector<double> unionOfKeyTimes(const std::vector<ClipNode>& nodes) {
 }  // namespace
 
 std::optional<Animation> buildClip(RawClip raw, Report& report, const std::string& file) {
-    internal::sanitizeName(raw.name, "clip '" + internal::replaceInvalidUtf8(raw.name) + "'", report, file);
+    internal::sanitizeName(raw.name, "clip '" + internal::replaceInvalidUtf8(raw.name) + "'",
+                           report, file);
     for (size_t i = 0; i < raw.nodes.size(); ++i)
-        internal::sanitizeName(raw.nodes[i].name, "clip '" + raw.name + "', node " + std::to_string(i), report, file);
+        internal::sanitizeName(raw.nodes[i].name,
+                               "clip '" + raw.name + "', node " + std::to_string(i), report, file);
     const std::string at = "clip '" + raw.name + "': ";
     if (raw.nodes.empty() || raw.jointNodes.empty()) {
         report.error(file, 0, at + "no node or no joint");
@@ -195,29 +203,35 @@ std::optional<Animation> buildClip(RawClip raw, Report& report, const std::strin
         if (!checkNode(raw.nodes[i], i, raw.name, fixes, report, file)) return std::nullopt;
     for (size_t j = 0; j < raw.jointNodes.size(); ++j)
         if (raw.jointNodes[j] < 0 || raw.jointNodes[j] >= static_cast<int>(raw.nodes.size())) {
-            report.error(file, 0, at + "joint " + std::to_string(j) + " names node " +
-                                      std::to_string(raw.jointNodes[j]) + ", which is not in the clip");
+            report.error(file, 0,
+                         at + "joint " + std::to_string(j) + " names node " +
+                             std::to_string(raw.jointNodes[j]) + ", which is not in the clip");
             return std::nullopt;
         }
     std::vector<double> keys = unionOfKeyTimes(raw.nodes);
     if (!std::isfinite(raw.duration) || raw.duration < 0.0 || raw.duration + 1e-9 < keys.back()) {
         char text[128];
-        std::snprintf(text, sizeof text, "duration %.9g s is not finite or ends before the last key (%.9g s)",
+        std::snprintf(text, sizeof text,
+                      "duration %.9g s is not finite or ends before the last key (%.9g s)",
                       raw.duration, keys.back());
         report.error(file, 0, at + text);
         return std::nullopt;
     }
     if (!std::isfinite(raw.keyRate) || raw.keyRate < 0.0f) {
-        report.error(file, 0, at + "key rate " + std::to_string(raw.keyRate) + " is not finite and >= 0");
+        report.error(file, 0,
+                     at + "key rate " + std::to_string(raw.keyRate) + " is not finite and >= 0");
         return std::nullopt;
     }
     if (fixes.normalisedRotations > 0)
-        report.warning(file, 0, at + std::to_string(fixes.normalisedRotations) +
-                                    " non-unit rotation keys were normalised");
+        report.warning(file, 0,
+                       at + std::to_string(fixes.normalisedRotations) +
+                           " non-unit rotation keys were normalised");
     if (fixes.zeroScales > 0)
-        report.warning(file, 0, at + std::to_string(fixes.zeroScales) +
-                                    " scale keys have a zero component (the joint collapses); first on node '" +
-                                    fixes.firstZeroScale + "'");
+        report.warning(
+            file, 0,
+            at + std::to_string(fixes.zeroScales) +
+                " scale keys have a zero component (the joint collapses); first on node '" +
+                fixes.firstZeroScale + "'");
     Animation a;
     a.m_name = std::move(raw.name);
     a.m_duration = std::max(raw.duration, keys.back());
@@ -226,7 +240,8 @@ std::optional<Animation> buildClip(RawClip raw, Report& report, const std::strin
     a.m_hasScale = anyScale(raw.nodes);
     a.m_keyRate = raw.keyRate;
     if (a.m_keyRate <= 0.0f) {  // from the keys: their count over the duration
-        a.m_keyRate = a.m_duration > 0.0 ? float((double(keys.size()) - 1.0) / a.m_duration) : kDefaultKeyRate;
+        a.m_keyRate = a.m_duration > 0.0 ? float((double(keys.size()) - 1.0) / a.m_duration)
+                                         : kDefaultKeyRate;
         if (!(a.m_keyRate > 0.0f)) a.m_keyRate = kDefaultKeyRate;
     }
     a.m_nodes = std::move(raw.nodes);
@@ -244,8 +259,10 @@ std::vector<int> parentsFirst(std::span<const int> parents, int jointCount) {
     std::vector<int> order, stack;
     for (int j = jointCount - 1; j >= 0; --j) {
         const int p = parents.empty() ? -1 : parents[static_cast<size_t>(j)];
-        if (p < 0) stack.push_back(j);
-        else children[static_cast<size_t>(p)].push_back(j);
+        if (p < 0)
+            stack.push_back(j);
+        else
+            children[static_cast<size_t>(p)].push_back(j);
     }
     while (!stack.empty()) {
         const int j = stack.back();
@@ -257,7 +274,9 @@ std::vector<int> parentsFirst(std::span<const int> parents, int jointCount) {
     return order;
 }
 
-glm::dquat toD(const glm::quat& q) { return glm::dquat(q.w, q.x, q.y, q.z); }
+glm::dquat toD(const glm::quat& q) {
+    return glm::dquat(q.w, q.x, q.y, q.z);
+}
 
 // inverse(world(parent)) * world(j) for rigid world transforms, in double. The parent's
 // orientation is normalised for the rotation of positions (as forward kinematics does) and
@@ -290,7 +309,8 @@ std::optional<Animation> buildAnimation(RawAnimation raw, std::span<const int> p
         report.error(file, 0, "animation has zero joints");
         return std::nullopt;
     }
-    internal::sanitizeName(raw.name, "clip '" + internal::replaceInvalidUtf8(raw.name) + "'", report, file);
+    internal::sanitizeName(raw.name, "clip '" + internal::replaceInvalidUtf8(raw.name) + "'",
+                           report, file);
     SKIN_ASSERT(parents.empty() || parents.size() == static_cast<size_t>(jointCount),
                 "core::buildAnimation(): parents do not match the joint count");
     int normalised = 0;
@@ -337,7 +357,8 @@ std::optional<Animation> buildAnimation(RawAnimation raw, std::span<const int> p
 }
 
 double Animation::keyTime(int frame) const {
-    SKIN_ASSERT(frame >= 0 && frame < frameCount(), "core::Animation::keyTime(): frame out of range");
+    SKIN_ASSERT(frame >= 0 && frame < frameCount(),
+                "core::Animation::keyTime(): frame out of range");
     return m_keyTimes[static_cast<size_t>(frame)];
 }
 
@@ -361,7 +382,8 @@ RawAnimation Animation::toRaw() const {
 }
 
 RawAnimation resampleToWorldKeys(const Animation& animation, float rate) {
-    SKIN_ASSERT(rate > 0.0f && std::isfinite(rate), "core::resampleToWorldKeys(): rate must be > 0");
+    SKIN_ASSERT(rate > 0.0f && std::isfinite(rate),
+                "core::resampleToWorldKeys(): rate must be > 0");
     RawAnimation raw{animation.name(), rate, {}};
     const double end = animation.duration(false);
     // Frames up to and including the last key; a duration within 1e-6 of a frame ends on it.

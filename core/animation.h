@@ -65,8 +65,8 @@ struct ClipNode {
 
 struct RawClip {
     std::string name;
-    double duration = 0.0;   // seconds; >= the last key time
-    float keyRate = 0.0f;    // the file's key rate (timeline steps, export); 0: from the keys
+    double duration = 0.0;        // seconds; >= the last key time
+    float keyRate = 0.0f;         // the file's key rate (timeline steps, export); 0: from the keys
     double ticksPerSecond = 0.0;  // as the file says (information only)
     std::vector<ClipNode> nodes;
     std::vector<int> jointNodes;  // per skeleton joint, the node that drives it

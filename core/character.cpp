@@ -4,9 +4,9 @@
 
 #include "core/animation.h"
 #include "core/bind_pose_fit.h"
+#include "core/internal/utf8.h"
 #include "core/io/basemesh_io.h"
 #include "core/io/skeleton_io.h"
-#include "core/internal/utf8.h"
 #include "core/skinning/reference_skinning.h"
 
 namespace core {
@@ -72,7 +72,8 @@ float bindResidual(const Character& character) {
     referenceSkinLbs(character.mesh, character.bindPose, skinned);
     double worst = 0.0;
     for (size_t v = 0; v < skinned.size(); ++v)
-        worst = std::max(worst, glm::length(skinned[v] - glm::dvec3(character.mesh.positions()[v])));
+        worst =
+            std::max(worst, glm::length(skinned[v] - glm::dvec3(character.mesh.positions()[v])));
     return static_cast<float>(worst);
 }
 
@@ -80,10 +81,12 @@ bool checkAnimationFits(const Character& character, const Animation& animation,
                         const std::string& file, Report& report) {
     if (animation.jointCount() == character.skeleton.jointCount()) return true;
     std::string message = "animation '" + animation.name() + "' has " +
-                          std::to_string(animation.jointCount()) + " joints per frame, the character '" +
-                          character.name + "' has " + std::to_string(character.skeleton.jointCount());
+                          std::to_string(animation.jointCount()) +
+                          " joints per frame, the character '" + character.name + "' has " +
+                          std::to_string(character.skeleton.jointCount());
     if (character.skeleton.isFlat())
-        message += " (no .skeleton beside the mesh: its joint count comes from the largest joint index)";
+        message +=
+            " (no .skeleton beside the mesh: its joint count comes from the largest joint index)";
     report.error(file, 0, message);
     return false;
 }

@@ -34,7 +34,10 @@ Bounds clipBounds(const Character& character, const Animation& clip, int maxKeys
     const int samples = std::min(frames, maxKeys);
     bool first = true;
     for (int s = 0; s < samples; ++s) {
-        const int key = samples == 1 ? 0 : static_cast<int>((static_cast<long long>(s) * (frames - 1)) / (samples - 1));
+        const int key =
+            samples == 1
+                ? 0
+                : static_cast<int>((static_cast<long long>(s) * (frames - 1)) / (samples - 1));
         if (!cpu->skin(clip.key(key), positions, {})) continue;
         for (const glm::vec3& p : positions) {
             b.min = first ? p : glm::min(b.min, p);

@@ -10,8 +10,8 @@
 #include <cmath>
 
 #include "core/assert.h"
-#include "core/quaternion.h"
 #include "core/internal/clip_evaluation.h"
+#include "core/quaternion.h"
 #include "core/skinning/skinning_math.h"
 
 namespace core {
@@ -144,9 +144,11 @@ KeyInterval clipKeyIntervalAt(const Animation& animation, double t, bool looping
         k.current = k.next = last;
         return k;
     }
-    k.current = static_cast<int>(std::upper_bound(times.begin(), times.end(), time) - times.begin()) - 1;
+    k.current =
+        static_cast<int>(std::upper_bound(times.begin(), times.end(), time) - times.begin()) - 1;
     k.next = k.current + 1;
-    const double ratio = (time - times[size_t(k.current)]) / (times[size_t(k.next)] - times[size_t(k.current)]);
+    const double ratio =
+        (time - times[size_t(k.current)]) / (times[size_t(k.next)] - times[size_t(k.current)]);
     if (ratio > 1.0 - kRatioSnap) {
         k.current = k.next;
         k.next = std::min(k.current + 1, last);
@@ -203,8 +205,9 @@ LocalTransform relativeToParent(const Pose& p, int j, int parent, glm::dmat3& lo
     const glm::dquat r = glm::inverse(qp) * q;
     const glm::dmat3 rm = glm::mat3_cast(glm::normalize(r));
     localScale = glm::inverse(glm::transpose(rm) * sp * rm) * sj;
-    const glm::dvec3 offset = glm::inverse(sp) * rotateDouble(glm::conjugate(glm::normalize(qp)),
-                                                              x - glm::dvec3(p.positions[size_t(parent)]));
+    const glm::dvec3 offset =
+        glm::inverse(sp) * rotateDouble(glm::conjugate(glm::normalize(qp)),
+                                        x - glm::dvec3(p.positions[size_t(parent)]));
     return {offset, r, glm::dvec3(1.0)};
 }
 
@@ -233,8 +236,10 @@ void blendPoses(std::span<const int> parents, std::span<const int> order, const 
     orientation.resize(n);
     scale.resize(n);
     out.resize(static_cast<int>(n));
-    if (scaled) out.scales.resize(n);
-    else out.scales.clear();
+    if (scaled)
+        out.scales.resize(n);
+    else
+        out.scales.clear();
     for (int j : order) {
         const int parent = parents[size_t(j)];
         glm::dmat3 sa, sb;
@@ -242,7 +247,8 @@ void blendPoses(std::span<const int> parents, std::span<const int> order, const 
         const LocalTransform lb = relativeToParent(b, j, parent, sb);
         glm::dquat qb = lb.rotation;
         if (glm::dot(la.rotation, qb) < 0.0) qb = -qb;
-        const glm::dquat r = glm::normalize(glm::slerp(glm::normalize(la.rotation), glm::normalize(qb), w));
+        const glm::dquat r =
+            glm::normalize(glm::slerp(glm::normalize(la.rotation), glm::normalize(qb), w));
         const glm::dvec3 t = (1.0 - w) * la.translation + w * lb.translation;
         const glm::dmat3 s = (1.0 - w) * sa + w * sb;
         const auto i = size_t(j);
@@ -268,7 +274,9 @@ void blendPoses(std::span<const int> parents, std::span<const int> order, const 
 
 namespace {
 
-double sanitizeDuration(double d) { return std::isfinite(d) && d > 0.0 ? d : 0.0; }
+double sanitizeDuration(double d) {
+    return std::isfinite(d) && d > 0.0 ? d : 0.0;
+}
 
 }  // namespace
 
@@ -288,8 +296,8 @@ void Playback::advance(double wallTime) {
     m_lastWall = wallTime;
     m_time = clipTimeAt(wallTime);
     if (!m_playing || m_looping) return;
-    const bool atEnd = (m_speed > 0.0 && m_time >= m_onceDuration) ||
-                       (m_speed < 0.0 && m_time <= 0.0);
+    const bool atEnd =
+        (m_speed > 0.0 && m_time >= m_onceDuration) || (m_speed < 0.0 && m_time <= 0.0);
     if (atEnd) {
         // Stopping is a state change: anchor on the end itself, which every caller reaches
         // identically however often update() ran, so later results stay deterministic.

@@ -22,8 +22,12 @@
 namespace import {
 namespace {
 
-aiVector3D toAi(const glm::vec3& v) { return {v.x, v.y, v.z}; }
-aiQuaternion toAi(const glm::quat& q) { return {q.w, q.x, q.y, q.z}; }
+aiVector3D toAi(const glm::vec3& v) {
+    return {v.x, v.y, v.z};
+}
+aiQuaternion toAi(const glm::quat& q) {
+    return {q.w, q.x, q.y, q.z};
+}
 
 // A rigid transform (position, orientation) as an Assimp matrix.
 aiMatrix4x4 matrixOf(const glm::vec3& p, const glm::quat& q) {
@@ -31,7 +35,8 @@ aiMatrix4x4 matrixOf(const glm::vec3& p, const glm::quat& q) {
 }
 
 // The local (parent-relative) transform of each joint of a world pose.
-void localOf(const core::Skeleton& skeleton, const core::Pose& world, int joint, glm::vec3& p, glm::quat& q) {
+void localOf(const core::Skeleton& skeleton, const core::Pose& world, int joint, glm::vec3& p,
+             glm::quat& q) {
     const int parent = skeleton.parent(joint);
     const glm::vec3 wp = world.positions[size_t(joint)];
     const glm::quat wq = glm::normalize(world.orientations[size_t(joint)]);
@@ -101,17 +106,20 @@ void buildBones(const core::Character& c, aiMesh& mesh, Truncation& truncation) 
         kept.clear();
         for (const core::Influence& in : m.influences(v))
             if (in.weight > 0.0f) kept.push_back(in);
-        std::stable_sort(kept.begin(), kept.end(),
-                         [](const core::Influence& a, const core::Influence& b) { return a.weight > b.weight; });
+        std::stable_sort(
+            kept.begin(), kept.end(),
+            [](const core::Influence& a, const core::Influence& b) { return a.weight > b.weight; });
         float sum = 0.0f;
         if (kept.size() > size_t(kGltfInfluences)) {
             ++truncation.vertices;
-            truncation.largestDropped = std::max(truncation.largestDropped, kept[kGltfInfluences].weight);
+            truncation.largestDropped =
+                std::max(truncation.largestDropped, kept[kGltfInfluences].weight);
             kept.resize(kGltfInfluences);
             for (const core::Influence& in : kept) sum += in.weight;
         }
         for (const core::Influence& in : kept)
-            weights[in.joint].push_back(aiVertexWeight(unsigned(v), sum > 0.0f ? in.weight / sum : in.weight));
+            weights[in.joint].push_back(
+                aiVertexWeight(unsigned(v), sum > 0.0f ? in.weight / sum : in.weight));
     }
     mesh.mNumBones = unsigned(joints);
     mesh.mBones = new aiBone*[size_t(joints)];
@@ -145,7 +153,8 @@ aiMesh* buildMesh(const core::Character& c, Truncation& truncation) {
     if (!m.uvs().empty()) {
         mesh->mNumUVComponents[0] = 2;
         mesh->mTextureCoords[0] = new aiVector3D[n];
-        for (unsigned v = 0; v < n; ++v) mesh->mTextureCoords[0][v] = aiVector3D(m.uvs()[v].x, m.uvs()[v].y, 0.0f);
+        for (unsigned v = 0; v < n; ++v)
+            mesh->mTextureCoords[0][v] = aiVector3D(m.uvs()[v].x, m.uvs()[v].y, 0.0f);
     }
     const std::span<const std::uint32_t> tris = m.triangles();
     mesh->mNumFaces = unsigned(tris.size() / 3);
@@ -161,7 +170,8 @@ aiMesh* buildMesh(const core::Character& c, Truncation& truncation) {
 // A clip as node channels: its world poses at its key rate (Animation::toRaw(): a seed
 // clip's own keys, a file's channels sampled on the grid), then per joint one translation
 // and one rotation key per frame.
-aiAnimation* buildAnimation(const core::Skeleton& s, const core::Animation& clip, const std::string& name) {
+aiAnimation* buildAnimation(const core::Skeleton& s, const core::Animation& clip,
+                            const std::string& name) {
     const core::RawAnimation keys = clip.toRaw();
     auto* anim = new aiAnimation;
     anim->mName = aiString(name);
@@ -197,27 +207,30 @@ std::string placeholderName(size_t clip) {
     return "#skinspect-clip-" + std::to_string(clip) + "#";
 }
 
-std::unique_ptr<aiScene> buildScene(const core::Character& c, std::span<const core::Animation* const> clips,
+std::unique_ptr<aiScene> buildScene(const core::Character& c,
+                                    std::span<const core::Animation* const> clips,
                                     Truncation& truncation) {
     auto scene = std::make_unique<aiScene>();
     scene->mRootNode = buildNodes(c);
     scene->mNumMeshes = 1;
-    scene->mMeshes = new aiMesh*[1]{buildMesh(c, truncation)};
+    scene->mMeshes = new aiMesh* [1] { buildMesh(c, truncation) };
     scene->mNumMaterials = 1;
-    scene->mMaterials = new aiMaterial*[1]{new aiMaterial};
+    scene->mMaterials = new aiMaterial* [1] { new aiMaterial };
     const aiString materialName("skin");
     scene->mMaterials[0]->AddProperty(&materialName, AI_MATKEY_NAME);
     if (!clips.empty()) {
         scene->mNumAnimations = unsigned(clips.size());
         scene->mAnimations = new aiAnimation*[clips.size()];
-        for (size_t i = 0; i < clips.size(); ++i) scene->mAnimations[i] = buildAnimation(c.skeleton, *clips[i], placeholderName(i));
+        for (size_t i = 0; i < clips.size(); ++i)
+            scene->mAnimations[i] = buildAnimation(c.skeleton, *clips[i], placeholderName(i));
     }
     return scene;
 }
 
 std::string lowerExtension(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char ch) { return char(std::tolower(ch)); });
     return ext;
 }
 
@@ -229,7 +242,8 @@ std::string jsonString(const std::string& text) {
             out += ch;
         } else if (static_cast<unsigned char>(ch) < 0x20) {
             char escaped[8];
-            std::snprintf(escaped, sizeof escaped, "\\u%04x", unsigned(static_cast<unsigned char>(ch)));
+            std::snprintf(escaped, sizeof escaped, "\\u%04x",
+                          unsigned(static_cast<unsigned char>(ch)));
             out += escaped;
         } else {
             out += ch;
@@ -254,11 +268,14 @@ std::uint32_t readU32(const std::string& bytes, size_t at) {
     std::memcpy(&v, bytes.data() + at, 4);
     return v;
 }
-void writeU32(std::string& bytes, size_t at, std::uint32_t v) { std::memcpy(bytes.data() + at, &v, 4); }
+void writeU32(std::string& bytes, size_t at, std::uint32_t v) {
+    std::memcpy(bytes.data() + at, &v, 4);
+}
 
 // The clip names put into the exported bytes: the JSON itself (.gltf) or the JSON chunk of
 // a .glb (header 12 bytes, then chunk length, type, data padded with spaces to 4 bytes).
-bool renameClipsInBytes(std::string& bytes, bool binary, std::span<const core::Animation* const> clips) {
+bool renameClipsInBytes(std::string& bytes, bool binary,
+                        std::span<const core::Animation* const> clips) {
     if (!binary) return renameClips(bytes, clips);
     if (bytes.size() < 20 || readU32(bytes, 0) != 0x46546C67u) return false;  // "glTF"
     const std::uint32_t jsonLength = readU32(bytes, 12);
@@ -304,8 +321,9 @@ bool exportGltf(const std::filesystem::path& path, const core::Character& charac
 bool exportGltf(const std::filesystem::path& path, const core::Character& character,
                 std::span<const core::Animation* const> clips, core::Report& report) {
     for (const core::Animation* clip : clips)
-        SKIN_ASSERT(clip && clip->jointCount() == character.skeleton.jointCount(),
-                    "import::exportGltf(): a clip is null or its joint count is not the character's");
+        SKIN_ASSERT(
+            clip && clip->jointCount() == character.skeleton.jointCount(),
+            "import::exportGltf(): a clip is null or its joint count is not the character's");
     Truncation truncation;
     const std::unique_ptr<aiScene> scene = buildScene(character, clips, truncation);
     const bool binary = lowerExtension(path) == ".glb";
@@ -316,13 +334,16 @@ bool exportGltf(const std::filesystem::path& path, const core::Character& charac
     TemporaryFolder staging{core::io::temporaryPathBeside(path)};
     std::error_code ec;
     if (staging.path.empty() || !std::filesystem::create_directory(staging.path, ec)) {
-        report.error(file, 0, "cannot create a temporary folder beside it: " + core::io::osReason(ec.value()));
+        report.error(
+            file, 0,
+            "cannot create a temporary folder beside it: " + core::io::osReason(ec.value()));
         staging.path.clear();
         return false;
     }
     const std::filesystem::path staged = staging.path / path.filename();
     Assimp::Exporter exporter;
-    if (exporter.Export(scene.get(), binary ? "glb2" : "gltf2", staged.string()) != aiReturn_SUCCESS) {
+    if (exporter.Export(scene.get(), binary ? "glb2" : "gltf2", staged.string()) !=
+        aiReturn_SUCCESS) {
         report.error(file, 0, std::string("Assimp cannot export it: ") + exporter.GetErrorString());
         return false;
     }
@@ -335,16 +356,20 @@ bool exportGltf(const std::filesystem::path& path, const core::Character& charac
     // a full disk fails there. The renames that follow stay on one file system.
     if (!core::io::writeFileAtomically(staged, bytes, report)) return false;
     const std::filesystem::path buffer = std::filesystem::path(staged).replace_extension(".bin");
-    const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+    const std::filesystem::path dir =
+        path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
     if (!binary && std::filesystem::exists(buffer, ec) &&
         !core::io::replaceFile(buffer, dir / buffer.filename(), report))
         return false;
     if (!core::io::replaceFile(staged, path, report)) return false;
     if (truncation.vertices > 0)
         report.warning(file, 0,
-                       std::to_string(truncation.vertices) + " vertices have more than 4 influences, which glTF "
-                       "export keeps (JOINTS_0/WEIGHTS_0 only): the 4 largest kept, renormalised; largest weight "
-                       "dropped " + std::to_string(truncation.largestDropped));
+                       std::to_string(truncation.vertices) +
+                           " vertices have more than 4 influences, which glTF "
+                           "export keeps (JOINTS_0/WEIGHTS_0 only): the 4 largest kept, "
+                           "renormalised; largest weight "
+                           "dropped " +
+                           std::to_string(truncation.largestDropped));
     return true;
 }
 

@@ -400,8 +400,8 @@ std::optional<ImportedScene> importScene(const std::filesystem::path& path,
         std::string why;
         if (const auto r = internal::yUpRotation(out, why)) {
             if (!internal::rotateScene(result, *r, report, file)) return std::nullopt;
-            out.axisNote = why + ": rotated to Y up (" + (out.upAxisSign.value_or(1) < 0 ? "+" : "-") +
-                           "90 degrees about X)";
+            out.axisNote = why + ": rotated to Y up (" +
+                           (out.upAxisSign.value_or(1) < 0 ? "+" : "-") + "90 degrees about X)";
         }
     }
     if (options.progress) options.progress(1.0f);  // also for files without clips

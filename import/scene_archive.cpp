@@ -27,7 +27,10 @@ public:
         } else if constexpr (requires { v.has_value(); }) {
             (*this)(v.has_value());
             if (v) (*this)(*v);
-        } else if constexpr (requires { v.data(); v.size(); }) {
+        } else if constexpr (requires {
+                                 v.data();
+                                 v.size();
+                             }) {
             count(v.size());
             if constexpr (std::is_trivially_copyable_v<typename T::value_type>)
                 m_out.write(reinterpret_cast<const char*>(v.data()),
@@ -60,11 +63,17 @@ public:
             std::string s;
             (*this)(s);
             v = s;
-        } else if constexpr (requires { v.has_value(); v.emplace(); }) {
+        } else if constexpr (requires {
+                                 v.has_value();
+                                 v.emplace();
+                             }) {
             bool has = false;
             (*this)(has);
             if (has) (*this)(v.emplace());
-        } else if constexpr (requires { v.data(); v.resize(1); }) {
+        } else if constexpr (requires {
+                                 v.data();
+                                 v.resize(1);
+                             }) {
             using E = typename T::value_type;
             v.resize(count(std::is_trivially_copyable_v<E> ? sizeof(E) : 1));
             if constexpr (std::is_trivially_copyable_v<typename T::value_type>)
@@ -186,7 +195,8 @@ RawScene toRaw(const ImportedScene& scene) {
         raw.mesh = scene.character->mesh.toRaw();
         raw.bindPose = scene.character->bindPose;
     }
-    if (scene.animationSkeleton.jointCount() > 0) raw.animationSkeleton = scene.animationSkeleton.toRaw();
+    if (scene.animationSkeleton.jointCount() > 0)
+        raw.animationSkeleton = scene.animationSkeleton.toRaw();
     raw.animationRestPose = scene.animationRestPose;
     for (const core::Animation& clip : scene.clips) raw.clips.push_back(clip.toRawClip());
     raw.texture = scene.texture;
@@ -224,15 +234,17 @@ std::optional<ImportedScene> fromRaw(RawScene raw, core::Report& scratch) {
         std::optional<core::Skeleton> skeleton = core::buildSkeleton(raw.skeleton, scratch);
         if (!skeleton) return std::nullopt;
         const int joints = skeleton->jointCount();
-        std::optional<core::SkinnedMesh> mesh = core::buildMesh(std::move(raw.mesh), joints, scratch);
+        std::optional<core::SkinnedMesh> mesh =
+            core::buildMesh(std::move(raw.mesh), joints, scratch);
         if (!mesh) return std::nullopt;
-        scene.character = core::buildCharacter(std::move(raw.name), std::move(*skeleton), std::move(*mesh),
-                                               std::move(raw.bindPose), scratch);
+        scene.character = core::buildCharacter(std::move(raw.name), std::move(*skeleton),
+                                               std::move(*mesh), std::move(raw.bindPose), scratch);
         if (!scene.character) return std::nullopt;
         scene.character->bindPoseSource = core::BindPoseSource::Imported;
     }
     if (!raw.animationSkeleton.names.empty()) {
-        std::optional<core::Skeleton> skeleton = core::buildSkeleton(raw.animationSkeleton, scratch);
+        std::optional<core::Skeleton> skeleton =
+            core::buildSkeleton(raw.animationSkeleton, scratch);
         if (!skeleton) return std::nullopt;
         scene.animationSkeleton = std::move(*skeleton);
     }
@@ -271,8 +283,7 @@ bool writeSceneArchive(const std::filesystem::path& path, const ImportedScene* s
 }
 
 std::optional<ImportedScene> readSceneArchive(const std::filesystem::path& path,
-                                              const std::string& sourceFile,
-                                              core::Report& report) {
+                                              const std::string& sourceFile, core::Report& report) {
     std::ifstream in(path, std::ios::binary);
     std::error_code ec;
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
@@ -288,7 +299,8 @@ std::optional<ImportedScene> readSceneArchive(const std::filesystem::path& path,
         r(end);
     }
     if (!r.ok() || end != kMagic) {
-        report.error(sourceFile, 0, "the import worker's result is incomplete or of another version");
+        report.error(sourceFile, 0,
+                     "the import worker's result is incomplete or of another version");
         return std::nullopt;
     }
     core::Report scratch;
@@ -296,7 +308,8 @@ std::optional<ImportedScene> readSceneArchive(const std::filesystem::path& path,
     if (hasScene) {
         scene = fromRaw(std::move(raw), scratch);
         if (!scene) {
-            report.error(sourceFile, 0, "the import worker's result is damaged: " + scratch.firstError());
+            report.error(sourceFile, 0,
+                         "the import worker's result is damaged: " + scratch.firstError());
             return std::nullopt;
         }
     }

@@ -28,7 +28,6 @@ bool writeSceneArchive(const std::filesystem::path& path, const ImportedScene* s
 // when it holds none (the import failed: its errors are in `report`) or the file is not a
 // complete archive of this version (an error naming `sourceFile`, the imported file).
 std::optional<ImportedScene> readSceneArchive(const std::filesystem::path& path,
-                                              const std::string& sourceFile,
-                                              core::Report& report);
+                                              const std::string& sourceFile, core::Report& report);
 
 }  // namespace import

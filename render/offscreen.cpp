@@ -6,8 +6,8 @@
 #include <QGuiApplication>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
-#include <QOpenGLFunctions>
 #include <QOpenGLFramebufferObject>
+#include <QOpenGLFunctions>
 #include <vector>
 
 #include "core/skinning/seed_form.h"
@@ -58,8 +58,9 @@ bool renderFrames(Renderer& renderer, const core::Pose& pose, const RenderOption
     }
     if (options.stats) {
         const double n = frames;
-        *options.stats = {sum.skinMs / n, sum.uploadMs / n, sum.drawMs / n,
-                          sum.gpuMs < 0 ? -1.0 : sum.gpuMs / n, sum.frameMs / n, frames};
+        *options.stats = {sum.skinMs / n,  sum.uploadMs / n,
+                          sum.drawMs / n,  sum.gpuMs < 0 ? -1.0 : sum.gpuMs / n,
+                          sum.frameMs / n, frames};
     }
     return true;
 }
@@ -76,7 +77,10 @@ bool renderInCurrentContext(const core::Character& character, const core::Pose& 
         fbo = std::make_unique<QOpenGLFramebufferObject>(size, format);
     }
     if (!fbo->isValid() || !fbo->bind()) {
-        if (error) *error = QStringLiteral("cannot create a %1x%2 framebuffer").arg(size.width()).arg(size.height());
+        if (error)
+            *error = QStringLiteral("cannot create a %1x%2 framebuffer")
+                         .arg(size.width())
+                         .arg(size.height());
         return false;
     }
     Renderer renderer;
@@ -88,8 +92,9 @@ bool renderInCurrentContext(const core::Character& character, const core::Pose& 
     if (!ready) return false;
     renderer.resize(size.width(), size.height());
     const float aspect = static_cast<float>(size.width()) / static_cast<float>(size.height());
-    const OrbitCamera camera = options.camera ? *options.camera
-                                              : frameCharacter(character, pose, options.yawDeg, options.pitchDeg, aspect);
+    const OrbitCamera camera =
+        options.camera ? *options.camera
+                       : frameCharacter(character, pose, options.yawDeg, options.pitchDeg, aspect);
     if (!renderFrames(renderer, pose, options, camera, error)) return false;
     out = fbo->toImage(true).convertToFormat(QImage::Format_RGB32);  // resolves MSAA
     fbo->release();
@@ -116,17 +121,25 @@ bool OffscreenContext::create(QString* error) {
     m_context = std::make_unique<QOpenGLContext>();
     m_context->setFormat(requestedFormat());
     QString why;
-    if (!m_surface->isValid()) why = QStringLiteral("the platform '%1' gives no offscreen surface").arg(QGuiApplication::platformName());
-    else if (!m_context->create()) why = QStringLiteral("the platform '%1' has no OpenGL").arg(QGuiApplication::platformName());
-    else if (!m_context->makeCurrent(m_surface.get())) why = QStringLiteral("cannot make the context current");
-    else if (!internal::hasCurrentContext()) why = QStringLiteral("got %1 only").arg(description());
+    if (!m_surface->isValid())
+        why = QStringLiteral("the platform '%1' gives no offscreen surface")
+                  .arg(QGuiApplication::platformName());
+    else if (!m_context->create())
+        why =
+            QStringLiteral("the platform '%1' has no OpenGL").arg(QGuiApplication::platformName());
+    else if (!m_context->makeCurrent(m_surface.get()))
+        why = QStringLiteral("cannot make the context current");
+    else if (!internal::hasCurrentContext())
+        why = QStringLiteral("got %1 only").arg(description());
     if (why.isEmpty()) return true;
     if (error) *error = contextError(why);
     m_context.reset();
     return false;
 }
 
-bool OffscreenContext::makeCurrent() { return m_context && m_context->makeCurrent(m_surface.get()); }
+bool OffscreenContext::makeCurrent() {
+    return m_context && m_context->makeCurrent(m_surface.get());
+}
 
 void OffscreenContext::doneCurrent() {
     if (m_context) m_context->doneCurrent();
@@ -135,18 +148,21 @@ void OffscreenContext::doneCurrent() {
 QString OffscreenContext::description() const {
     if (!m_context) return QStringLiteral("no context");
     const QSurfaceFormat f = m_context->format();
-    QString text = QStringLiteral("OpenGL %1.%2%3").arg(f.majorVersion()).arg(f.minorVersion())
+    QString text = QStringLiteral("OpenGL %1.%2%3")
+                       .arg(f.majorVersion())
+                       .arg(f.minorVersion())
                        .arg(f.profile() == QSurfaceFormat::CoreProfile ? " core" : "");
     if (QOpenGLContext::currentContext() == m_context.get()) {
         auto* fn = m_context->functions();
-        text += QStringLiteral(", %1 %2").arg(reinterpret_cast<const char*>(fn->glGetString(GL_VENDOR)),
-                                               reinterpret_cast<const char*>(fn->glGetString(GL_RENDERER)));
+        text += QStringLiteral(", %1 %2").arg(
+            reinterpret_cast<const char*>(fn->glGetString(GL_VENDOR)),
+            reinterpret_cast<const char*>(fn->glGetString(GL_RENDERER)));
     }
     return text;
 }
 
-OrbitCamera frameCharacter(const core::Character& character, const core::Pose& pose,
-                           float yawDeg, float pitchDeg, float aspect) {
+OrbitCamera frameCharacter(const core::Character& character, const core::Pose& pose, float yawDeg,
+                           float pitchDeg, float aspect) {
     const size_t n = static_cast<size_t>(character.mesh.vertexCount());
     std::vector<glm::vec3> positions(n);
     core::Report report;
@@ -176,7 +192,8 @@ bool savePng(const QImage& image, const QString& path, QString* error) {
 
 bool renderToImage(const core::Character& character, const core::Pose& pose,
                    const RenderOptions& options, QImage& out, QString* error) {
-    if (internal::hasCurrentContext()) return renderInCurrentContext(character, pose, options, out, error);
+    if (internal::hasCurrentContext())
+        return renderInCurrentContext(character, pose, options, out, error);
     OffscreenContext context;
     if (!context.create(error)) return false;
     return renderInCurrentContext(character, pose, options, out, error);

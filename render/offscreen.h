@@ -42,8 +42,8 @@ private:
 
 // Frames the character as skinned for `pose` (CPU seed formula, so every backend gets the
 // same view) from yawDeg / pitchDeg.
-OrbitCamera frameCharacter(const core::Character& character, const core::Pose& pose,
-                           float yawDeg, float pitchDeg, float aspect);
+OrbitCamera frameCharacter(const core::Character& character, const core::Pose& pose, float yawDeg,
+                           float pitchDeg, float aspect);
 
 // Saves `image` as PNG to `path` through a temporary file renamed over it (QSaveFile), so
 // a failure leaves an existing file as it was. False with *error naming the path and the

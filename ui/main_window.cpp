@@ -95,8 +95,10 @@ void MainWindow::placeDocks() {
     // right, time along the bottom under the viewport only. Sizes come from the docks'
     // size hints, which QMainWindow uses for docks it adds.
     const std::pair<Qt::DockWidgetArea, QDockWidget*> placement[] = {
-        {Qt::LeftDockWidgetArea, m_skeletonDock}, {Qt::LeftDockWidgetArea, m_inspectorDock},
-        {Qt::RightDockWidgetArea, m_weightsDock}, {Qt::RightDockWidgetArea, m_backendDock},
+        {Qt::LeftDockWidgetArea, m_skeletonDock},
+        {Qt::LeftDockWidgetArea, m_inspectorDock},
+        {Qt::RightDockWidgetArea, m_weightsDock},
+        {Qt::RightDockWidgetArea, m_backendDock},
         {Qt::BottomDockWidgetArea, m_timelineDock}};
     for (const auto& [area, dock] : placement) {
         removeDockWidget(dock);
@@ -132,20 +134,24 @@ void MainWindow::createFileMenu() {
     QMenu* menu = menuBar()->addMenu(tr("&File"));
     QAction* open = menu->addAction(tr("&Open Character…"), this, &MainWindow::openCharacterDialog);
     open->setShortcut(QKeySequence::Open);
-    m_openAnimationAction = menu->addAction(tr("Open &Animation…"), this, &MainWindow::openAnimationDialog);
+    m_openAnimationAction =
+        menu->addAction(tr("Open &Animation…"), this, &MainWindow::openAnimationDialog);
     m_openAnimationAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
     QMenu* recentMenu = menu->addMenu(tr("Open &Recent"));
     m_recent = new RecentFiles(recentMenu, this);
-    connect(m_recent, &RecentFiles::fileTriggered, this, [this](const QString& path) { openFiles({path}); });
+    connect(m_recent, &RecentFiles::fileTriggered, this,
+            [this](const QString& path) { openFiles({path}); });
     m_reloadAction = menu->addAction(tr("Re&load"), m_session, &Session::reload);
     m_reloadAction->setShortcut(QKeySequence::Refresh);
     menu->addSeparator();
     m_exportAction = menu->addAction(tr("&Export Deformed Mesh…"), this, &MainWindow::exportDialog);
     m_exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
 #if SKIN_HAVE_IMPORT
-    m_exportGltfAction = menu->addAction(tr("Export Character as &glTF…"), this, &MainWindow::exportGltfDialog);
+    m_exportGltfAction =
+        menu->addAction(tr("Export Character as &glTF…"), this, &MainWindow::exportGltfDialog);
 #endif
-    m_screenshotAction = menu->addAction(tr("Save &Screenshot…"), this, &MainWindow::screenshotDialog);
+    m_screenshotAction =
+        menu->addAction(tr("Save &Screenshot…"), this, &MainWindow::screenshotDialog);
     m_screenshotAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
     menu->addSeparator();
     QAction* quit = menu->addAction(tr("&Quit"), this, &QWidget::close);
@@ -163,7 +169,8 @@ void MainWindow::createViewMenu() {
         action->setData(int(mode));
         action->setShortcut(QKeySequence(Qt::CTRL | key++));
         m_modeGroup->addAction(action);
-        connect(action, &QAction::triggered, this, [this, mode = mode] { m_session->setDisplayMode(mode); });
+        connect(action, &QAction::triggered, this,
+                [this, mode = mode] { m_session->setDisplayMode(mode); });
     }
     menu->addSeparator();
     m_skeletonAction = menu->addAction(tr("Show S&keleton"));
@@ -173,9 +180,10 @@ void MainWindow::createViewMenu() {
     m_frameAction = menu->addAction(tr("&Frame Character"), m_viewport, &ViewportWidget::frameAll);
     m_frameAction->setShortcut(QKeySequence(Qt::Key_F));
     menu->addSeparator();
-    for (QDockWidget* dock : {static_cast<QDockWidget*>(m_skeletonDock), static_cast<QDockWidget*>(m_inspectorDock),
-                              static_cast<QDockWidget*>(m_weightsDock), static_cast<QDockWidget*>(m_timelineDock),
-                              static_cast<QDockWidget*>(m_backendDock), static_cast<QDockWidget*>(m_benchmarkDock)})
+    for (QDockWidget* dock :
+         {static_cast<QDockWidget*>(m_skeletonDock), static_cast<QDockWidget*>(m_inspectorDock),
+          static_cast<QDockWidget*>(m_weightsDock), static_cast<QDockWidget*>(m_timelineDock),
+          static_cast<QDockWidget*>(m_backendDock), static_cast<QDockWidget*>(m_benchmarkDock)})
         menu->addAction(dock->toggleViewAction());
     // Shown from the menu, the benchmark gets room for its table and chart.
     connect(m_benchmarkDock->toggleViewAction(), &QAction::triggered, this, [this](bool shown) {
@@ -205,8 +213,10 @@ void MainWindow::createPlaybackMenu() {
 
 void MainWindow::createHelpMenu() {
     QMenu* menu = menuBar()->addMenu(tr("&Help"));
-    menu->addAction(tr("&Mouse and Keyboard"), this, &MainWindow::showControls)->setShortcut(QKeySequence::HelpContents);
-    menu->addAction(tr("&About Skinspect"), this, &MainWindow::showAbout)->setMenuRole(QAction::AboutRole);
+    menu->addAction(tr("&Mouse and Keyboard"), this, &MainWindow::showControls)
+        ->setShortcut(QKeySequence::HelpContents);
+    menu->addAction(tr("&About Skinspect"), this, &MainWindow::showAbout)
+        ->setMenuRole(QAction::AboutRole);
 }
 
 void MainWindow::createStatusBar() {
@@ -247,15 +257,19 @@ void MainWindow::connectSession() {
         statusBar()->showMessage(tr("Cancelling…"));
     });
     connect(m_session, &Session::importReportReady, this, &MainWindow::showImportReport);
-    connect(m_session, &Session::loadStarted, this, [this](const QString& what) { statusBar()->showMessage(what); });
+    connect(m_session, &Session::loadStarted, this,
+            [this](const QString& what) { statusBar()->showMessage(what); });
     connect(m_session, &Session::backendNoticeChanged, this, [this](const QString& notice) {
         if (!notice.isEmpty()) statusBar()->showMessage(notice, 2 * kStatusMessageMs);
     });
     connect(m_session, &Session::loadFailed, this, &MainWindow::showLoadError);
-    connect(m_session, &Session::loadSucceeded, this, [this](const QString& what, const QString& warnings) {
-        const QString first = warnings.section('\n', 0, 0);
-        statusBar()->showMessage(first.isEmpty() ? what : tr("%1 — warning: %2").arg(what, first), kStatusMessageMs);
-    });
+    connect(m_session, &Session::loadSucceeded, this,
+            [this](const QString& what, const QString& warnings) {
+                const QString first = warnings.section('\n', 0, 0);
+                statusBar()->showMessage(
+                    first.isEmpty() ? what : tr("%1 — warning: %2").arg(what, first),
+                    kStatusMessageMs);
+            });
     connect(m_session, &Session::characterChanged, this, [this] {
         updateTitle();
         updateActions();
@@ -268,7 +282,8 @@ void MainWindow::connectSession() {
     });
     connect(m_session, &Session::loadFailed, this, [this] { m_pendingRecent.clear(); });
     connect(m_session, &Session::displayModeChanged, this, [this](Session::DisplayMode mode) {
-        for (QAction* action : m_modeGroup->actions()) action->setChecked(action->data().toInt() == int(mode));
+        for (QAction* action : m_modeGroup->actions())
+            action->setChecked(action->data().toInt() == int(mode));
     });
     connect(m_session, &Session::skeletonVisibleChanged, m_skeletonAction, &QAction::setChecked);
     for (QAction* action : m_modeGroup->actions())
@@ -278,13 +293,15 @@ void MainWindow::connectSession() {
 
 void MainWindow::updateTitle() {
     const auto character = m_session->character();
-    setWindowTitle(character ? tr("%1 — Skinspect").arg(QString::fromStdString(character->name)) : tr("Skinspect"));
+    setWindowTitle(character ? tr("%1 — Skinspect").arg(QString::fromStdString(character->name))
+                             : tr("Skinspect"));
     m_summary->setText(character ? describeCharacter(*character) : tr("No character"));
 }
 
 void MainWindow::updateActions() {
     const bool has = m_session->hasCharacter();
-    for (QAction* action : {m_reloadAction, m_openAnimationAction, m_exportAction, m_frameAction}) action->setEnabled(has);
+    for (QAction* action : {m_reloadAction, m_openAnimationAction, m_exportAction, m_frameAction})
+        action->setEnabled(has);
     if (m_exportGltfAction) m_exportGltfAction->setEnabled(has);
 }
 
@@ -296,14 +313,18 @@ void MainWindow::resetLayout() {
 void MainWindow::restoreSettings() {
     QSettings settings;
     settings.beginGroup(QStringLiteral("mainWindow"));
-    if (!restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray())) resize(1280, 800);
-    if (!restoreState(settings.value(QStringLiteral("state")).toByteArray(), kStateVersion)) scheduleDefaultSizes();
+    if (!restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray()))
+        resize(1280, 800);
+    if (!restoreState(settings.value(QStringLiteral("state")).toByteArray(), kStateVersion))
+        scheduleDefaultSizes();
     settings.endGroup();
     settings.beginGroup(QStringLiteral("view"));
     m_session->setSkeletonVisible(settings.value(QStringLiteral("skeleton"), true).toBool());
     m_session->setVsync(settings.value(QStringLiteral("vsync"), true).toBool());
-    m_session->setAntialiasing(settings.value(QStringLiteral("antialiasing"), Session::kAutoAntialiasing).toInt());
-    m_session->setBackendName(settings.value(QStringLiteral("backend"), m_session->backendName()).toString());
+    m_session->setAntialiasing(
+        settings.value(QStringLiteral("antialiasing"), Session::kAutoAntialiasing).toInt());
+    m_session->setBackendName(
+        settings.value(QStringLiteral("backend"), m_session->backendName()).toString());
     settings.endGroup();
 }
 
@@ -330,7 +351,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
     if (!event->mimeData()->hasUrls()) return;
     for (const QUrl& url : event->mimeData()->urls())
-        if (url.isLocalFile() && isKnownFile(url.toLocalFile())) return event->acceptProposedAction();
+        if (url.isLocalFile() && isKnownFile(url.toLocalFile()))
+            return event->acceptProposedAction();
 }
 
 void MainWindow::dropEvent(QDropEvent* event) {
@@ -367,13 +389,14 @@ void MainWindow::openFiles(const QStringList& paths) {
         }
     }
     if (!unknown.isEmpty())
-        return showLoadError(unknown.front(),
-                             tr("%1: not a file Skinspect reads (expected .basemesh, .skeleton, .animation%2).")
-                                 .arg(QFileInfo(unknown.front()).fileName(),
-                                      internal::importExtensions().isEmpty()
-                                          ? QString()
-                                          : tr(" or a format the importer reads: %1")
-                                                .arg(internal::importExtensions().join(QStringLiteral(", ")))));
+        return showLoadError(
+            unknown.front(),
+            tr("%1: not a file Skinspect reads (expected .basemesh, .skeleton, .animation%2).")
+                .arg(QFileInfo(unknown.front()).fileName(),
+                     internal::importExtensions().isEmpty()
+                         ? QString()
+                         : tr(" or a format the importer reads: %1")
+                               .arg(internal::importExtensions().join(QStringLiteral(", ")))));
     if (!mesh.isEmpty()) {
         rememberDirectory(mesh);
         m_pendingRecent = {mesh};
@@ -390,19 +413,23 @@ void MainWindow::showLoadError(const QString& file, const QString& message) {
     QStringList lines = message.split('\n', Qt::SkipEmptyParts);
     const bool truncated = lines.size() > kErrorLinesShown;
     const QString shown = QStringList(lines.mid(0, kErrorLinesShown)).join('\n');
-    auto* box = new QMessageBox(QMessageBox::Warning, tr("Could not open %1").arg(QFileInfo(file).fileName()),
-                                tr("Could not open %1.").arg(QFileInfo(file).fileName()), QMessageBox::Ok, this);
+    auto* box = new QMessageBox(
+        QMessageBox::Warning, tr("Could not open %1").arg(QFileInfo(file).fileName()),
+        tr("Could not open %1.").arg(QFileInfo(file).fileName()), QMessageBox::Ok, this);
     box->setObjectName(QStringLiteral("loadErrorDialog"));
     QString info = shown;
-    if (truncated) info += '\n' + tr("… and %1 more (see details).").arg(lines.size() - kErrorLinesShown);
-    if (m_session->hasCharacter()) info += QStringLiteral("\n\n") + tr("The current character and its clips are unchanged.");
+    if (truncated)
+        info += '\n' + tr("… and %1 more (see details).").arg(lines.size() - kErrorLinesShown);
+    if (m_session->hasCharacter())
+        info += QStringLiteral("\n\n") + tr("The current character and its clips are unchanged.");
     box->setInformativeText(info);
     if (truncated) box->setDetailedText(message);
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->setWindowModality(Qt::WindowModal);
     m_errorDialog = box;
     box->open();
-    statusBar()->showMessage(tr("Could not open %1").arg(QFileInfo(file).fileName()), kStatusMessageMs);
+    statusBar()->showMessage(tr("Could not open %1").arg(QFileInfo(file).fileName()),
+                             kStatusMessageMs);
 }
 
 }  // namespace ui

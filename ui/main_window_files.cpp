@@ -50,9 +50,12 @@ void MainWindow::rememberDirectory(const QString& file) {
 
 QString MainWindow::suggestedName(const QString& suffix) const {
     const auto character = m_session->character();
-    QString name = character ? QString::fromStdString(character->name) : QStringLiteral("skinspect");
+    QString name =
+        character ? QString::fromStdString(character->name) : QStringLiteral("skinspect");
     if (const core::Animation* clip = m_session->currentAnimation())
-        name += QStringLiteral("_%1_%2s").arg(QString::fromStdString(clip->name())).arg(m_session->time(), 0, 'f', 2);
+        name += QStringLiteral("_%1_%2s")
+                    .arg(QString::fromStdString(clip->name()))
+                    .arg(m_session->time(), 0, 'f', 2);
     return QDir(dialogDirectory()).filePath(name + suffix);
 }
 
@@ -63,14 +66,14 @@ void MainWindow::openCharacterDialog() {
 }
 
 void MainWindow::openAnimationDialog() {
-    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Open Animation"), dialogDirectory(),
-                                                            internal::animationFileFilter());
+    const QStringList paths = QFileDialog::getOpenFileNames(
+        this, tr("Open Animation"), dialogDirectory(), internal::animationFileFilter());
     if (!paths.isEmpty()) openFiles(paths);
 }
 
 void MainWindow::exportDialog() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Deformed Mesh"), suggestedName(".obj"),
-                                                      tr("Wavefront OBJ (*.obj)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export Deformed Mesh"), suggestedName(".obj"), tr("Wavefront OBJ (*.obj)"));
     if (path.isEmpty()) return;
     rememberDirectory(path);
     QString error;
@@ -82,22 +85,24 @@ void MainWindow::exportDialog() {
 
 void MainWindow::exportGltfDialog() {
     const auto character = m_session->character();
-    const QString name = character ? QString::fromStdString(character->name) : QStringLiteral("skinspect");
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Character as glTF"),
-                                                      QDir(dialogDirectory()).filePath(name + ".glb"),
-                                                      tr("glTF 2.0 binary (*.glb);;glTF 2.0 (*.gltf)"));
+    const QString name =
+        character ? QString::fromStdString(character->name) : QStringLiteral("skinspect");
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export Character as glTF"), QDir(dialogDirectory()).filePath(name + ".glb"),
+        tr("glTF 2.0 binary (*.glb);;glTF 2.0 (*.gltf)"));
     if (path.isEmpty()) return;
     rememberDirectory(path);
     QString error;
     if (exportCharacterGltf(path, &error))  // `error` then holds the warnings, if any
-        statusBar()->showMessage(tr("Exported %1 %2").arg(QDir::toNativeSeparators(path), error).trimmed(), 10000);
+        statusBar()->showMessage(
+            tr("Exported %1 %2").arg(QDir::toNativeSeparators(path), error).trimmed(), 10000);
     else
         QMessageBox::warning(this, tr("Export failed"), error);
 }
 
 void MainWindow::screenshotDialog() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save Screenshot"), suggestedName(".png"),
-                                                      tr("PNG images (*.png)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save Screenshot"), suggestedName(".png"), tr("PNG images (*.png)"));
     if (path.isEmpty()) return;
     rememberDirectory(path);
     QString error;
@@ -115,11 +120,14 @@ bool MainWindow::refusesToOverwriteAnInput(const QString& path, QString* error) 
     }
     for (const Clip& clip : m_session->clips())
         if (!clip.path.isEmpty()) inputs.push_back(internal::toPath(clip.path));
-    if (!m_session->texturePath().isEmpty()) inputs.push_back(internal::toPath(m_session->texturePath()));
+    if (!m_session->texturePath().isEmpty())
+        inputs.push_back(internal::toPath(m_session->texturePath()));
     if (!core::io::isSameFile(internal::toPath(path), inputs)) return false;
-    setError(error, tr("%1 is one of the open files (the character, a clip or the texture): choose another "
-                       "name. Nothing was written.")
-                        .arg(QDir::toNativeSeparators(path)));
+    setError(
+        error,
+        tr("%1 is one of the open files (the character, a clip or the texture): choose another "
+           "name. Nothing was written.")
+            .arg(QDir::toNativeSeparators(path)));
     return true;
 }
 
@@ -133,12 +141,15 @@ bool MainWindow::exportDeformedMesh(const QString& path, QString* error) {
     const std::string comment =
         QStringLiteral("%1 deformed by Skinspect (%2) at %3")
             .arg(QString::fromStdString(character->name), m_session->backendName(),
-                 clip ? QStringLiteral("clip %1, t = %2 s").arg(QString::fromStdString(clip->name())).arg(m_session->time(), 0, 'f', 4)
+                 clip ? QStringLiteral("clip %1, t = %2 s")
+                            .arg(QString::fromStdString(clip->name()))
+                            .arg(m_session->time(), 0, 'f', 4)
                       : QStringLiteral("the bind pose"))
             .toStdString();
     if (refusesToOverwriteAnInput(path, error)) return false;
     core::Report report;
-    const bool ok = core::io::writeObjFile(internal::toPath(path), character->mesh, m_session->deformedPositions(),
+    const bool ok = core::io::writeObjFile(internal::toPath(path), character->mesh,
+                                           m_session->deformedPositions(),
                                            m_session->deformedNormals(), comment, report);
     if (!ok) setError(error, QString::fromStdString(report.text()));
     return ok;
@@ -152,17 +163,22 @@ bool MainWindow::exportCharacterGltf(const QString& path, QString* error) {
     }
 #if SKIN_HAVE_IMPORT
     if (!import::isGltfExportPath(internal::toPath(path))) {
-        setError(error, tr("%1: the file name must end in .gltf or .glb.").arg(QDir::toNativeSeparators(path)));
+        setError(
+            error,
+            tr("%1: the file name must end in .gltf or .glb.").arg(QDir::toNativeSeparators(path)));
         return false;
     }
     if (refusesToOverwriteAnInput(path, error) ||
-        refusesToOverwriteAnInput(QString::fromStdString(internal::toPath(path).replace_extension(".bin").string()), error))
+        refusesToOverwriteAnInput(
+            QString::fromStdString(internal::toPath(path).replace_extension(".bin").string()),
+            error))
         return false;
     std::vector<const core::Animation*> clips;
     for (const Clip& clip : m_session->clips()) clips.push_back(clip.animation.get());
     core::Report report;
     const bool ok = import::exportGltf(internal::toPath(path), *character, clips, report);
-    if (!ok || report.hasWarnings()) setError(error, QString::fromStdString(report.text()).trimmed());
+    if (!ok || report.hasWarnings())
+        setError(error, QString::fromStdString(report.text()).trimmed());
     return ok;
 #else
     setError(error, tr("This build has no glTF export (it was built without Assimp)."));
@@ -196,12 +212,13 @@ bool MainWindow::saveScreenshot(const QString& path, QString* error) {
 }
 
 void MainWindow::showAbout() {
-    QMessageBox::about(this, tr("About Skinspect"),
-                       tr("<h3>Skinspect %1</h3><p>An inspector for skinned animated characters: skeleton, "
-                          "skin weights and skinning backends (CPU and GPU), frame by frame.</p>"
-                          "<p>Qt %2, OpenGL: %3</p>")
-                           .arg(QCoreApplication::applicationVersion(), QString::fromLatin1(qVersion()),
-                                m_session->rendererInfo().toHtmlEscaped()));
+    QMessageBox::about(
+        this, tr("About Skinspect"),
+        tr("<h3>Skinspect %1</h3><p>An inspector for skinned animated characters: skeleton, "
+           "skin weights and skinning backends (CPU and GPU), frame by frame.</p>"
+           "<p>Qt %2, OpenGL: %3</p>")
+            .arg(QCoreApplication::applicationVersion(), QString::fromLatin1(qVersion()),
+                 m_session->rendererInfo().toHtmlEscaped()));
 }
 
 void MainWindow::showControls() {
@@ -211,7 +228,8 @@ void MainWindow::showControls() {
            "<tr><td><b>Left drag</b></td><td>orbit</td></tr>"
            "<tr><td><b>Right or middle drag, Shift+left drag</b></td><td>pan</td></tr>"
            "<tr><td><b>Wheel</b></td><td>zoom</td></tr>"
-           "<tr><td><b>Click</b></td><td>pick the joint or bone under the cursor, else the vertex</td></tr>"
+           "<tr><td><b>Click</b></td><td>pick the joint or bone under the cursor, else the "
+           "vertex</td></tr>"
            "<tr><td><b>F</b></td><td>frame the character</td></tr>"
            "<tr><td><b>Space</b></td><td>play / pause</td></tr>"
            "<tr><td><b>← / →</b></td><td>previous / next key frame</td></tr>"
@@ -220,7 +238,8 @@ void MainWindow::showControls() {
            "<tr><td><b>Ctrl+1 … Ctrl+6</b></td><td>display modes</td></tr>"
            "<tr><td><b>Ctrl+K</b></td><td>skeleton overlay</td></tr>"
            "<tr><td><b>Esc</b></td><td>clear the joint and vertex selection</td></tr>"
-           "</table><p>Drop .basemesh and .animation files (or any format the importer reads, such as "
+           "</table><p>Drop .basemesh and .animation files (or any format the importer reads, such "
+           "as "
            "glTF, FBX, Collada or BVH) on the window to open them.</p>"));
 }
 

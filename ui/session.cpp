@@ -17,7 +17,9 @@ namespace {
 
 constexpr int kPlayTimerMs = 15;  // the clock's resolution while playing without a viewport
 
-QString fileNameOf(const QString& path) { return QFileInfo(path).fileName(); }
+QString fileNameOf(const QString& path) {
+    return QFileInfo(path).fileName();
+}
 
 }  // namespace
 
@@ -42,14 +44,18 @@ Session::~Session() {
     for (const auto& control : m_controls) control->cancel.store(true);
 }
 
-const core::BackendRegistry& Session::backends() const { return render::allBackends(); }
+const core::BackendRegistry& Session::backends() const {
+    return render::allBackends();
+}
 
 double Session::now() const {
     if (m_wallClock) return m_wallClock();
     return static_cast<double>(m_clock.nsecsElapsed()) * 1e-9;
 }
 
-void Session::setWallClock(std::function<double()> clock) { m_wallClock = std::move(clock); }
+void Session::setWallClock(std::function<double()> clock) {
+    m_wallClock = std::move(clock);
+}
 
 // --- Loading ----------------------------------------------------------------------------
 
@@ -108,7 +114,8 @@ void Session::reload() {
         });
 }
 
-void Session::startLoad(const QString& description, LoadWork work, std::function<void()> afterSuccess) {
+void Session::startLoad(const QString& description, LoadWork work,
+                        std::function<void()> afterSuccess) {
     const int characterRequest = m_characterRequests;
     auto control = std::make_shared<internal::LoadControl>();
     m_controls.push_back(control);
@@ -117,14 +124,16 @@ void Session::startLoad(const QString& description, LoadWork work, std::function
             [this, watcher, characterRequest, afterSuccess, control] {
                 watcher->deleteLater();
                 std::erase(m_controls, control);
-                const bool ok = applyOutcome(watcher->result(), characterRequest, control->cancel.load());
+                const bool ok =
+                    applyOutcome(watcher->result(), characterRequest, control->cancel.load());
                 if (ok && afterSuccess) afterSuccess();
                 if (--m_pending == 0) emit loadingChanged(false);
             });
     if (m_pending++ == 0) emit loadingChanged(true);
     emit loadStarted(description);
     // The worker holds its own reference: the control outlives the Session if need be.
-    watcher->setFuture(QtConcurrent::run([work = std::move(work), control] { return work(control.get()); }));
+    watcher->setFuture(
+        QtConcurrent::run([work = std::move(work), control] { return work(control.get()); }));
 }
 
 void Session::cancelLoading() {
@@ -150,8 +159,9 @@ bool Session::waitForIdle(int timeoutMs) {
 bool Session::applyOutcome(LoadOutcome outcome, int characterRequest, bool cancelled) {
     if (cancelled && outcome.ok) {  // finished before it saw the flag: drop it all the same
         outcome.ok = false;
-        outcome.failedFile = outcome.characterPath.isEmpty() && !outcome.clips.empty() ? outcome.clips.front().path
-                                                                                       : outcome.characterPath;
+        outcome.failedFile = outcome.characterPath.isEmpty() && !outcome.clips.empty()
+                                 ? outcome.clips.front().path
+                                 : outcome.characterPath;
         outcome.message = tr("%1: import cancelled").arg(fileNameOf(outcome.failedFile));
     }
     // A character request overtaken by a newer one is dropped; so are clips read for a
@@ -160,7 +170,8 @@ bool Session::applyOutcome(LoadOutcome outcome, int characterRequest, bool cance
     if (outcome.ok && !outcome.character && outcome.clipsCheckedAgainst != m_character) {
         outcome.ok = false;
         outcome.failedFile = outcome.clips.empty() ? QString() : outcome.clips.front().path;
-        outcome.message = tr("The character changed while the animation was loading; open it again.");
+        outcome.message =
+            tr("The character changed while the animation was loading; open it again.");
     }
     if (!outcome.ok) {
         emit loadFailed(outcome.failedFile, outcome.message);
@@ -174,7 +185,8 @@ bool Session::applyOutcome(LoadOutcome outcome, int characterRequest, bool cance
     } else {
         const int count = static_cast<int>(outcome.clips.size());
         mergeClips(std::move(outcome.clips));
-        emit loadSucceeded(tr("%1 loaded").arg(countOf(count, tr("clip"), tr("clips"))), outcome.warnings);
+        emit loadSucceeded(tr("%1 loaded").arg(countOf(count, tr("clip"), tr("clips"))),
+                           outcome.warnings);
     }
     m_lastImportReport = importReport;
     if (!importReport.isEmpty()) emit importReportReady(importReport);
@@ -221,15 +233,19 @@ void Session::mergeClips(std::vector<Clip> clips) {
         const QString path = clips[i].path;
         size_t end = i;
         while (end < clips.size() && clips[end].path == path) ++end;
-        auto same = std::find_if(m_clips.begin(), m_clips.end(), [&](const Clip& c) { return c.path == path; });
+        auto same = std::find_if(m_clips.begin(), m_clips.end(),
+                                 [&](const Clip& c) { return c.path == path; });
         const auto at = same - m_clips.begin();
-        if (same != m_clips.end()) std::erase_if(m_clips, [&](const Clip& c) { return c.path == path; });
-        m_clips.insert(m_clips.begin() + at, std::make_move_iterator(clips.begin() + static_cast<std::ptrdiff_t>(i)),
+        if (same != m_clips.end())
+            std::erase_if(m_clips, [&](const Clip& c) { return c.path == path; });
+        m_clips.insert(m_clips.begin() + at,
+                       std::make_move_iterator(clips.begin() + static_cast<std::ptrdiff_t>(i)),
                        std::make_move_iterator(clips.begin() + static_cast<std::ptrdiff_t>(end)));
         if (firstNew < 0) firstNew = static_cast<int>(at);
         i = end;
     }
-    if (m_currentClip >= static_cast<int>(m_clips.size())) m_currentClip = static_cast<int>(m_clips.size()) - 1;
+    if (m_currentClip >= static_cast<int>(m_clips.size()))
+        m_currentClip = static_cast<int>(m_clips.size()) - 1;
     if (m_blendClip >= 0) {  // indices moved
         clearBlend();
         emit blendChanged();

@@ -41,7 +41,7 @@ struct Clip {
 
 // Per-frame timings the viewport measures, shown by the backend dock. Milliseconds.
 struct FrameStats {
-    double fps = 0.0;       // frames drawn per second, averaged over the last half second
+    double fps = 0.0;  // frames drawn per second, averaged over the last half second
     double skinningMs = 0.0;
     double uploadMs = 0.0;
     double drawMs = 0.0;
@@ -58,8 +58,8 @@ struct LoadOutcome {
     QString texturePath;
     std::vector<Clip> clips;
     std::shared_ptr<const core::Character> clipsCheckedAgainst;  // for animation-only requests
-    QString failedFile;  // the first file that failed
-    QString message;     // the reader's diagnostics ("file:line: field …"), one per line
+    QString failedFile;                                          // the first file that failed
+    QString message;  // the reader's diagnostics ("file:line: field …"), one per line
     QString warnings;
     QString importReport;  // import::formatImportReport() of each imported file
 };
@@ -71,7 +71,14 @@ struct LoadControl;
 class Session : public QObject {
     Q_OBJECT
 public:
-    enum class DisplayMode { Shaded, Wireframe, WeightHeatmap, DominantJoint, InfluenceCount, WeightError };
+    enum class DisplayMode {
+        Shaded,
+        Wireframe,
+        WeightHeatmap,
+        DominantJoint,
+        InfluenceCount,
+        WeightError
+    };
     Q_ENUM(DisplayMode)
 
     explicit Session(QObject* parent = nullptr);
@@ -138,8 +145,8 @@ public:
     // --- Deformed mesh (CPU, the current backend's method) ---------------------------
     // Vertex positions / normals of the character at the current pose, computed on first
     // use after a change by the CPU backend of the chosen backend's method module
-    // (cpu-lbs-seed for gpu-lbs-seed, cpu-dqs for gpu-dqs), so export, picking and the weights panel match the image without
-    // a GL context. Empty without a character.
+    // (cpu-lbs-seed for gpu-lbs-seed, cpu-dqs for gpu-dqs), so export, picking and the weights
+    // panel match the image without a GL context. Empty without a character.
     std::span<const glm::vec3> deformedPositions();
     std::span<const glm::vec3> deformedNormals();
 
@@ -242,7 +249,8 @@ signals:
 
 private:
     using LoadWork = std::function<LoadOutcome(internal::LoadControl*)>;
-    void startLoad(const QString& description, LoadWork work, std::function<void()> afterSuccess = {});
+    void startLoad(const QString& description, LoadWork work,
+                   std::function<void()> afterSuccess = {});
     bool applyOutcome(LoadOutcome outcome, int characterRequest, bool cancelled);
     void applyCharacter(LoadOutcome& outcome);
     void mergeClips(std::vector<Clip> clips);

@@ -36,7 +36,8 @@ constexpr const char* kUsage =
     "       [--bandwidth GBPS] [--positions-only] [--allow-partial] [--json | --csv]\n"
     "  N: a count with an optional k or M suffix (10k, 1.5M), or 'mesh' for the character as\n"
     "     loaded (default: mesh,10k,100k,1M,4M). T: threads, 0 = every hardware thread.\n"
-    "  GBPS: memory copy bandwidth (GB/s, read + written) for the bound, instead of measuring it.\n";
+    "  GBPS: memory copy bandwidth (GB/s, read + written) for the bound, instead of measuring "
+    "it.\n";
 
 int fail(const std::string& message) {
     std::fprintf(stderr, "skinspect-cli bench: %s\n", message.c_str());
@@ -65,10 +66,14 @@ bool parseVertexCount(const std::string& text, std::size_t& out) {
     const auto [ptr, ec] = std::from_chars(text.data(), end, value);
     if (ec != std::errc() || ptr == text.data()) return false;
     const std::string suffix(ptr, end);
-    if (suffix == "k" || suffix == "K") value *= 1e3;
-    else if (suffix == "m" || suffix == "M") value *= 1e6;
-    else if (!suffix.empty()) return false;
-    if (!std::isfinite(value) || value < 1 || value > INT_MAX || value != std::floor(value)) return false;
+    if (suffix == "k" || suffix == "K")
+        value *= 1e3;
+    else if (suffix == "m" || suffix == "M")
+        value *= 1e6;
+    else if (!suffix.empty())
+        return false;
+    if (!std::isfinite(value) || value < 1 || value > INT_MAX || value != std::floor(value))
+        return false;
     out = static_cast<std::size_t>(value);
     return true;
 }
@@ -84,7 +89,8 @@ std::string intOption(const Options& o, const std::string& name, int minimum, in
     const auto text = o.value(name);
     if (!text) return {};
     if (!parseInt(*text, out) || out < minimum)
-        return "--" + name + ": expected an integer >= " + std::to_string(minimum) + ", got '" + *text + "'";
+        return "--" + name + ": expected an integer >= " + std::to_string(minimum) + ", got '" +
+               *text + "'";
     return {};
 }
 
@@ -96,7 +102,8 @@ std::filesystem::path findShippedData() {
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec).parent_path();
     std::vector<fs::path> candidates;
     if (!ec)
-        candidates = {exe / "data_skinning", exe / ".." / "data_skinning", exe / ".." / ".." / "data_skinning",
+        candidates = {exe / "data_skinning", exe / ".." / "data_skinning",
+                      exe / ".." / ".." / "data_skinning",
                       exe / ".." / "share" / "skinspect" / "data_skinning"};
     candidates.push_back(fs::path(SKIN_SOURCE_DIR) / "data_skinning");
     for (const fs::path& dir : candidates)
@@ -106,17 +113,19 @@ std::filesystem::path findShippedData() {
 
 // Everything the command line sets, parsed and checked.
 struct BenchRequest {
-    core::BenchConfig config;        // everything but threads (one run per entry below)
+    core::BenchConfig config;  // everything but threads (one run per entry below)
     std::vector<int> threadCounts{1};
-    double copyBytesPerSecond = 0;   // --bandwidth; 0: measure it
-    bool backendsGiven = false;      // --backends: GPU ones must run, not be skipped
+    double copyBytesPerSecond = 0;  // --bandwidth; 0: measure it
+    bool backendsGiven = false;     // --backends: GPU ones must run, not be skipped
     BenchFormat format = BenchFormat::Table;
 };
 
 std::string parseRequest(const Options& o, BenchRequest& request) {
     core::BenchConfig& c = request.config;
     if (o.has("json") && o.has("csv")) return "--json and --csv exclude each other";
-    request.format = o.has("json") ? BenchFormat::Json : o.has("csv") ? BenchFormat::Csv : BenchFormat::Table;
+    request.format = o.has("json")  ? BenchFormat::Json
+                     : o.has("csv") ? BenchFormat::Csv
+                                    : BenchFormat::Table;
     c.normals = !o.has("positions-only");
     c.vertexCounts = {0, 10'000, 100'000, 1'000'000, 4'000'000};
     if (const auto text = o.value("vertices")) {
@@ -124,7 +133,8 @@ std::string parseRequest(const Options& o, BenchRequest& request) {
         for (const std::string& item : splitList(*text)) {
             std::size_t count = 0;
             if (!parseVertexCount(item, count))
-                return "--vertices: expected counts like 4000, 10k, 1M or 'mesh', got '" + item + "'";
+                return "--vertices: expected counts like 4000, 10k, 1M or 'mesh', got '" + item +
+                       "'";
             c.vertexCounts.push_back(count);
         }
     }
@@ -175,7 +185,8 @@ std::string loadInputs(const Options& options, std::optional<LoadedCharacter>& l
     Options o = options;
     if (!o.value("mesh")) {
         const std::filesystem::path data = findShippedData();
-        if (data.empty()) return "no --mesh given and the shipped character (data_skinning/) was not found";
+        if (data.empty())
+            return "no --mesh given and the shipped character (data_skinning/) was not found";
         o.values["mesh"] = (data / "mesh" / "body.basemesh").string();
         if (!o.value("anim") && std::filesystem::exists(data / "anim" / "walk.animation"))
             o.values["anim"] = (data / "anim" / "walk.animation").string();
@@ -183,7 +194,8 @@ std::string loadInputs(const Options& options, std::optional<LoadedCharacter>& l
     core::Report report;
     loaded = loadAnyCharacter(*o.value("mesh"), report);
     if (!loaded) return report.text();
-    if (loaded->character.mesh.vertexCount() == 0) return *o.value("mesh") + ": the mesh has no vertex";
+    if (loaded->character.mesh.vertexCount() == 0)
+        return *o.value("mesh") + ": the mesh has no vertex";
     std::string error;
     if (!chooseClip(o, *loaded, storage, clip, error)) return error;
     return {};
@@ -191,24 +203,27 @@ std::string loadInputs(const Options& options, std::optional<LoadedCharacter>& l
 
 // Runs the benchmark once per thread count into report.results, one progress line per
 // case on stderr.
-void runAllCases(core::BenchConfig config, const std::vector<int>& threadCounts, const LoadedCharacter& loaded,
-                 const core::Animation* clip, const core::BackendRegistry& registry, BenchReport& report) {
+void runAllCases(core::BenchConfig config, const std::vector<int>& threadCounts,
+                 const LoadedCharacter& loaded, const core::Animation* clip,
+                 const core::BackendRegistry& registry, BenchReport& report) {
     const std::vector<core::BenchConfig> passes = core::benchPasses(config, threadCounts, registry);
     int total = 0;
     for (const core::BenchConfig& pass : passes) {
         const bool addsBaseline = pass.includeBaseline && registry.find(core::kBaselineBackend) &&
                                   std::find(pass.backends.begin(), pass.backends.end(),
                                             core::kBaselineBackend) == pass.backends.end();
-        total += static_cast<int>((pass.backends.size() + (addsBaseline ? 1 : 0)) * pass.vertexCounts.size());
+        total += static_cast<int>((pass.backends.size() + (addsBaseline ? 1 : 0)) *
+                                  pass.vertexCounts.size());
     }
     int finished = 0;  // cases of the earlier passes
     for (const core::BenchConfig& pass : passes) {
         core::BenchCallbacks callbacks;
         callbacks.progress = [&](int done, int, const core::BenchResult& r) {
-            std::string outcome = r.error.empty() ? formatMs(r.msPerFrame) + " ms/frame" : "error: " + r.error;
-            std::fprintf(stderr, "bench [%d/%d] %s, %zu vertices, %d thread%s: %s\n", finished + done,
-                         total, r.backend.c_str(), r.vertices, r.threads, r.threads == 1 ? "" : "s",
-                         outcome.c_str());
+            std::string outcome =
+                r.error.empty() ? formatMs(r.msPerFrame) + " ms/frame" : "error: " + r.error;
+            std::fprintf(stderr, "bench [%d/%d] %s, %zu vertices, %d thread%s: %s\n",
+                         finished + done, total, r.backend.c_str(), r.vertices, r.threads,
+                         r.threads == 1 ? "" : "s", outcome.c_str());
         };
         std::vector<core::BenchResult> results =
             core::runBenchmark(pass, loaded.character, clip, registry, report.machine, callbacks);
@@ -221,21 +236,24 @@ void runAllCases(core::BenchConfig config, const std::vector<int>& threadCounts,
 
 int runBench(const std::vector<std::string>& args) {
     const Options o = parseOptions(args,
-                                   {"mesh", "anim", "clip", "vertices", "backends", "frames", "runs", "warmup",
-                                    "threads", "bandwidth"},
+                                   {"mesh", "anim", "clip", "vertices", "backends", "frames",
+                                    "runs", "warmup", "threads", "bandwidth"},
                                    {"positions-only", "json", "csv", "allow-partial"});
     if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
-    if (!o.positional.empty()) return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
+    if (!o.positional.empty())
+        return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
     BenchRequest request;
     if (const std::string error = parseRequest(o, request); !error.empty()) return fail(error);
 
     std::optional<LoadedCharacter> loaded;
     std::vector<core::Animation> clipStorage;
     const core::Animation* clip = nullptr;
-    if (const std::string error = loadInputs(o, loaded, clipStorage, clip); !error.empty()) return fail(error);
+    if (const std::string error = loadInputs(o, loaded, clipStorage, clip); !error.empty())
+        return fail(error);
 
     const core::BackendRegistry& registry = backendRegistry();
-    if (const std::string error = chooseBackends(registry, request); !error.empty()) return fail(error);
+    if (const std::string error = chooseBackends(registry, request); !error.empty())
+        return fail(error);
 
     BenchReport report;
     report.character = &loaded->character;
@@ -263,9 +281,11 @@ int runBench(const std::vector<std::string>& args) {
 #endif
     report.config = request.config;
 
-    if (request.copyBytesPerSecond == 0) std::fprintf(stderr, "bench: measuring memory copy bandwidth...\n");
+    if (request.copyBytesPerSecond == 0)
+        std::fprintf(stderr, "bench: measuring memory copy bandwidth...\n");
     report.machine = core::describeMachine(request.copyBytesPerSecond == 0);
-    if (request.copyBytesPerSecond > 0) report.machine.copyBytesPerSecond = request.copyBytesPerSecond;
+    if (request.copyBytesPerSecond > 0)
+        report.machine.copyBytesPerSecond = request.copyBytesPerSecond;
     runAllCases(request.config, request.threadCounts, *loaded, clip, registry, report);
     printBenchReport(report, request.format);
     for (const core::BenchResult& r : report.results)

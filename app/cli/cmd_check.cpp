@@ -38,7 +38,10 @@ void writeJson(const std::vector<LoadedFile>& files, const std::vector<float>& r
     j.beginObject().beginArray("files");
     for (size_t i = 0; i < files.size(); ++i) {
         const LoadedFile& f = files[i];
-        j.beginObject().value("file", f.path).value("kind", toString(f.kind)).value("loaded", f.ok());
+        j.beginObject()
+            .value("file", f.path)
+            .value("kind", toString(f.kind))
+            .value("loaded", f.ok());
         if (residuals[i] >= 0.0f) j.value("bindResidual", static_cast<double>(residuals[i]));
         if (!f.importReport.empty()) j.value("importReport", f.importReport);
         j.beginArray("diagnostics");

@@ -33,7 +33,8 @@
 namespace cli {
 namespace {
 
-bool writeCharacter(const core::Character& c, const std::filesystem::path& out, core::Report& report) {
+bool writeCharacter(const core::Character& c, const std::filesystem::path& out,
+                    core::Report& report) {
     if (!core::io::writeBasemeshFile(out, c.mesh, report)) return false;
     if (c.skeleton.isFlat()) return true;  // nothing beside the input to carry over
     return core::io::writeSkeletonFile(core::skeletonPathFor(out), c.skeleton, &c.bindPose, report);
@@ -41,8 +42,9 @@ bool writeCharacter(const core::Character& c, const std::filesystem::path& out, 
 
 // `clip` as a seed .animation holds it: unchanged when it is a seed clip at that rate (or
 // no rate is asked for), else its world poses every 1 / rate s (rate 0: its keyRate()).
-std::optional<core::Animation> seedClip(core::Animation clip, float rate, std::span<const int> parents,
-                                        core::Report& report, const std::string& file) {
+std::optional<core::Animation> seedClip(core::Animation clip, float rate,
+                                        std::span<const int> parents, core::Report& report,
+                                        const std::string& file) {
     if (clip.isSeedGrid() && (rate == 0.0f || rate == clip.keyRate())) return clip;
     core::RawAnimation raw = core::resampleToWorldKeys(clip, rate > 0.0f ? rate : clip.keyRate());
     return core::buildAnimation(std::move(raw), parents, report, file);
@@ -79,13 +81,17 @@ int exportImported(const std::string& in, const std::string& out, float rate) {
 // A character and its clips (the file's own, then seed animations) as glTF 2.0.
 int exportGltf(const std::vector<std::string>& inputs, const std::string& out) {
     if (kindOf(inputs.front()) != FileKind::Mesh && kindOf(inputs.front()) != FileKind::Imported) {
-        std::fprintf(stderr, "skinspect-cli convert: %s is not a character (.basemesh or an imported scene)\n",
-                     inputs.front().c_str());
+        std::fprintf(
+            stderr,
+            "skinspect-cli convert: %s is not a character (.basemesh or an imported scene)\n",
+            inputs.front().c_str());
         return 2;
     }
     for (size_t i = 1; i < inputs.size(); ++i)
         if (kindOf(inputs[i]) != FileKind::Animation) {
-            std::fprintf(stderr, "skinspect-cli convert: %s: only seed .animation files can be added to the export\n",
+            std::fprintf(stderr,
+                         "skinspect-cli convert: %s: only seed .animation files can be added to "
+                         "the export\n",
                          inputs[i].c_str());
             return 2;
         }
@@ -94,7 +100,8 @@ int exportGltf(const std::vector<std::string>& inputs, const std::string& out) {
     for (const LoadedFile& f : files) report.append(f.report);
     LoadedFile& first = files.front();
     bool ok = first.character.has_value();
-    if (!first.character && first.ok()) report.error(inputs.front(), 0, "the file holds no skinned mesh to export");
+    if (!first.character && first.ok())
+        report.error(inputs.front(), 0, "the file holds no skinned mesh to export");
     std::vector<core::Animation> clips = std::move(first.clips);
     for (size_t i = 1; i < files.size(); ++i) {
         ok = ok && files[i].animation;
@@ -103,8 +110,9 @@ int exportGltf(const std::vector<std::string>& inputs, const std::string& out) {
     ok = ok && import::exportGltf(out, *first.character, clips, report);
     std::fprintf(ok ? stdout : stderr, "%s", report.text().c_str());
     if (!ok) return 2;
-    std::printf("wrote %s (%d joints, %d vertices, %zu clips)\n", out.c_str(), first.character->skeleton.jointCount(),
-                first.character->mesh.vertexCount(), clips.size());
+    std::printf("wrote %s (%d joints, %d vertices, %zu clips)\n", out.c_str(),
+                first.character->skeleton.jointCount(), first.character->mesh.vertexCount(),
+                clips.size());
     return 0;
 }
 #endif
@@ -124,7 +132,8 @@ bool readRate(const Options& o, float& rate, std::string& error) {
     if (!error.empty()) return false;
     if (!value) return true;
     if (!(*value > 0.0 && *value <= 1e6)) {
-        error = "--rate: expected key frames per second, > 0 and at most 1e6, got " + *o.value("rate");
+        error =
+            "--rate: expected key frames per second, > 0 and at most 1e6, got " + *o.value("rate");
         return false;
     }
     rate = static_cast<float>(*value);
@@ -135,8 +144,8 @@ bool readRate(const Options& o, float& rate, std::string& error) {
 std::string outputClash(const Options& o) {
     // Every file convert may write: OUT, the .skeleton beside a .basemesh, a .gltf's .bin.
     const std::filesystem::path out = o.positional.back();
-    std::vector<std::filesystem::path> outputs{out, core::skeletonPathFor(out),
-                                               std::filesystem::path(out).replace_extension(".bin")};
+    std::vector<std::filesystem::path> outputs{
+        out, core::skeletonPathFor(out), std::filesystem::path(out).replace_extension(".bin")};
     const std::vector<std::filesystem::path> inputs(o.positional.begin(), o.positional.end() - 1);
     return overwritesAnInput(outputs, inputs);
 }
@@ -152,7 +161,8 @@ int convertSeedFile(const std::string& in, const std::string& out, float rate) {
         ok = core::io::writeSkeletonFile(out, f.skeleton->skeleton, bind, f.report);
     }
     if (f.animation) {
-        std::optional<core::Animation> seed = seedClip(std::move(*f.animation), rate, {}, f.report, in);
+        std::optional<core::Animation> seed =
+            seedClip(std::move(*f.animation), rate, {}, f.report, in);
         ok = seed && core::io::writeAnimationFile(out, *seed, f.report);
     }
     std::fprintf(ok ? stdout : stderr, "%s", f.report.text().c_str());
@@ -182,14 +192,18 @@ int runConvert(const std::vector<std::string>& args) {
                              (kindOf(in) == FileKind::Imported && kindOf(out) == FileKind::Mesh);
 #if SKIN_HAVE_IMPORT
     if (import::isGltfExportPath(out)) {
-        if (rate > 0.0f) return fail("--rate: glTF keeps each clip's own key times; it applies to .animation output");
+        if (rate > 0.0f)
+            return fail(
+                "--rate: glTF keeps each clip's own key times; it applies to .animation output");
         return exportGltf({o.positional.begin(), o.positional.end() - 1}, out);
     }
 #endif
     if (o.positional.size() != 2) return fail(std::string("expected IN and OUT\n") + kUsage);
-    if (rate > 0.0f && !writesClips) return fail("--rate: only clips written as .animation are resampled; " + out +
-                                                 " holds none");
-    if (kindOf(in) == FileKind::Imported && kindOf(out) == FileKind::Mesh) return exportImported(in, out, rate);
+    if (rate > 0.0f && !writesClips)
+        return fail("--rate: only clips written as .animation are resampled; " + out +
+                    " holds none");
+    if (kindOf(in) == FileKind::Imported && kindOf(out) == FileKind::Mesh)
+        return exportImported(in, out, rate);
     if (kindOf(in) != kindOf(out) || kindOf(out) == FileKind::Unknown)
         return fail("cannot convert " + in + " to " + out +
                     ": both must be the same seed format (.basemesh, .skeleton or .animation)");

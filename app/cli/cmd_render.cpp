@@ -29,11 +29,14 @@ namespace cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: skinspect-cli render --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend NAME]\n"
+    "usage: skinspect-cli render --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend "
+    "NAME]\n"
     "       [--mode shaded|wireframe|weights:JOINT|dominant|influences|weight-error]\n"
     "       [--skeleton] [--select JOINT] [--size WxH] [--texture PNG] [--yaw DEG] [--pitch DEG]\n"
-    "       [--samples N] [--repeat N] [--timings] [--unlit] [--once] [--nearest] [--frame clip|pose]\n"
-    "       [--interp local|world] [--blend CLIP2 [--blend-weight W]] [--allow-partial] --out frame.png\n";
+    "       [--samples N] [--repeat N] [--timings] [--unlit] [--once] [--nearest] [--frame "
+    "clip|pose]\n"
+    "       [--interp local|world] [--blend CLIP2 [--blend-weight W]] [--allow-partial] --out "
+    "frame.png\n";
 
 int fail(const std::string& message) {
     std::fprintf(stderr, "skinspect-cli render: %s\n", message.c_str());
@@ -56,19 +59,24 @@ int resolveJoint(const core::Skeleton& skeleton, const std::string& text) {
 bool parseSize(const std::string& text, QSize& out) {
     const size_t x = text.find('x');
     int w = 0, h = 0;
-    if (x == std::string::npos || !parseInt(text.substr(0, x), w) || !parseInt(text.substr(x + 1), h)) return false;
+    if (x == std::string::npos || !parseInt(text.substr(0, x), w) ||
+        !parseInt(text.substr(x + 1), h))
+        return false;
     out = QSize(w, h);
     return w > 0 && h > 0 && w <= 8192 && h <= 8192;
 }
 
 // --mode, with weights:JOINT resolved against the skeleton. Empty string on success.
-std::string parseMode(const std::string& text, const core::Skeleton& skeleton, render::DrawOptions& draw) {
+std::string parseMode(const std::string& text, const core::Skeleton& skeleton,
+                      render::DrawOptions& draw) {
     const size_t colon = text.find(':');
     const auto mode = render::displayModeFromString(text.substr(0, colon));
     if (!mode) return "--mode: unknown mode '" + text + "'";
     draw.mode = *mode;
-    if (*mode != render::DisplayMode::Weights) return colon == std::string::npos ? "" : "--mode: only weights takes a joint";
-    if (colon == std::string::npos) return "--mode weights needs a joint: weights:JOINT (name or index)";
+    if (*mode != render::DisplayMode::Weights)
+        return colon == std::string::npos ? "" : "--mode: only weights takes a joint";
+    if (colon == std::string::npos)
+        return "--mode weights needs a joint: weights:JOINT (name or index)";
     draw.weightJoint = resolveJoint(skeleton, text.substr(colon + 1));
     return draw.weightJoint < 0 ? "--mode: no joint '" + text.substr(colon + 1) + "'" : "";
 }
@@ -83,11 +91,14 @@ QImage importedTexture(const import::ImportedTexture& t, std::string& used) {
     } else if (!t.encoded.empty()) {
         used = "embedded " + t.reference;
         image = QImage::fromData(t.encoded.data(), int(t.encoded.size()));
-    } else if (t.width > 0 && t.height > 0 && t.rgba.size() == size_t(t.width) * size_t(t.height) * 4) {
+    } else if (t.width > 0 && t.height > 0 &&
+               t.rgba.size() == size_t(t.width) * size_t(t.height) * 4) {
         used = "embedded " + t.reference;
-        image = QImage(t.rgba.data(), t.width, t.height, t.width * 4, QImage::Format_RGBA8888).copy();
+        image =
+            QImage(t.rgba.data(), t.width, t.height, t.width * 4, QImage::Format_RGBA8888).copy();
     }
-    if (image.isNull()) std::fprintf(stderr, "skinspect-cli render: texture %s: Qt cannot read it\n", used.c_str());
+    if (image.isNull())
+        std::fprintf(stderr, "skinspect-cli render: texture %s: Qt cannot read it\n", used.c_str());
     return image;
 }
 #endif
@@ -95,7 +106,8 @@ QImage importedTexture(const import::ImportedTexture& t, std::string& used) {
 // --texture, else an imported file's own texture, else data_skinning's layout
 // (mesh/X.basemesh beside texture/texture.png), else a texture.png next to the mesh; a
 // null image means the generated checker.
-QImage findTexture(const Options& o, const LoadedCharacter& loaded, const std::string& meshPath, std::string& used) {
+QImage findTexture(const Options& o, const LoadedCharacter& loaded, const std::string& meshPath,
+                   std::string& used) {
     namespace fs = std::filesystem;
 #if SKIN_HAVE_IMPORT
     if (!o.value("texture") && loaded.texture)
@@ -121,7 +133,8 @@ QImage findTexture(const Options& o, const LoadedCharacter& loaded, const std::s
 }
 
 // Everything of RenderOptions that comes straight from the flags. Empty string on success.
-std::string readRenderOptions(const Options& o, const core::Skeleton& skeleton, render::RenderOptions& r) {
+std::string readRenderOptions(const Options& o, const core::Skeleton& skeleton,
+                              render::RenderOptions& r) {
     std::string error;
     r.backend = o.value("backend").value_or("gpu-lbs-seed");
     if (const auto m = o.value("mode")) error = parseMode(*m, skeleton, r.draw);
@@ -133,7 +146,8 @@ std::string readRenderOptions(const Options& o, const core::Skeleton& skeleton, 
         if (r.draw.selectedJoint < 0) return "--select: no joint '" + *s + "'";
         r.draw.skeleton = true;  // a selection is only visible on the skeleton
     }
-    if (const auto s = o.value("size"); s && !parseSize(*s, r.size)) return "--size: expected WxH, got '" + *s + "'";
+    if (const auto s = o.value("size"); s && !parseSize(*s, r.size))
+        return "--size: expected WxH, got '" + *s + "'";
     r.yawDeg = static_cast<float>(o.number("yaw", error).value_or(r.yawDeg));
     r.pitchDeg = static_cast<float>(o.number("pitch", error).value_or(r.pitchDeg));
     r.samples = static_cast<int>(o.number("samples", error).value_or(r.samples));
@@ -142,26 +156,31 @@ std::string readRenderOptions(const Options& o, const core::Skeleton& skeleton, 
 }
 
 void printTimings(const render::FrameStats& s, const render::OffscreenContext& context) {
-    std::printf("timings (%d frames, %s): skin %.3f ms, upload %.3f ms, draw %.3f ms, gpu %s, frame %.3f ms\n",
-                s.frames, qPrintable(context.description()), s.skinMs, s.uploadMs, s.drawMs,
-                s.gpuMs < 0 ? "n/a" : (std::to_string(s.gpuMs) + " ms").c_str(), s.frameMs);
+    std::printf(
+        "timings (%d frames, %s): skin %.3f ms, upload %.3f ms, draw %.3f ms, gpu %s, frame %.3f "
+        "ms\n",
+        s.frames, qPrintable(context.description()), s.skinMs, s.uploadMs, s.drawMs,
+        s.gpuMs < 0 ? "n/a" : (std::to_string(s.gpuMs) + " ms").c_str(), s.frameMs);
 }
 
 }  // namespace
 
 int runRender(const std::vector<std::string>& args) {
-    const Options o = parseOptions(args,
-                                   {"mesh", "anim", "clip", "time", "backend", "mode", "select", "size", "out",
-                                    "texture", "yaw", "pitch", "samples", "repeat", "frame", "interp", "blend",
-                                    "blend-weight"},
-                                   {"skeleton", "timings", "unlit", "once", "nearest", "allow-partial"});
+    const Options o = parseOptions(
+        args,
+        {"mesh", "anim", "clip", "time", "backend", "mode", "select", "size", "out", "texture",
+         "yaw", "pitch", "samples", "repeat", "frame", "interp", "blend", "blend-weight"},
+        {"skeleton", "timings", "unlit", "once", "nearest", "allow-partial"});
     if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
-    if (!o.value("mesh") || !o.value("out")) return fail(std::string("--mesh and --out are required\n") + kUsage);
-    if (!o.positional.empty()) return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
+    if (!o.value("mesh") || !o.value("out"))
+        return fail(std::string("--mesh and --out are required\n") + kUsage);
+    if (!o.positional.empty())
+        return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
     std::vector<std::filesystem::path> inputs{*o.value("mesh")};
     for (const char* name : {"anim", "texture", "blend"})
         if (const auto file = o.value(name)) inputs.push_back(*file);
-    if (const std::string clash = overwritesAnInput({*o.value("out")}, inputs); !clash.empty()) return fail(clash);
+    if (const std::string clash = overwritesAnInput({*o.value("out")}, inputs); !clash.empty())
+        return fail(clash);
     core::Report report;
     std::optional<LoadedCharacter> loaded = loadAnyCharacter(*o.value("mesh"), report);
     if (!loaded) return fail(report.text());
@@ -175,8 +194,10 @@ int runRender(const std::vector<std::string>& args) {
     std::string what, textureUsed;
     std::optional<core::Bounds> clipBounds;
     const std::string frame = o.value("frame").value_or("clip");
-    if (frame != "clip" && frame != "pose") return fail("--frame: expected clip or pose, got '" + frame + "'");
-    if (!choosePose(o, *loaded, pose, what, error, frame == "clip" ? &clipBounds : nullptr, backend->module))
+    if (frame != "clip" && frame != "pose")
+        return fail("--frame: expected clip or pose, got '" + frame + "'");
+    if (!choosePose(o, *loaded, pose, what, error, frame == "clip" ? &clipBounds : nullptr,
+                    backend->module))
         return fail(error);
     if (clipBounds) {
         render::OrbitCamera camera;
@@ -194,11 +215,14 @@ int runRender(const std::vector<std::string>& args) {
     if (!context) return fail(error);
     QImage image;
     QString why;
-    if (!render::renderToImage(*character, pose, options, image, &why)) return fail(why.toStdString());
-    if (!render::savePng(image, QString::fromStdString(*o.value("out")), &why)) return fail(why.toStdString());
-    std::printf("wrote %s: %dx%d, %s, %s, backend %s, mode %s, texture %s\n", o.value("out")->c_str(),
-                image.width(), image.height(), character->name.c_str(), what.c_str(), options.backend.c_str(),
-                render::toString(options.draw.mode), textureUsed.c_str());
+    if (!render::renderToImage(*character, pose, options, image, &why))
+        return fail(why.toStdString());
+    if (!render::savePng(image, QString::fromStdString(*o.value("out")), &why))
+        return fail(why.toStdString());
+    std::printf("wrote %s: %dx%d, %s, %s, backend %s, mode %s, texture %s\n",
+                o.value("out")->c_str(), image.width(), image.height(), character->name.c_str(),
+                what.c_str(), options.backend.c_str(), render::toString(options.draw.mode),
+                textureUsed.c_str());
     if (o.has("timings")) printTimings(stats, *context);
     return 0;
 }

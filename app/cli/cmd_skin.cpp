@@ -24,7 +24,8 @@ namespace cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: skinspect-cli skin --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend NAME]\n"
+    "usage: skinspect-cli skin --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend "
+    "NAME]\n"
     "       [--once] [--nearest] [--interp local|world] [--blend CLIP2 [--blend-weight W]]\n"
     "       [--allow-partial] --out OUT.obj\n";
 
@@ -49,16 +50,19 @@ const core::BackendRegistry& backendRegistry() {
 }
 
 int runSkin(const std::vector<std::string>& args) {
-    const Options o = parseOptions(args,
-                                   {"mesh", "anim", "clip", "time", "backend", "out", "interp", "blend", "blend-weight"},
-                                   {"once", "nearest", "allow-partial"});
+    const Options o = parseOptions(
+        args, {"mesh", "anim", "clip", "time", "backend", "out", "interp", "blend", "blend-weight"},
+        {"once", "nearest", "allow-partial"});
     if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
-    if (!o.value("mesh") || !o.value("out")) return fail(std::string("--mesh and --out are required\n") + kUsage);
-    if (!o.positional.empty()) return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
+    if (!o.value("mesh") || !o.value("out"))
+        return fail(std::string("--mesh and --out are required\n") + kUsage);
+    if (!o.positional.empty())
+        return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
     std::vector<std::filesystem::path> inputs{*o.value("mesh")};
     for (const char* name : {"anim", "blend"})  // --blend may name a clip rather than a file
         if (const auto file = o.value(name)) inputs.push_back(*file);
-    if (const std::string clash = overwritesAnInput({*o.value("out")}, inputs); !clash.empty()) return fail(clash);
+    if (const std::string clash = overwritesAnInput({*o.value("out")}, inputs); !clash.empty())
+        return fail(clash);
     std::string error;
 
     core::Report report;
@@ -91,15 +95,19 @@ int runSkin(const std::vector<std::string>& args) {
     if (!backend->prepare(*character, report)) return fail(report.text());
     const size_t count = static_cast<size_t>(character->mesh.vertexCount());
     std::vector<glm::vec3> positions(count), normals(count);
-    if (!backend->skin(pose, positions, normals)) return fail("backend " + backendName + " failed to skin");
-    const std::string comment = "skinspect: " + character->name + ", " + what + ", backend " + backendName;
-    if (!core::io::writeObjFile(*o.value("out"), character->mesh, positions, normals, comment, report))
+    if (!backend->skin(pose, positions, normals))
+        return fail("backend " + backendName + " failed to skin");
+    const std::string comment =
+        "skinspect: " + character->name + ", " + what + ", backend " + backendName;
+    if (!core::io::writeObjFile(*o.value("out"), character->mesh, positions, normals, comment,
+                                report))
         return fail(report.text());
     std::printf("wrote %s: %zu vertices, %s, backend %s\n", o.value("out")->c_str(), count,
                 what.c_str(), backendName.c_str());
     if (const std::size_t fallbacks = backend->lastFallbackCount())
-        std::printf("note: %zu vertices fell back to linear blend (their %s blend was degenerate)\n", fallbacks,
-                    backend->info().module->label);
+        std::printf(
+            "note: %zu vertices fell back to linear blend (their %s blend was degenerate)\n",
+            fallbacks, backend->info().module->label);
     return 0;
 }
 

@@ -22,11 +22,16 @@ FileKind kindOf(const std::filesystem::path& path) {
 
 const char* toString(FileKind kind) {
     switch (kind) {
-        case FileKind::Mesh: return "mesh";
-        case FileKind::Skeleton: return "skeleton";
-        case FileKind::Animation: return "animation";
-        case FileKind::Imported: return "imported";
-        case FileKind::Unknown: break;
+        case FileKind::Mesh:
+            return "mesh";
+        case FileKind::Skeleton:
+            return "skeleton";
+        case FileKind::Animation:
+            return "animation";
+        case FileKind::Imported:
+            return "imported";
+        case FileKind::Unknown:
+            break;
     }
     return "unknown";
 }
@@ -37,7 +42,8 @@ void importInto(LoadedFile& f) {
 #if SKIN_HAVE_IMPORT
     import::ImportOptions options;
     options.convertToYUp = true;  // as the app shows it (and glTF export expects Y up)
-    std::optional<import::ImportedScene> scene = import::importSceneIsolated(f.path, options, f.report);
+    std::optional<import::ImportedScene> scene =
+        import::importSceneIsolated(f.path, options, f.report);
     if (!scene) return;
     f.character = std::move(scene->character);
     f.clips = std::move(scene->clips);
@@ -80,10 +86,11 @@ std::vector<LoadedFile> loadFiles(const std::vector<std::string>& paths) {
         if (f.kind == FileKind::Skeleton) f.skeleton = core::io::readSkeletonFile(f.path, f.report);
         if (f.kind == FileKind::Imported) importInto(f);
         if (f.kind == FileKind::Unknown)
-            f.report.error(f.path, 0,
-                           "unknown file type '" + std::filesystem::path(f.path).extension().string() +
-                               "' (expected .basemesh, .skeleton, .animation" +
-                               std::string(SKIN_HAVE_IMPORT ? " or a format the importer reads)" : ")"));
+            f.report.error(
+                f.path, 0,
+                "unknown file type '" + std::filesystem::path(f.path).extension().string() +
+                    "' (expected .basemesh, .skeleton, .animation" +
+                    std::string(SKIN_HAVE_IMPORT ? " or a format the importer reads)" : ")"));
     }
     const core::Character* character = firstCharacter(files);
     const int jointCount = character ? character->skeleton.jointCount() : 0;

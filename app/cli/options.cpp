@@ -15,7 +15,8 @@ std::string overwritesAnInput(const std::vector<std::filesystem::path>& outputs,
         if (in.extension() == ".basemesh") all.push_back(core::skeletonPathFor(in));
     for (const std::filesystem::path& out : outputs)
         if (core::io::isSameFile(out, all))
-            return out.string() + " is one of the input files: refusing to overwrite it (nothing was written)";
+            return out.string() +
+                   " is one of the input files: refusing to overwrite it (nothing was written)";
     return {};
 }
 

@@ -37,7 +37,8 @@ bool applyImported(const std::string& path, const core::Character& c, bool allow
         report.error(file, 0,
                      "the joint mapping needs confirmation: " + core::describeMapping(mapping) +
                          ". Matching rule: " + core::suggestionRuleText() +
-                         ". Pass --allow-partial to apply it anyway (unmatched joints keep their bind offset)");
+                         ". Pass --allow-partial to apply it anyway (unmatched joints keep their "
+                         "bind offset)");
         return false;
     }
     std::optional<import::AppliedAnimation> applied =
@@ -53,9 +54,8 @@ bool clipsFromFile(const std::string& path, const LoadedCharacter& loaded, bool 
                    std::vector<core::Animation>& clips, core::Report& report) {
     const core::Character& c = loaded.character;
     if (isSeedFile(path)) {
-        std::optional<core::Animation> anim =
-            core::io::readAnimationFile(path, c.skeleton.jointCount(), report,
-                                        c.skeleton.parents());
+        std::optional<core::Animation> anim = core::io::readAnimationFile(
+            path, c.skeleton.jointCount(), report, c.skeleton.parents());
         if (!anim || !core::checkAnimationFits(c, *anim, path, report)) return false;
         clips.push_back(std::move(*anim));
         return true;
@@ -105,8 +105,8 @@ std::string clipNames(const std::vector<core::Animation>& clips) {
 }
 
 // --clip among `clips` (default: the first); null when there are none.
-bool pickClip(const Options& o, const std::vector<core::Animation>& clips, const core::Animation*& clip,
-              std::string& error) {
+bool pickClip(const Options& o, const std::vector<core::Animation>& clips,
+              const core::Animation*& clip, std::string& error) {
     clip = nullptr;
     if (clips.empty()) {
         if (o.value("clip")) error = "--clip: the character has no clips";
@@ -124,13 +124,15 @@ bool pickClip(const Options& o, const std::vector<core::Animation>& clips, const
 // --once, --nearest and --interp local|world.
 bool readSampleOptions(const Options& o, core::SampleOptions& options, std::string& error) {
     options.looping = !o.has("once");
-    options.interpolation = o.has("nearest") ? core::Interpolation::Nearest : core::Interpolation::Slerp;
+    options.interpolation =
+        o.has("nearest") ? core::Interpolation::Nearest : core::Interpolation::Slerp;
     const std::string space = o.value("interp").value_or("local");
     if (space != "local" && space != "world") {
         error = "--interp: expected local or world, got '" + space + "'";
         return false;
     }
-    options.space = space == "world" ? core::InterpolationSpace::World : core::InterpolationSpace::Local;
+    options.space =
+        space == "world" ? core::InterpolationSpace::World : core::InterpolationSpace::Local;
     return true;
 }
 
@@ -141,8 +143,9 @@ struct Blend {
 
 // --blend CLIP2 (a clip of `clips` by name or index, else a file read like --anim, whose
 // first clip is taken into `storage`) and --blend-weight W.
-bool chooseBlend(const Options& o, const LoadedCharacter& loaded, const std::vector<core::Animation>& clips,
-                 std::vector<core::Animation>& storage, Blend& blend, std::string& error) {
+bool chooseBlend(const Options& o, const LoadedCharacter& loaded,
+                 const std::vector<core::Animation>& clips, std::vector<core::Animation>& storage,
+                 Blend& blend, std::string& error) {
     const std::optional<double> weight = o.number("blend-weight", error);
     if (!error.empty()) return false;
     const auto selector = o.value("blend");
@@ -164,8 +167,10 @@ bool chooseBlend(const Options& o, const LoadedCharacter& loaded, const std::vec
         return false;
     }
     core::Report report;
-    if (!clipsFromFile(*selector, loaded, o.has("allow-partial"), storage, report) || storage.empty()) {
-        error = storage.empty() && !report.hasErrors() ? "--blend: " + *selector + " holds no clip" : report.text();
+    if (!clipsFromFile(*selector, loaded, o.has("allow-partial"), storage, report) ||
+        storage.empty()) {
+        error = storage.empty() && !report.hasErrors() ? "--blend: " + *selector + " holds no clip"
+                                                       : report.text();
         return false;
     }
     blend.clip = &storage.front();
@@ -228,13 +233,15 @@ std::optional<LoadedCharacter> loadAnyCharacter(const std::string& meshPath, cor
     loaded.texture = std::move(scene->texture);
     return loaded;
 #else
-    report.error(meshPath, 0, "unknown file type (expected .basemesh; this build cannot import other formats)");
+    report.error(meshPath, 0,
+                 "unknown file type (expected .basemesh; this build cannot import other formats)");
     return std::nullopt;
 #endif
 }
 
 bool choosePose(const Options& o, LoadedCharacter& loaded, core::Pose& pose, std::string& what,
-                std::string& error, std::optional<core::Bounds>* clipBounds, const core::MethodModule* method) {
+                std::string& error, std::optional<core::Bounds>* clipBounds,
+                const core::MethodModule* method) {
     pose = loaded.character.bindPose;
     what = "bind pose";
     const double time = o.number("time", error).value_or(0.0);
@@ -261,7 +268,8 @@ bool choosePose(const Options& o, LoadedCharacter& loaded, core::Pose& pose, std
     if (options.space == core::InterpolationSpace::World) what += ", world-space interpolation";
     if (clipBounds) {
         *clipBounds = core::clipBounds(loaded.character, *clip);
-        if (blend.clip) *clipBounds = united(**clipBounds, core::clipBounds(loaded.character, *blend.clip));
+        if (blend.clip)
+            *clipBounds = united(**clipBounds, core::clipBounds(loaded.character, *blend.clip));
     }
     return true;
 }

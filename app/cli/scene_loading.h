@@ -61,7 +61,8 @@ bool choosePose(const Options& options, LoadedCharacter& loaded, core::Pose& pos
 // The whole clip --anim / --clip select, as choosePose() picks it, for commands that cycle
 // through a clip (bench): `clip` is null when there is none (bind pose). Clips read from
 // --anim are kept in `storage`, which must outlive `clip`. False with `error` set.
-bool chooseClip(const Options& options, LoadedCharacter& loaded, std::vector<core::Animation>& storage,
-                const core::Animation*& clip, std::string& error);
+bool chooseClip(const Options& options, LoadedCharacter& loaded,
+                std::vector<core::Animation>& storage, const core::Animation*& clip,
+                std::string& error);
 
 }  // namespace cli

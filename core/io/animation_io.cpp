@@ -191,7 +191,8 @@ std::optional<Animation> readAnimation(std::string_view text, const std::string&
     // The hierarchy applies only to a clip of its joint count (else checkAnimationFits()
     // refuses the clip and the parents do not matter).
     const bool fits = !raw.keys.empty() && parents.size() == raw.keys.front().positions.size();
-    return buildAnimation(std::move(raw), fits ? parents : std::span<const int>{}, report, fileName);
+    return buildAnimation(std::move(raw), fits ? parents : std::span<const int>{}, report,
+                          fileName);
 }
 
 std::optional<Animation> readAnimationFile(const std::filesystem::path& path, int jointCount,

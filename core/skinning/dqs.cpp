@@ -305,7 +305,8 @@ private:
         // blend the rigid part only); a rigid pose keeps the kernels.
         args.scaled = simd::hasStretch(m_jointData);
         if (args.scaled)
-            runSplit<simd::DqsKernelArgs, simd::skinDqsScalarRange>(m_parallel, args, positions.size());
+            runSplit<simd::DqsKernelArgs, simd::skinDqsScalarRange>(m_parallel, args,
+                                                                    positions.size());
         else
             runSplit<simd::DqsKernelArgs, simd::skinDqsRange>(m_parallel, args, positions.size());
         return true;

@@ -62,9 +62,9 @@ const MethodModule kLbsSeedMethod{"lbs-seed",
                                   computeSeedJointData,
                                   referenceSeedLbs,
                                   true};
-const MethodModule kRigidMethod{"rigid",          "rigid, dominant joint", SkinningMethod::Rigid,
-                                kSeedJointFloats, acceptsSeedForm,         computeSeedJointData,
-                                referenceRigid,   true};
+const MethodModule kRigidMethod{
+    "rigid",         "rigid, dominant joint", SkinningMethod::Rigid, kSeedJointFloats,
+    acceptsSeedForm, computeSeedJointData,    referenceRigid,        true};
 
 bool computeSeedJointData(const Pose& bindPose, const Pose& pose, std::span<float> out) {
     const size_t joints = static_cast<size_t>(pose.jointCount());

@@ -32,17 +32,19 @@ std::optional<glm::dquat> yUpRotation(const ImportReport& report, std::string& w
     return glm::angleAxis(negative ? M_PI / 2.0 : -M_PI / 2.0, glm::dvec3(1.0, 0.0, 0.0));
 }
 
-bool rotateScene(ImportedScene& scene, const glm::dquat& r, core::Report& report, const std::string& file) {
+bool rotateScene(ImportedScene& scene, const glm::dquat& r, core::Report& report,
+                 const std::string& file) {
     if (scene.character) {
         core::Character& c = *scene.character;
         core::RawMesh raw = c.mesh.toRaw();
         for (glm::vec3& p : raw.positions) p = glm::vec3(r * glm::dvec3(p));
-        std::optional<core::SkinnedMesh> mesh = core::buildMesh(std::move(raw), c.skeleton.jointCount(), report, file);
+        std::optional<core::SkinnedMesh> mesh =
+            core::buildMesh(std::move(raw), c.skeleton.jointCount(), report, file);
         if (!mesh) return false;
         core::Pose bind = c.bindPose;
         rotatePose(bind, r);
-        std::optional<core::Character> rotated =
-            core::buildCharacter(c.name, std::move(c.skeleton), std::move(*mesh), std::move(bind), report);
+        std::optional<core::Character> rotated = core::buildCharacter(
+            c.name, std::move(c.skeleton), std::move(*mesh), std::move(bind), report);
         if (!rotated) return false;
         rotated->bindPoseSource = c.bindPoseSource;
         scene.character = std::move(rotated);

@@ -23,6 +23,7 @@ std::optional<glm::dquat> yUpRotation(const ImportReport& report, std::string& w
 // animation-only rest pose. Influence local positions live in
 // joint frames and do not change, so the deformed mesh is rotated exactly. False with an
 // error when a rebuilt object fails validation (it cannot for a valid scene).
-bool rotateScene(ImportedScene& scene, const glm::dquat& r, core::Report& report, const std::string& file);
+bool rotateScene(ImportedScene& scene, const glm::dquat& r, core::Report& report,
+                 const std::string& file);
 
 }  // namespace import::internal

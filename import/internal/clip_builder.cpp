@@ -125,7 +125,8 @@ std::vector<NodeChannels> channelsOf(const aiAnimation& anim, const NodeTable& n
                                    n.dropped[0], name + "translation");
         reordered |= cleanKeys(ch->mRotationKeys, ch->mNumRotationKeys, n.rotation, n.dropped[1],
                                name + "rotation");
-        reordered |= cleanKeys(ch->mScalingKeys, ch->mNumScalingKeys, n.scale, n.dropped[2], name + "scale");
+        reordered |=
+            cleanKeys(ch->mScalingKeys, ch->mNumScalingKeys, n.scale, n.dropped[2], name + "scale");
         countNonPositiveScales(n.scale, name, nonPositive);
         clip.keysReordered += reordered ? 1 : 0;
         out.push_back(std::move(n));
@@ -142,10 +143,10 @@ std::vector<NodeChannels> channelsOf(const aiAnimation& anim, const NodeTable& n
                        at + "key times of " + std::to_string(clip.keysReordered) +
                            " channels were not increasing and were sorted");
     if (nonPositive.count > 0)
-        report.warning(file, 0,
-                       at + std::to_string(nonPositive.count) +
-                           " scale keys are negative (the joint is mirrored); first: " +
-                           nonPositive.first);
+        report.warning(
+            file, 0,
+            at + std::to_string(nonPositive.count) +
+                " scale keys are negative (the joint is mirrored); first: " + nonPositive.first);
     clip.channels = static_cast<int>(out.size());
     return out;
 }

@@ -59,13 +59,18 @@ bool parseWorkerArguments(const std::vector<std::string>& args, WorkerRequest& r
         }
         const std::string& v = args[++i];
         bool ok = false;
-        if (a == "--memory-limit") ok = parse(v, r.memoryLimit);
-        else if (a == "--cpu-limit") ok = parse(v, r.cpuLimit);
-        else if (a == "--max-influences") ok = parse(v, r.options.maxInfluences);
+        if (a == "--memory-limit")
+            ok = parse(v, r.memoryLimit);
+        else if (a == "--cpu-limit")
+            ok = parse(v, r.cpuLimit);
+        else if (a == "--max-influences")
+            ok = parse(v, r.options.maxInfluences);
         else if (a == "--key-rate")
             ok = parse(v, r.options.keyRate);
-        else if (a == "--ticks-per-second") ok = parse(v, r.options.defaultTicksPerSecond);
-        else if (a == "--max-clip-samples") ok = parse(v, r.options.maxClipSamples);
+        else if (a == "--ticks-per-second")
+            ok = parse(v, r.options.defaultTicksPerSecond);
+        else if (a == "--max-clip-samples")
+            ok = parse(v, r.options.maxClipSamples);
         else {
             error = a + ": unknown option";
             return false;

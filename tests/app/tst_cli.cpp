@@ -27,7 +27,8 @@ double maxVertexDistance(const QString& a, const QString& b) {
         if (!f.open(QIODevice::ReadOnly)) return out;
         for (const QString& line : QString::fromUtf8(f.readAll()).split('\n')) {
             const QStringList t = line.split(' ');
-            if (t.size() == 4 && t[0] == "v") out.append({t[1].toDouble(), t[2].toDouble(), t[3].toDouble()});
+            if (t.size() == 4 && t[0] == "v")
+                out.append({t[1].toDouble(), t[2].toDouble(), t[3].toDouble()});
         }
         return out;
     };
@@ -35,7 +36,8 @@ double maxVertexDistance(const QString& a, const QString& b) {
     if (va.isEmpty() || va.size() != vb.size()) return 1e30;
     double worst = 0.0;
     for (qsizetype i = 0; i < va.size(); ++i)
-        worst = std::max(worst, std::hypot(va[i][0] - vb[i][0], va[i][1] - vb[i][1], va[i][2] - vb[i][2]));
+        worst = std::max(worst,
+                         std::hypot(va[i][0] - vb[i][0], va[i][1] - vb[i][1], va[i][2] - vb[i][2]));
     return worst;
 }
 
@@ -112,8 +114,8 @@ void TestCli::checkJson() {
 void TestCli::skinWritesObjAtTime() {
     QTemporaryDir dir;
     const QString out = dir.filePath("bent.obj");
-    const Result r = runCli({"skin", "--mesh", data("arm.basemesh"), "--anim", data("arm_bend.animation"),
-                             "--time", "0.2", "--out", out});
+    const Result r = runCli({"skin", "--mesh", data("arm.basemesh"), "--anim",
+                             data("arm_bend.animation"), "--time", "0.2", "--out", out});
     QCOMPARE(r.exitCode, 0);
     QFile f(out);
     QVERIFY(f.open(QIODevice::ReadOnly));
@@ -137,18 +139,26 @@ void TestCli::skinWritesObjAtTime() {
 void TestCli::skinErrors_data() {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("message");
-    QTest::newRow("no-out") << QStringList{"--mesh", data("arm.basemesh")} << "--mesh and --out are required";
-    QTest::newRow("bad-time") << QStringList{"--mesh", data("arm.basemesh"), "--time", "abc", "--out", "x.obj"}
+    QTest::newRow("no-out") << QStringList{"--mesh", data("arm.basemesh")}
+                            << "--mesh and --out are required";
+    QTest::newRow("bad-time") << QStringList{"--mesh", data("arm.basemesh"),
+                                             "--time", "abc",
+                                             "--out",  "x.obj"}
                               << "--time: expected a number, got 'abc'";
-    QTest::newRow("bad-backend") << QStringList{"--mesh", data("arm.basemesh"), "--backend", "warp", "--out", "x.obj"}
+    QTest::newRow("bad-backend") << QStringList{"--mesh",    data("arm.basemesh"),
+                                                "--backend", "warp",
+                                                "--out",     "x.obj"}
                                  << "unknown backend 'warp'";
     QTest::newRow("missing-mesh") << QStringList{"--mesh", data("none.basemesh"), "--out", "x.obj"}
                                   << "none.basemesh";
-    QTest::newRow("time-twice") << QStringList{"--mesh", data("arm.basemesh"), "--time", "1", "--time", "2",
-                                               "--out", "x.obj"}
+    QTest::newRow("time-twice") << QStringList{"--mesh", data("arm.basemesh"),
+                                               "--time", "1",
+                                               "--time", "2",
+                                               "--out",  "x.obj"}
                                 << "option --time given twice";
-    QTest::newRow("extra-argument") << QStringList{"--mesh", data("arm.basemesh"), "--out", "x.obj", "extra"}
-                                    << "unexpected argument 'extra'";
+    QTest::newRow("extra-argument")
+        << QStringList{"--mesh", data("arm.basemesh"), "--out", "x.obj", "extra"}
+        << "unexpected argument 'extra'";
 }
 
 void TestCli::skinErrors() {
@@ -171,7 +181,8 @@ void TestCli::bindResidualWarningNamesTheFile() {
     out.close();
     const Result r = runCli({"check", dir.filePath("arm.basemesh")});
     QCOMPARE(r.exitCode, 1);
-    QVERIFY2(r.out.contains(QRegularExpression("\\barm\\.basemesh: warning: bind residual 0\\.5\\d* m: the local")),
+    QVERIFY2(r.out.contains(QRegularExpression(
+                 "\\barm\\.basemesh: warning: bind residual 0\\.5\\d* m: the local")),
              qPrintable(r.out));
     QVERIFY2(!r.out.contains(dir.path() + "/arm.basemesh: warning"), qPrintable(r.out));
 }
@@ -181,11 +192,16 @@ void TestCli::bindResidualWarningNamesTheFile() {
 void TestCli::outputThatIsAnInputIsRefused_data() {
     QTest::addColumn<QString>("command");
     QTest::addColumn<QString>("target");  // in the temporary copy of the fixtures
-    QTest::newRow("skin-over-mesh") << "skin" << "arm.basemesh";
-    QTest::newRow("skin-over-skeleton") << "skin" << "arm.skeleton";
-    QTest::newRow("skin-over-link-to-mesh") << "skin" << "link.obj";
-    QTest::newRow("skin-over-anim") << "skin" << "arm_bend.animation";
-    QTest::newRow("convert-over-input") << "convert" << "arm.basemesh";
+    QTest::newRow("skin-over-mesh") << "skin"
+                                    << "arm.basemesh";
+    QTest::newRow("skin-over-skeleton") << "skin"
+                                        << "arm.skeleton";
+    QTest::newRow("skin-over-link-to-mesh") << "skin"
+                                            << "link.obj";
+    QTest::newRow("skin-over-anim") << "skin"
+                                    << "arm_bend.animation";
+    QTest::newRow("convert-over-input") << "convert"
+                                        << "arm.basemesh";
 }
 
 void TestCli::outputThatIsAnInputIsRefused() {
@@ -200,13 +216,20 @@ void TestCli::outputThatIsAnInputIsRefused() {
         return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
     };
     const QByteArray before = bytes(dir.filePath(target));
-    const QStringList args = command == "skin"
-                                 ? QStringList{"skin", "--mesh", dir.filePath("arm.basemesh"), "--anim",
-                                               dir.filePath("arm_bend.animation"), "--out", dir.filePath(target)}
-                                 : QStringList{"convert", dir.filePath("arm.basemesh"), dir.filePath(target)};
+    const QStringList args =
+        command == "skin"
+            ? QStringList{"skin",
+                          "--mesh",
+                          dir.filePath("arm.basemesh"),
+                          "--anim",
+                          dir.filePath("arm_bend.animation"),
+                          "--out",
+                          dir.filePath(target)}
+            : QStringList{"convert", dir.filePath("arm.basemesh"), dir.filePath(target)};
     const Result r = runCli(args);
     QCOMPARE(r.exitCode, 2);
-    QVERIFY2(r.err.contains("is one of the input files: refusing to overwrite it"), qPrintable(r.err));
+    QVERIFY2(r.err.contains("is one of the input files: refusing to overwrite it"),
+             qPrintable(r.err));
     QCOMPARE(bytes(dir.filePath(target)), before);
 }
 
@@ -224,16 +247,19 @@ void TestCli::failedWriteKeepsTheOldFile() {
     QProcess p;
     // 4 blocks of 512 bytes: the arm's OBJ (~11 KB) does not fit.
     p.start("/bin/sh", {"-c", "ulimit -f 4 && exec \"$0\" \"$@\"", SKIN_CLI_PATH, "skin", "--mesh",
-                        data("arm.basemesh"), "--time", "0.1", "--anim", data("arm_bend.animation"), "--out", out});
+                        data("arm.basemesh"), "--time", "0.1", "--anim", data("arm_bend.animation"),
+                        "--out", out});
     QVERIFY(p.waitForFinished(60000));
     QCOMPARE(p.exitStatus(), QProcess::NormalExit);  // not killed by SIGXFSZ
     QCOMPARE(p.exitCode(), 2);
     const QString err = QString::fromUtf8(p.readAllStandardError());
-    QVERIFY2(err.contains("good.obj: cannot write the file: EFBIG: file too large"), qPrintable(err));
+    QVERIFY2(err.contains("good.obj: cannot write the file: EFBIG: file too large"),
+             qPrintable(err));
     QFile after(out);
     QVERIFY(after.open(QIODevice::ReadOnly));
     QCOMPARE(after.readAll(), good);
-    QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 1);  // no temporary left
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(),
+             1);  // no temporary left
 }
 
 void TestCli::convertRoundTrips() {
@@ -273,12 +299,14 @@ void TestCli::importedFiles() {
 
     QTemporaryDir dir;
     const QString out = dir.filePath("wuson.obj");
-    const Result skin = runCli({"skin", "--mesh", wuson, "--clip", "Wuson_Walk", "--time", "1", "--out", out});
+    const Result skin =
+        runCli({"skin", "--mesh", wuson, "--clip", "Wuson_Walk", "--time", "1", "--out", out});
     QCOMPARE(skin.exitCode, 0);
     QVERIFY(skin.out.contains("'Wuson_Walk' at 1.000000 s"));
     const Result badClip = runCli({"skin", "--mesh", wuson, "--clip", "Fly", "--out", out});
     QCOMPARE(badClip.exitCode, 2);
-    QVERIFY2(badClip.err.contains("no clip 'Fly' (clips: Wuson_Run Wuson_Walk Wuson_Bind)"), qPrintable(badClip.err));
+    QVERIFY2(badClip.err.contains("no clip 'Fly' (clips: Wuson_Run Wuson_Walk Wuson_Bind)"),
+             qPrintable(badClip.err));
 
     // Exported to the seed formats, the character deforms exactly as imported.
     const QString seedMesh = dir.filePath("seed/wuson.basemesh");
@@ -287,11 +315,14 @@ void TestCli::importedFiles() {
     QCOMPARE(convert.exitCode, 0);
     QVERIFY(convert.out.contains("Wuson_Walk.animation"));
     const QString seedOut = dir.filePath("seed.obj");
-    QCOMPARE(runCli({"skin", "--mesh", seedMesh, "--anim", dir.filePath("seed/Wuson_Walk.animation"),
-                     "--time", "1", "--out", seedOut}).exitCode, 0);
+    QCOMPARE(runCli({"skin", "--mesh", seedMesh, "--anim",
+                     dir.filePath("seed/Wuson_Walk.animation"), "--time", "1", "--out", seedOut})
+                 .exitCode,
+             0);
     QVERIFY(maxVertexDistance(out, seedOut) < 1e-5);
 
-    const Result check = runCli({"check", QString(SKIN_ASSIMP_MODELS_DIR) + "/FBX/animation_with_skeleton.fbx"});
+    const Result check =
+        runCli({"check", QString(SKIN_ASSIMP_MODELS_DIR) + "/FBX/animation_with_skeleton.fbx"});
     QCOMPARE(check.exitCode, 1);  // warnings only
     QVERIFY(check.out.contains("1515 vertices had more than 4 influences (up to 6)"));
 #else

@@ -9,8 +9,8 @@
 #include <array>
 
 #include "bvh_figure.h"
-#include "scaled_gltf.h"
 #include "cli_runner.h"
+#include "scaled_gltf.h"
 #include "test_config.h"
 
 namespace {

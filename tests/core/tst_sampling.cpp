@@ -29,8 +29,12 @@ void* operator new(std::size_t size) {
     if (void* p = std::malloc(size ? size : 1)) return p;
     throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
 
 namespace {
 
@@ -47,7 +51,8 @@ const double kAngle[kJoints][kKeys] = {
     {0.0, 0.8, 1.6, 0.4}, {-0.5, 0.5, 2.5, 1.0}, {1.0, 1.0, -1.0, 0.2}};
 
 glm::vec3 keyPosition(int joint, int key) {
-    return glm::vec3(float(joint) + 0.5f * float(key), float(key * key) * 0.25f, -float(joint * key));
+    return glm::vec3(float(joint) + 0.5f * float(key), float(key * key) * 0.25f,
+                     -float(joint * key));
 }
 
 glm::quat rotation(int joint, double angle) {
@@ -76,7 +81,9 @@ core::Animation makeClip(int keys) {
     return std::move(*a);
 }
 
-bool samePose(const core::Pose& a, const core::Pose& b) { return a == b; }
+bool samePose(const core::Pose& a, const core::Pose& b) {
+    return a == b;
+}
 
 // Largest component difference between two quaternions up to sign (q and -q are the same
 // rotation).
@@ -129,7 +136,8 @@ void TestSampling::keyIntervalAt_data() {
     QTest::newRow("loop-one-period") << 4 << 25.0f << 0.16 << true << 0 << 1 << 0.0f;
     QTest::newRow("loop-wrap-4.5") << 4 << 25.0f << 0.18 << true << 0 << 1 << 0.5f;
     QTest::newRow("loop-many-periods") << 4 << 25.0f << 16.05 << true << 1 << 2 << 0.25f;
-    QTest::newRow("loop-large-time") << 4 << 32.0f << (1073741824.0 + 0.5 / 32) << true << 0 << 1 << 0.5f;
+    QTest::newRow("loop-large-time")
+        << 4 << 32.0f << (1073741824.0 + 0.5 / 32) << true << 0 << 1 << 0.5f;
     QTest::newRow("loop-negative-half") << 4 << 25.0f << -0.02 << true << 3 << 0 << 0.5f;
     QTest::newRow("loop-negative-key") << 4 << 25.0f << -0.04 << true << 3 << 0 << 0.0f;
     QTest::newRow("loop-negative-period") << 4 << 25.0f << -0.16 << true << 0 << 1 << 0.0f;
@@ -147,11 +155,14 @@ void TestSampling::keyIntervalAt_data() {
     QTest::newRow("once-just-below-end")
         << 4 << 25.0f << std::nextafter(0.12, 0.0) << false << 3 << 3 << 0.0f;
     // t * rate one rounding error below key 5: that is key 5 (ratio would round to 1.0f).
-    QTest::newRow("just-below-key-1ulp") << 8 << 25.0f << std::nextafter(0.2, 0.0) << true << 5 << 6 << 0.0f;
+    QTest::newRow("just-below-key-1ulp")
+        << 8 << 25.0f << std::nextafter(0.2, 0.0) << true << 5 << 6 << 0.0f;
     QTest::newRow("just-below-key-1e-9s") << 8 << 25.0f << 0.2 - 1e-9 << true << 5 << 6 << 0.0f;
     // 1e-8 s below key 5 is 2.5e-7 keys below: representable, so still key 4 with ratio < 1.
-    QTest::newRow("just-below-key-1e-8s") << 8 << 25.0f << 0.2 - 1e-8 << true << 4 << 5 << 0.99999975f;
-    QTest::newRow("just-above-key") << 8 << 25.0f << std::nextafter(0.2, 1.0) << true << 5 << 6 << 0.0f;
+    QTest::newRow("just-below-key-1e-8s")
+        << 8 << 25.0f << 0.2 - 1e-8 << true << 4 << 5 << 0.99999975f;
+    QTest::newRow("just-above-key")
+        << 8 << 25.0f << std::nextafter(0.2, 1.0) << true << 5 << 6 << 0.0f;
     QTest::newRow("one-frame-loop") << 1 << 25.0f << 0.7 << true << 0 << 0 << 0.0f;
     QTest::newRow("one-frame-once") << 1 << 25.0f << 0.7 << false << 0 << 0 << 0.0f;
     QTest::newRow("one-frame-negative") << 1 << 25.0f << -3.0 << true << 0 << 0 << 0.0f;

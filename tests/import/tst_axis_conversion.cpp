@@ -29,11 +29,13 @@ bool writeFbxPair(const QString& model, const QString& yUp, const QString& zUp) 
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(model.toStdString(), 0);
     Assimp::Exporter exporter;
-    if (!scene || exporter.Export(scene, "fbxa", yUp.toStdString()) != aiReturn_SUCCESS) return false;
+    if (!scene || exporter.Export(scene, "fbxa", yUp.toStdString()) != aiReturn_SUCCESS)
+        return false;
     QFile in(yUp);
     if (!in.open(QIODevice::ReadOnly)) return false;
     QByteArray text = in.readAll();
-    const QByteArray from = R"(P: "UpAxis", "int", "Integer", "", 1)", to = R"(P: "UpAxis", "int", "Integer", "", 2)";
+    const QByteArray from = R"(P: "UpAxis", "int", "Integer", "", 1)",
+                     to = R"(P: "UpAxis", "int", "Integer", "", 2)";
     if (!text.contains(from)) return false;
     text.replace(from, to);
     QFile out(zUp);
@@ -61,7 +63,8 @@ private slots:
         const core::Character& b = *yUp->character;
         const double tolerance = 1e-6 * a.mesh.size();
         for (int v = 0; v < a.mesh.vertexCount(); ++v)
-            QVERIFY(glm::length(toYUp(a.mesh.positions()[v]) - glm::dvec3(b.mesh.positions()[v])) <= tolerance);
+            QVERIFY(glm::length(toYUp(a.mesh.positions()[v]) - glm::dvec3(b.mesh.positions()[v])) <=
+                    tolerance);
         QVERIFY(std::ranges::equal(a.mesh.faceIndices(), b.mesh.faceIndices()));
         for (int k = 0; k < a.mesh.vertexCount() * a.mesh.influencesPerVertex(); ++k)
             QCOMPARE(b.mesh.influences()[k], a.mesh.influences()[k]);  // joint frames: unchanged
@@ -81,12 +84,14 @@ private slots:
                     QVERIFY(glm::length(toYUp(glm::vec3(ya[v])) - yb[v]) <= tolerance);
             }
         }
-        QCOMPARE(yUp->report.axisNote, std::string("the file says Z+ up: rotated to Y up (-90 degrees about X)"));
+        QCOMPARE(yUp->report.axisNote,
+                 std::string("the file says Z+ up: rotated to Y up (-90 degrees about X)"));
         QVERIFY(zUp->report.axisNote.find("no conversion") != std::string::npos);
         // The same file saying Y up is not turned.
         core::Report r3;
         const auto stated = import::importScene(yFile.toStdString(), options, r3);
-        QVERIFY(stated && std::ranges::equal(stated->character->mesh.positions(), a.mesh.positions()));
+        QVERIFY(stated &&
+                std::ranges::equal(stated->character->mesh.positions(), a.mesh.positions()));
     }
 
     void yUpFilesUnchanged_data() {
@@ -122,7 +127,8 @@ private slots:
         const auto direct = import::importScene(zFile.toStdString(), options, r1);
         const auto isolated = import::importSceneIsolated(zFile.toStdString(), options, r2, w);
         QVERIFY(direct && isolated);
-        QVERIFY(std::ranges::equal(direct->character->mesh.positions(), isolated->character->mesh.positions()));
+        QVERIFY(std::ranges::equal(direct->character->mesh.positions(),
+                                   isolated->character->mesh.positions()));
         QCOMPARE(isolated->report.axisNote, direct->report.axisNote);
     }
 };

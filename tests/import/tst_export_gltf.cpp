@@ -9,8 +9,8 @@
 
 #include "core/io/animation_io.h"
 #include "core/io/atomic_file.h"
-#include "core/skinning/reference_skinning.h"
 #include "core/sampling.h"
+#include "core/skinning/reference_skinning.h"
 #include "import/export_gltf.h"
 #include "import/import_scene.h"
 #include "test_config.h"
@@ -46,8 +46,9 @@ double maxDistance(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec
     return d;
 }
 
-std::optional<import::ImportedScene> exportAndRead(const core::Character& c, std::span<const core::Animation> clips,
-                                                  const QString& out, core::Report& written) {
+std::optional<import::ImportedScene> exportAndRead(const core::Character& c,
+                                                   std::span<const core::Animation> clips,
+                                                   const QString& out, core::Report& written) {
     if (!import::exportGltf(out.toStdString(), c, clips, written)) return std::nullopt;
     core::Report readBack;
     auto back = import::importScene(out.toStdString(), {}, readBack);
@@ -64,14 +65,22 @@ private slots:
     void roundTrip_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<QString>("extension");
-        QTest::newRow("x-gltf") << "X/Testwuson.X" << "gltf";
-        QTest::newRow("x-glb") << "X/BCN_Epileptic.X" << "glb";
-        QTest::newRow("gltf") << "glTF2/simple_skin/simple_skin.gltf" << "gltf";
-        QTest::newRow("fbx") << "FBX/animation_with_skeleton.fbx" << "glb";
-        QTest::newRow("fbx-2") << "FBX/huesitos.fbx" << "gltf";
-        QTest::newRow("collada") << "Collada/box_nested_animation.dae" << "gltf";
-        QTest::newRow("mdl") << "MDL/MDL (HL1)/man.mdl" << "glb";
-        QTest::newRow("static") << "FBX/box.fbx" << "gltf";
+        QTest::newRow("x-gltf") << "X/Testwuson.X"
+                                << "gltf";
+        QTest::newRow("x-glb") << "X/BCN_Epileptic.X"
+                               << "glb";
+        QTest::newRow("gltf") << "glTF2/simple_skin/simple_skin.gltf"
+                              << "gltf";
+        QTest::newRow("fbx") << "FBX/animation_with_skeleton.fbx"
+                             << "glb";
+        QTest::newRow("fbx-2") << "FBX/huesitos.fbx"
+                               << "gltf";
+        QTest::newRow("collada") << "Collada/box_nested_animation.dae"
+                                 << "gltf";
+        QTest::newRow("mdl") << "MDL/MDL (HL1)/man.mdl"
+                             << "glb";
+        QTest::newRow("static") << "FBX/box.fbx"
+                                << "gltf";
     }
     void roundTrip() {
         QFETCH(QString, file);
@@ -94,24 +103,29 @@ private slots:
             const int k = b.skeleton.findJoint(a.skeleton.name(j));
             QVERIFY2(k >= 0, a.skeleton.name(j).c_str());
             const int pa = a.skeleton.parent(j), pb = b.skeleton.parent(k);
-            QCOMPARE(pb < 0 ? std::string() : b.skeleton.name(pb), pa < 0 ? std::string() : a.skeleton.name(pa));
+            QCOMPARE(pb < 0 ? std::string() : b.skeleton.name(pb),
+                     pa < 0 ? std::string() : a.skeleton.name(pa));
         }
         QCOMPARE(b.mesh.vertexCount(), a.mesh.vertexCount());
         QCOMPARE(b.mesh.triangleCount(), a.mesh.triangleCount());
         const double size = a.mesh.size(), tolerance = 1e-5 * size;
         double weightError = 0.0, positionError = 0.0;
         for (int v = 0; v < a.mesh.vertexCount(); ++v) {
-            positionError = std::max(positionError, double(glm::length(a.mesh.positions()[v] - b.mesh.positions()[v])));
+            positionError = std::max(
+                positionError, double(glm::length(a.mesh.positions()[v] - b.mesh.positions()[v])));
             const auto wa = weightsOf(a, v), wb = weightsOf(b, v);
             QCOMPARE(wb.size(), wa.size());
-            for (const auto& [name, w] : wa) weightError = std::max(weightError, double(std::abs(wb.at(name) - w)));
+            for (const auto& [name, w] : wa)
+                weightError = std::max(weightError, double(std::abs(wb.at(name) - w)));
         }
         QVERIFY2(positionError <= tolerance, qPrintable(QString::number(positionError)));
         QVERIFY2(weightError <= 1e-6, qPrintable(QString::number(weightError)));
         const core::Pose bind = byName(a.skeleton, a.bindPose, b.skeleton);
         for (int j = 0; j < b.skeleton.jointCount(); ++j) {
-            QVERIFY(glm::length(bind.positions[size_t(j)] - b.bindPose.positions[size_t(j)]) <= tolerance);
-            QVERIFY(std::abs(glm::dot(bind.orientations[size_t(j)], b.bindPose.orientations[size_t(j)])) > 1 - 1e-6);
+            QVERIFY(glm::length(bind.positions[size_t(j)] - b.bindPose.positions[size_t(j)]) <=
+                    tolerance);
+            QVERIFY(std::abs(glm::dot(bind.orientations[size_t(j)],
+                                      b.bindPose.orientations[size_t(j)])) > 1 - 1e-6);
         }
 
         QCOMPARE(back->clips.size(), source->clips.size());
@@ -134,8 +148,8 @@ private slots:
                 deformError = std::max(deformError, maxDistance(ya, yb));
             }
         }
-        qInfo("%s: size %g, bind positions %.3g, weights %.3g, deformed %.3g (relative %.3g)", qPrintable(file),
-              size, positionError, weightError, deformError, deformError / size);
+        qInfo("%s: size %g, bind positions %.3g, weights %.3g, deformed %.3g (relative %.3g)",
+              qPrintable(file), size, positionError, weightError, deformError, deformError / size);
         QVERIFY2(deformError <= tolerance, qPrintable(QString::number(deformError / size)));
     }
 
@@ -149,7 +163,8 @@ private slots:
         QVERIFY2(walk, report.text().c_str());
         QTemporaryDir dir;
         core::Report written;
-        const auto back = exportAndRead(*c, std::span(&*walk, 1), dir.filePath("body.glb"), written);
+        const auto back =
+            exportAndRead(*c, std::span(&*walk, 1), dir.filePath("body.glb"), written);
         QVERIFY(back && back->character);
         QCOMPARE(back->character->skeleton.jointCount(), c->skeleton.jointCount());
         QCOMPARE(back->character->mesh.vertexCount(), c->mesh.vertexCount());
@@ -176,15 +191,17 @@ private slots:
         import::ImportOptions all;
         all.maxInfluences = core::kMaxInfluences;
         core::Report report;
-        const auto source = import::importScene(modelPath("FBX/animation_with_skeleton.fbx").toStdString(), all, report);
+        const auto source = import::importScene(
+            modelPath("FBX/animation_with_skeleton.fbx").toStdString(), all, report);
         QVERIFY(source && source->character && source->character->mesh.influencesPerVertex() == 6);
         const core::Character& a = *source->character;
         QTemporaryDir dir;
         core::Report written;
         const auto back = exportAndRead(a, source->clips, dir.filePath("six.gltf"), written);
         QVERIFY(back && back->character);
-        QVERIFY2(written.text().find("1515 vertices have more than 4 influences") != std::string::npos,
-                 written.text().c_str());
+        QVERIFY2(
+            written.text().find("1515 vertices have more than 4 influences") != std::string::npos,
+            written.text().c_str());
         for (int v = 0; v < a.mesh.vertexCount(); ++v) {
             std::vector<std::pair<float, std::string>> w;
             for (const auto& [name, weight] : weightsOf(a, v)) w.push_back({weight, name});
@@ -194,7 +211,8 @@ private slots:
             for (const auto& e : w) sum += e.first;
             const auto wb = weightsOf(*back->character, v);
             QCOMPARE(wb.size(), w.size());
-            for (const auto& [weight, name] : w) QVERIFY(std::abs(wb.at(name) - weight / sum) < 1e-6f);
+            for (const auto& [weight, name] : w)
+                QVERIFY(std::abs(wb.at(name) - weight / sum) < 1e-6f);
         }
     }
 
@@ -202,7 +220,8 @@ private slots:
     // name plus "_2", quotes) come back unchanged and in order.
     void clipNames() {
         core::Report report;
-        const auto source = import::importScene(modelPath("MDL/MDL (HL1)/man.mdl").toStdString(), {}, report);
+        const auto source =
+            import::importScene(modelPath("MDL/MDL (HL1)/man.mdl").toStdString(), {}, report);
         QVERIFY(source && source->clips.size() >= 4);
         const std::vector<std::string> names = {"Spine", "wave", "wave_2", "say \"hi\"\\"};
         std::vector<core::Animation> clips;
@@ -229,9 +248,11 @@ private slots:
 
     void unwritablePath() {
         core::Report report;
-        const auto source = import::importScene(modelPath("X/Testwuson.X").toStdString(), {}, report);
+        const auto source =
+            import::importScene(modelPath("X/Testwuson.X").toStdString(), {}, report);
         core::Report written;
-        QVERIFY(!import::exportGltf("/nonexistent/dir/out.gltf", *source->character, source->clips, written));
+        QVERIFY(!import::exportGltf("/nonexistent/dir/out.gltf", *source->character, source->clips,
+                                    written));
         QVERIFY2(written.firstError().rfind("out.gltf: ", 0) == 0, written.text().c_str());
         QVERIFY2(written.firstError().find("ENOENT") != std::string::npos, written.text().c_str());
     }
@@ -248,17 +269,21 @@ private slots:
     void failedExportKeepsTheOldFiles() {
         QFETCH(QString, name);
         core::Report report;
-        const auto source = import::importScene(modelPath("X/Testwuson.X").toStdString(), {}, report);
+        const auto source =
+            import::importScene(modelPath("X/Testwuson.X").toStdString(), {}, report);
         QVERIFY2(source && source->character, report.text().c_str());
         QTemporaryDir dir;
         const std::filesystem::path out = dir.filePath(name).toStdString();
-        QVERIFY2(import::exportGltf(out, *source->character, source->clips, report), report.text().c_str());
+        QVERIFY2(import::exportGltf(out, *source->character, source->clips, report),
+                 report.text().c_str());
         auto bytes = [](const std::filesystem::path& p) {
             QFile f(QString::fromStdString(p.string()));
             return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
         };
         const QByteArray before = bytes(out);
-        const QStringList filesBefore = QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::Dirs | QDir::NoDotAndDotDot);
+        const QStringList filesBefore =
+            QDir(dir.path())
+                .entryList(QDir::Files | QDir::Hidden | QDir::Dirs | QDir::NoDotAndDotDot);
         {
             core::io::ignoreFileSizeSignal();
             rlimit old{};
@@ -273,7 +298,9 @@ private slots:
             QVERIFY2(failed.hasErrors(), failed.text().c_str());
         }
         QCOMPARE(bytes(out), before);
-        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::Dirs | QDir::NoDotAndDotDot), filesBefore);
+        QCOMPARE(QDir(dir.path())
+                     .entryList(QDir::Files | QDir::Hidden | QDir::Dirs | QDir::NoDotAndDotDot),
+                 filesBefore);
     }
 };
 

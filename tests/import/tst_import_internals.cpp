@@ -169,7 +169,8 @@ void TestImportInternals::brokenKeysAreDroppedAndNamed() {
     aiNodeAnim* ch = anim->mChannels[0];
     ch->mNodeName = "j";
     ch->mNumPositionKeys = 3;
-    ch->mPositionKeys = new aiVectorKey[3]{{0.0, {0, 0, 0}}, {std::nan(""), {1, 0, 0}}, {2.0, {2, 0, 0}}};
+    ch->mPositionKeys =
+        new aiVectorKey[3]{{0.0, {0, 0, 0}}, {std::nan(""), {1, 0, 0}}, {2.0, {2, 0, 0}}};
     ch->mNumRotationKeys = 3;
     const float nan = std::nanf("");
     ch->mRotationKeys = new aiQuatKey[3]{{0.0, aiQuaternion(1, 0, 0, 0)},
@@ -184,15 +185,18 @@ void TestImportInternals::brokenKeysAreDroppedAndNamed() {
     QVERIFY(nodes);
     const JointSet joints = animatedNodeJoints(*scene, *nodes);
     import::ClipReport clip{.name = "kick"};
-    const auto built = clipFromAnimation(*anim, *nodes, joints, {}, nullptr, clip, report, "broken.gltf");
+    const auto built =
+        clipFromAnimation(*anim, *nodes, joints, {}, nullptr, clip, report, "broken.gltf");
     QVERIFY2(built, report.text().c_str());
     const QString text = QString::fromStdString(report.text());
     QVERIFY2(text.contains("clip 'kick': 2 keys dropped") &&
                  text.contains("node 'j', translation key 1 (time)"),
              qPrintable(text));
-    QVERIFY2(text.contains("1 scale keys are negative") && text.contains("node 'j', scale key 1"), qPrintable(text));
+    QVERIFY2(text.contains("1 scale keys are negative") && text.contains("node 'j', scale key 1"),
+             qPrintable(text));
     const auto nodesOfClip = built->nodes();
-    const auto j = std::find_if(nodesOfClip.begin(), nodesOfClip.end(), [](const core::ClipNode& n) { return n.name == "j"; });
+    const auto j = std::find_if(nodesOfClip.begin(), nodesOfClip.end(),
+                                [](const core::ClipNode& n) { return n.name == "j"; });
     QVERIFY(j != nodesOfClip.end());
     QCOMPARE(j->translation.times.size(), size_t(2));
     QCOMPARE(j->rotation.times.size(), size_t(2));
@@ -230,7 +234,8 @@ void TestImportInternals::absurdKeyTimesAreSkippedNotAllocated() {
     const auto built =
         clipFromAnimation(*anim, *nodes, joints, {}, nullptr, clip, report, "mutated.gltf");
     QVERIFY(!built);
-    QVERIFY2(QString::fromStdString(report.text()).contains("clip 'long' lasts"), report.text().c_str());
+    QVERIFY2(QString::fromStdString(report.text()).contains("clip 'long' lasts"),
+             report.text().c_str());
 }
 
 namespace {

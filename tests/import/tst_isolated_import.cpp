@@ -19,11 +19,10 @@ QString modelPath(const QString& rel) {
     return QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/") + rel;
 }
 
-import::WorkerOptions workerOptions() {
-    import::WorkerOptions w;
-    w.worker = SKIN_IMPORT_WORKER;
-    return w;
-}
+import::WorkerOptions workerOptions(){import::WorkerOptions w;
+w.worker = SKIN_IMPORT_WORKER;
+return w;
+}  // namespace
 
 void compareSkeletons(const core::Skeleton& a, const core::Skeleton& b) {
     QCOMPARE(a.jointCount(), b.jointCount());
@@ -57,7 +56,8 @@ void compareScenes(const import::ImportedScene& a, const import::ImportedScene& 
         QCOMPARE(a.clips[i].name(), b.clips[i].name());
         QCOMPARE(a.clips[i].keyRate(), b.clips[i].keyRate());
         QCOMPARE(a.clips[i].frameCount(), b.clips[i].frameCount());
-        for (int k = 0; k < a.clips[i].frameCount(); ++k) QVERIFY(a.clips[i].key(k) == b.clips[i].key(k));
+        for (int k = 0; k < a.clips[i].frameCount(); ++k)
+            QVERIFY(a.clips[i].key(k) == b.clips[i].key(k));
         // The channels themselves: times, values, interpolation and rest transforms.
         const core::RawClip x = a.clips[i].toRawClip(), y = b.clips[i].toRawClip();
         QCOMPARE(x.duration, y.duration);
@@ -143,16 +143,18 @@ private slots:
     void outOfMemoryIsAnError() {
         core::Report report;
         const auto t0 = std::chrono::steady_clock::now();
-        const auto scene = import::importSceneIsolated(modelPath("invalid/OutOfMemory.off").toStdString(), {},
-                                                       report, workerOptions());
+        const auto scene = import::importSceneIsolated(
+            modelPath("invalid/OutOfMemory.off").toStdString(), {}, report, workerOptions());
         qInfo("OutOfMemory.off: %.3f s: %s",
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), report.text().c_str());
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+              report.text().c_str());
         QVERIFY(!scene);
         QCOMPARE(report.items().size(), size_t(1));
         const core::Diagnostic& d = report.items().front();
         QVERIFY(d.severity == core::Severity::Error);
         QCOMPARE(d.file, std::string("OutOfMemory.off"));
-        QVERIFY2(d.message.rfind("the importer ran out of memory (limit ", 0) == 0, d.message.c_str());
+        QVERIFY2(d.message.rfind("the importer ran out of memory (limit ", 0) == 0,
+                 d.message.c_str());
         QVERIFY(d.message.find(" GiB) reading OutOfMemory.off") != std::string::npos);
         QVERIFY(noChildren());
     }
@@ -161,10 +163,12 @@ private slots:
         import::WorkerOptions w = workerOptions();
         w.memoryLimit = 1ull << 30;
         core::Report report;
-        QVERIFY(!import::importSceneIsolated(modelPath("invalid/OutOfMemory.off").toStdString(), {}, report, w));
-        QVERIFY2(report.firstError().find("ran out of memory (limit 1 GiB) reading OutOfMemory.off") !=
-                     std::string::npos,
-                 report.text().c_str());
+        QVERIFY(!import::importSceneIsolated(modelPath("invalid/OutOfMemory.off").toStdString(), {},
+                                             report, w));
+        QVERIFY2(
+            report.firstError().find("ran out of memory (limit 1 GiB) reading OutOfMemory.off") !=
+                std::string::npos,
+            report.text().c_str());
     }
 
     void defaultLimit() {
@@ -204,8 +208,10 @@ private slots:
         });
         core::Report report;
         const auto t0 = std::chrono::steady_clock::now();
-        const auto scene = import::importSceneIsolated(path.toStdString(), options, report, workerOptions());
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const auto scene =
+            import::importSceneIsolated(path.toStdString(), options, report, workerOptions());
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         canceller.join();
         qInfo("cancelled after %.3f s", seconds);
         QVERIFY(!scene);
@@ -219,9 +225,11 @@ private slots:
         import::WorkerOptions w;
         w.worker = worker.toStdString();
         core::Report report;
-        QVERIFY(!import::importSceneIsolated(modelPath("X/Testwuson.X").toStdString(), {}, report, w));
-        QCOMPARE(report.firstError(), std::string("Testwuson.X: the importer crashed (signal 11, Segmentation "
-                                                  "fault) reading Testwuson.X: free(): invalid pointer"));
+        QVERIFY(
+            !import::importSceneIsolated(modelPath("X/Testwuson.X").toStdString(), {}, report, w));
+        QCOMPARE(report.firstError(),
+                 std::string("Testwuson.X: the importer crashed (signal 11, Segmentation "
+                             "fault) reading Testwuson.X: free(): invalid pointer"));
     }
 
     void hangIsStopped() {
@@ -230,9 +238,12 @@ private slots:
         w.worker = fakeWorker(dir, "exec sleep 60").toStdString();
         w.timeLimit = 0.3;
         core::Report report;
-        QVERIFY(!import::importSceneIsolated(modelPath("X/Testwuson.X").toStdString(), {}, report, w));
-        QCOMPARE(report.firstError(),
-                 std::string("Testwuson.X: the importer took longer than 0.3 s reading Testwuson.X: stopped"));
+        QVERIFY(
+            !import::importSceneIsolated(modelPath("X/Testwuson.X").toStdString(), {}, report, w));
+        QCOMPARE(
+            report.firstError(),
+            std::string(
+                "Testwuson.X: the importer took longer than 0.3 s reading Testwuson.X: stopped"));
         QVERIFY(noChildren());
     }
 
@@ -241,35 +252,46 @@ private slots:
         import::WorkerOptions w;
         w.worker = fakeWorker(dir, "exit 7").toStdString();
         core::Report report;
-        QVERIFY(!import::importSceneIsolated(modelPath("X/Testwuson.X").toStdString(), {}, report, w));
-        QCOMPARE(report.firstError(), std::string("Testwuson.X: the importer failed (exit status 7) reading Testwuson.X"));
+        QVERIFY(
+            !import::importSceneIsolated(modelPath("X/Testwuson.X").toStdString(), {}, report, w));
+        QCOMPARE(
+            report.firstError(),
+            std::string("Testwuson.X: the importer failed (exit status 7) reading Testwuson.X"));
         // Exit 0 with a truncated archive: the last argument is the archive path.
-        w.worker = fakeWorker(dir, "for a; do out=$a; done; printf 'AKSS' > \"$out\"").toStdString();
+        w.worker =
+            fakeWorker(dir, "for a; do out=$a; done; printf 'AKSS' > \"$out\"").toStdString();
         core::Report garbage;
-        QVERIFY(!import::importSceneIsolated(modelPath("X/Testwuson.X").toStdString(), {}, garbage, w));
-        QCOMPARE(garbage.firstError(),
-                 std::string("Testwuson.X: the import worker's result is incomplete or of another version"));
+        QVERIFY(
+            !import::importSceneIsolated(modelPath("X/Testwuson.X").toStdString(), {}, garbage, w));
+        QCOMPARE(
+            garbage.firstError(),
+            std::string(
+                "Testwuson.X: the import worker's result is incomplete or of another version"));
     }
 
     void missingWorkerFallsBack() {
         import::WorkerOptions w;
         w.worker = "/nonexistent/skinspect-import-worker";
         core::Report report;
-        const auto scene = import::importSceneIsolated(modelPath("X/Testwuson.X").toStdString(), {}, report, w);
+        const auto scene =
+            import::importSceneIsolated(modelPath("X/Testwuson.X").toStdString(), {}, report, w);
         QVERIFY(scene && scene->character);
         QVERIFY(!report.hasErrors());
-        QVERIFY(report.text().find("import worker (skinspect-import-worker) was not found") != std::string::npos);
+        QVERIFY(report.text().find("import worker (skinspect-import-worker) was not found") !=
+                std::string::npos);
     }
 
     void missingFile() {
         core::Report report;
         QVERIFY(!import::importSceneIsolated("/nonexistent/a.gltf", {}, report, workerOptions()));
-        QCOMPARE(report.firstError(), std::string("a.gltf: cannot open '/nonexistent/a.gltf': not a readable file"));
+        QCOMPARE(report.firstError(),
+                 std::string("a.gltf: cannot open '/nonexistent/a.gltf': not a readable file"));
     }
 
     void findsWorkerFromEnvironment() {
         qputenv("SKINSPECT_IMPORT_WORKER", SKIN_IMPORT_WORKER);
-        QCOMPARE(QString::fromStdString(import::findImportWorker().string()), QStringLiteral(SKIN_IMPORT_WORKER));
+        QCOMPARE(QString::fromStdString(import::findImportWorker().string()),
+                 QStringLiteral(SKIN_IMPORT_WORKER));
         qunsetenv("SKINSPECT_IMPORT_WORKER");
     }
 };

@@ -31,13 +31,13 @@
 
 #include "core/benchmark_runner.h"
 #include "test_config.h"
-#include "ui/window_test_setup.h"
 #include "ui/docks/benchmark_dock.h"
 #include "ui/internal/benchmark_chart.h"
 #include "ui/internal/benchmark_table_model.h"
 #include "ui/main_window.h"
 #include "ui/session.h"
 #include "ui/viewport_widget.h"
+#include "ui/window_test_setup.h"
 
 namespace {
 

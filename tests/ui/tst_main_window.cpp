@@ -13,23 +13,22 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPlainTextEdit>
+#include <QProgressBar>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QSlider>
 #include <QSurfaceFormat>
-#include <QPlainTextEdit>
-#include <QProgressBar>
 #include <QTemporaryDir>
 #include <QToolButton>
 #include <QTreeView>
 #include <QtTest>
-#include <map>
 #include <limits>
+#include <map>
 
 #include "core/io/basemesh_io.h"
 #include "core/sampling.h"
 #include "test_config.h"
-#include "ui/window_test_setup.h"
 #include "ui/docks/backend_dock.h"
 #include "ui/docks/joint_inspector_dock.h"
 #include "ui/docks/skeleton_dock.h"
@@ -41,10 +40,13 @@
 #include "ui/models/vertex_influence_model.h"
 #include "ui/session.h"
 #include "ui/viewport_widget.h"
+#include "ui/window_test_setup.h"
 
 namespace {
 
-QString data(const QString& file) { return QStringLiteral(SKIN_TEST_DATA_DIR "/") + file; }
+QString data(const QString& file) {
+    return QStringLiteral(SKIN_TEST_DATA_DIR "/") + file;
+}
 
 // Share of pixels whose largest channel difference exceeds `threshold` (0..255).
 double differingShare(const QImage& a, const QImage& b, int threshold) {
@@ -56,7 +58,8 @@ double differingShare(const QImage& a, const QImage& b, int threshold) {
         const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(row));
         const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(row));
         for (int col = 0; col < x.width(); ++col) {
-            const int d = std::max({std::abs(qRed(p[col]) - qRed(q[col])), std::abs(qGreen(p[col]) - qGreen(q[col])),
+            const int d = std::max({std::abs(qRed(p[col]) - qRed(q[col])),
+                                    std::abs(qGreen(p[col]) - qGreen(q[col])),
                                     std::abs(qBlue(p[col]) - qBlue(q[col]))});
             differing += d > threshold ? 1 : 0;
         }
@@ -68,11 +71,16 @@ double differingShare(const QImage& a, const QImage& b, int threshold) {
 // device pixels).
 QColor colorAt(const QImage& image, const QPointF& position) {
     const QPointF p = position * image.devicePixelRatio();
-    return image.pixelColor(qBound(0, qRound(p.x()), image.width() - 1), qBound(0, qRound(p.y()), image.height() - 1));
+    return image.pixelColor(qBound(0, qRound(p.x()), image.width() - 1),
+                            qBound(0, qRound(p.y()), image.height() - 1));
 }
 
-bool isJointYellow(const QColor& c) { return c.red() > 200 && c.green() > 170 && c.blue() < 130; }
-bool isSelectedOrange(const QColor& c) { return c.red() > 200 && c.green() < 140 && c.blue() < 90; }
+bool isJointYellow(const QColor& c) {
+    return c.red() > 200 && c.green() > 170 && c.blue() < 130;
+}
+bool isSelectedOrange(const QColor& c) {
+    return c.red() > 200 && c.green() < 140 && c.blue() < 90;
+}
 
 }  // namespace
 
@@ -112,7 +120,9 @@ void TestMainWindow::initTestCase() {
         QSKIP("needs a display with OpenGL 3.3: run under xvfb-run (as CI does)");
 }
 
-void TestMainWindow::init() { QSettings().clear(); }
+void TestMainWindow::init() {
+    QSettings().clear();
+}
 
 void TestMainWindow::cleanup() {
     for (QWidget* w : QApplication::topLevelWidgets())
@@ -144,7 +154,8 @@ void TestMainWindow::startScrubAndShowFrame() {
     auto window = openWindow({data("arm.basemesh"), data("arm_bend.animation")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    QCOMPARE(window->timelineDock()->clipCombo()->currentText(), QStringLiteral("arm_bend · 10 keys"));
+    QCOMPARE(window->timelineDock()->clipCombo()->currentText(),
+             QStringLiteral("arm_bend · 10 keys"));
     const core::Animation& clip = *session.currentAnimation();
     const QImage atStart = window->viewport()->grabFramebuffer();
 
@@ -203,7 +214,8 @@ void TestMainWindow::selectJointInTree() {
     session.setTime(0.2);
     QTreeView* tree = window->skeletonDock()->treeView();
     // shoulder > elbow > wrist, expanded: the wrist is the third row.
-    const QModelIndex wrist = tree->model()->index(0, 0, tree->model()->index(0, 0, tree->model()->index(0, 0)));
+    const QModelIndex wrist =
+        tree->model()->index(0, 0, tree->model()->index(0, 0, tree->model()->index(0, 0)));
     QCOMPARE(wrist.data().toString(), QStringLiteral("wrist"));
     QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, tree->visualRect(wrist).center());
     QCOMPARE(session.selectedJoint(), 2);
@@ -212,7 +224,8 @@ void TestMainWindow::selectJointInTree() {
     ui::JointInspectorDock* inspector = window->jointInspectorDock();
     QVERIFY(inspector->fieldText("title").contains(QStringLiteral("wrist")));
     QVERIFY(inspector->fieldText("parent").contains(QStringLiteral("elbow")));
-    QCOMPARE(inspector->fieldText("worldPosition"), ui::formatVec(session.pose().positions[2], 3) + " m");
+    QCOMPARE(inspector->fieldText("worldPosition"),
+             ui::formatVec(session.pose().positions[2], 3) + " m");
     QVERIFY(inspector->fieldText("vertexCount").endsWith(QStringLiteral(" of 106 influenced")));
     QVERIFY(!inspector->fieldText("maxWeight").isEmpty());
 
@@ -224,13 +237,15 @@ void TestMainWindow::selectJointInTree() {
     QVERIFY(!isSelectedOrange(colorAt(image, window->viewport()->jointPosition(0))));
 
     // And back: clicking the shoulder in the viewport selects it in the tree.
-    QTest::mouseClick(window->viewport(), Qt::LeftButton, {}, window->viewport()->jointPosition(0).toPoint());
+    QTest::mouseClick(window->viewport(), Qt::LeftButton, {},
+                      window->viewport()->jointPosition(0).toPoint());
     QCOMPARE(session.selectedJoint(), 0);
     QCOMPARE(tree->currentIndex().data().toString(), QStringLiteral("shoulder"));
     QVERIFY(inspector->fieldText("title").contains(QStringLiteral("shoulder")));
     // In the focused tree, Left collapses (it does not step key frames).
     const double before = session.time();
-    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, tree->visualRect(wrist.parent()).center());
+    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {},
+                      tree->visualRect(wrist.parent()).center());
     QVERIFY(tree->isExpanded(wrist.parent()));
     QTest::keyClick(tree, Qt::Key_Left);
     QVERIFY(!tree->isExpanded(wrist.parent()));
@@ -239,7 +254,8 @@ void TestMainWindow::selectJointInTree() {
     QVERIFY(tree->isExpanded(wrist.parent()));
     // A click on the bone from the elbow to the wrist selects the elbow (the bone moves
     // with its frame).
-    const QPointF bone = (window->viewport()->jointPosition(1) + window->viewport()->jointPosition(2)) / 2.0;
+    const QPointF bone =
+        (window->viewport()->jointPosition(1) + window->viewport()->jointPosition(2)) / 2.0;
     QTest::mouseClick(window->viewport(), Qt::LeftButton, {}, bone.toPoint());
     QCOMPARE(session.selectedJoint(), 1);
     QCOMPARE(tree->currentIndex().data().toString(), QStringLiteral("elbow"));
@@ -263,14 +279,17 @@ void TestMainWindow::pickInViewport() {
     size_t nearest = 0;
     float nearestDistance = std::numeric_limits<float>::max();
     for (size_t t = 0; t < triangles.size(); t += 3) {
-        const glm::vec3 centroid = (positions[triangles[t]] + positions[triangles[t + 1]] + positions[triangles[t + 2]]) / 3.0f;
+        const glm::vec3 centroid =
+            (positions[triangles[t]] + positions[triangles[t + 1]] + positions[triangles[t + 2]]) /
+            3.0f;
         if (glm::length(centroid - eye) < nearestDistance) {
             nearestDistance = glm::length(centroid - eye);
             nearest = t;
         }
     }
     QPointF target;
-    for (size_t k = 0; k < 3; ++k) target += viewport->vertexPosition(int(triangles[nearest + k])) / 3.0;
+    for (size_t k = 0; k < 3; ++k)
+        target += viewport->vertexPosition(int(triangles[nearest + k])) / 3.0;
     QTest::mouseClick(viewport, Qt::LeftButton, {}, target.toPoint());
     const int picked = session.selectedVertex();
     QVERIFY(picked >= 0);
@@ -343,7 +362,8 @@ void TestMainWindow::everyBackendInTheChooserDraws() {
             cpuImages.emplace(info.module, image);
             continue;
         }
-        QVERIFY2(cpuImages.count(info.module), qPrintable(name + ": its method's CPU backend comes first"));
+        QVERIFY2(cpuImages.count(info.module),
+                 qPrintable(name + ": its method's CPU backend comes first"));
         const double share = differingShare(image, cpuImages.at(info.module), 24);
         QVERIFY2(share < 0.002, qPrintable(name + QString(": %1").arg(share)));
     }
@@ -381,7 +401,8 @@ void TestMainWindow::badFileShowsDialog() {
     if (file.endsWith(QLatin1String(".basemesh"))) {
         core::Report report;
         QVERIFY(!core::io::readBasemeshFile(data(file).toStdString(), 0, report));
-        const QString first = QString::fromStdString(report.firstError()).section(':', 1);  // path-independent
+        const QString first =
+            QString::fromStdString(report.firstError()).section(':', 1);  // path-independent
         QVERIFY2(box->informativeText().contains(first), qPrintable(first));
     }
 
@@ -432,7 +453,8 @@ void TestMainWindow::weightsLegendFollowsMode() {
     // The View menu's radio action follows the Session.
     QAction* checked = nullptr;
     for (QAction* a : window->findChildren<QAction*>())
-        if (a->isCheckable() && a->isChecked() && a->data().toInt() == int(ui::Session::DisplayMode::InfluenceCount))
+        if (a->isCheckable() && a->isChecked() &&
+            a->data().toInt() == int(ui::Session::DisplayMode::InfluenceCount))
             checked = a;
     QVERIFY(checked);
     // Choosing a joint in the tree sets the heatmap joint.
@@ -449,7 +471,8 @@ void TestMainWindow::dropFilesOpensThem() {
     QVERIFY(window);
     // A .skeleton dropped with an animation opens the mesh beside it and the clip.
     QMimeData mime;
-    mime.setUrls({QUrl::fromLocalFile(data("arm.skeleton")), QUrl::fromLocalFile(data("arm_bend.animation"))});
+    mime.setUrls({QUrl::fromLocalFile(data("arm.skeleton")),
+                  QUrl::fromLocalFile(data("arm_bend.animation"))});
     const QPoint at = window->rect().center();
     QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(window.get(), &enter);
@@ -482,10 +505,13 @@ void TestMainWindow::exportAndScreenshot() {
     QVERIFY(file.open(QIODevice::ReadOnly));
     const QString text = QString::fromUtf8(file.readAll());
     QVERIFY(text.startsWith(QStringLiteral("# arm deformed by Skinspect")));
-    QCOMPARE(int(text.count(QRegularExpression(QStringLiteral("^v "), QRegularExpression::MultilineOption))), 106);
+    QCOMPARE(int(text.count(
+                 QRegularExpression(QStringLiteral("^v "), QRegularExpression::MultilineOption))),
+             106);
     // The first vertex is written where the Session deformed it.
     const glm::vec3 v0 = window->session()->deformedPositions()[0];
-    const QStringList first = text.section(QStringLiteral("\nv "), 1, 1).section('\n', 0, 0).split(' ');
+    const QStringList first =
+        text.section(QStringLiteral("\nv "), 1, 1).section('\n', 0, 0).split(' ');
     QCOMPARE(first.size(), 3);
     QVERIFY(qAbs(first[0].toFloat() - v0.x) < 1e-5f && qAbs(first[1].toFloat() - v0.y) < 1e-5f);
 
@@ -557,7 +583,8 @@ void TestMainWindow::importShowsReportAndCancels() {
     QCOMPARE(window->timelineDock()->clipCombo()->count(), 3);
     QTRY_VERIFY(window->importReportDialog() && window->importReportDialog()->isVisible());
     QVERIFY(!window->importReportDialog()->isModal());
-    auto* text = window->importReportDialog()->findChild<QPlainTextEdit*>(QStringLiteral("importReportText"));
+    auto* text = window->importReportDialog()->findChild<QPlainTextEdit*>(
+        QStringLiteral("importReportText"));
     QVERIFY(text && text->isReadOnly());
     QCOMPARE(text->toPlainText(), session.lastImportReport());
     QVERIFY(text->toPlainText().contains(QStringLiteral("Testwuson.X")));

@@ -36,8 +36,9 @@ BackendDock::BackendDock(QWidget* parent)
     setObjectName(QStringLiteral("backendDock"));
     m_backends->setObjectName(QStringLiteral("backendCombo"));
     m_vsync->setObjectName(QStringLiteral("vsyncCheck"));
-    m_vsync->setToolTip(tr("On: at most one frame per display refresh. Off: frames are drawn as fast "
-                           "as possible, for measuring"));
+    m_vsync->setToolTip(
+        tr("On: at most one frame per display refresh. Off: frames are drawn as fast "
+           "as possible, for measuring"));
 
     auto* content = new SizedWidget({320, 195});
     auto* layout = new QVBoxLayout(content);
@@ -52,10 +53,15 @@ BackendDock::BackendDock(QWidget* parent)
     layout->addWidget(createStats());
     layout->addWidget(m_vsync);
     m_antialiasing->setObjectName(QStringLiteral("antialiasingCombo"));
-    m_antialiasing->setToolTip(tr("Multisample antialiasing of the viewport. Every sample costs time on a "
-                                  "software renderer (llvmpipe): automatic turns it off there"));
-    for (const auto& [label, samples] : {std::pair{tr("Automatic"), int(Session::kAutoAntialiasing)},
-                                         {tr("Off"), 0}, {tr("2× MSAA"), 2}, {tr("4× MSAA"), 4}, {tr("8× MSAA"), 8}})
+    m_antialiasing->setToolTip(
+        tr("Multisample antialiasing of the viewport. Every sample costs time on a "
+           "software renderer (llvmpipe): automatic turns it off there"));
+    for (const auto& [label, samples] :
+         {std::pair{tr("Automatic"), int(Session::kAutoAntialiasing)},
+          {tr("Off"), 0},
+          {tr("2× MSAA"), 2},
+          {tr("4× MSAA"), 4},
+          {tr("8× MSAA"), 8}})
         m_antialiasing->addItem(label, samples);
     auto* aaRow = new QHBoxLayout;
     aaRow->addWidget(new QLabel(tr("Antialiasing")));
@@ -65,13 +71,15 @@ BackendDock::BackendDock(QWidget* parent)
     setWidget(content);
 
     connect(m_backends, &QComboBox::currentIndexChanged, this, [this](int index) {
-        if (m_session && index >= 0) m_session->setBackendName(m_backends->itemData(index, kNameRole).toString());
+        if (m_session && index >= 0)
+            m_session->setBackendName(m_backends->itemData(index, kNameRole).toString());
     });
     connect(m_vsync, &QCheckBox::toggled, this, [this](bool on) {
         if (m_session) m_session->setVsync(on);
     });
     connect(m_antialiasing, &QComboBox::currentIndexChanged, this, [this](int index) {
-        if (m_session && index >= 0) m_session->setAntialiasing(m_antialiasing->itemData(index).toInt());
+        if (m_session && index >= 0)
+            m_session->setAntialiasing(m_antialiasing->itemData(index).toInt());
     });
     m_statsTimer.setInterval(kStatsRefreshMs);
     connect(&m_statsTimer, &QTimer::timeout, this, &BackendDock::refreshStats);
@@ -89,8 +97,10 @@ QGroupBox* BackendDock::createStats() {
     m_skinning = statLabel(QStringLiteral("skinningMs"));
     m_upload = statLabel(QStringLiteral("uploadMs"));
     m_draw = statLabel(QStringLiteral("drawMs"));
-    const std::pair<QString, QLabel*> cells[] = {{tr("fps"), m_fps},           {tr("Frame"), m_frame},
-                                                 {tr("Skinning"), m_skinning}, {tr("Upload"), m_upload},
+    const std::pair<QString, QLabel*> cells[] = {{tr("fps"), m_fps},
+                                                 {tr("Frame"), m_frame},
+                                                 {tr("Skinning"), m_skinning},
+                                                 {tr("Upload"), m_upload},
                                                  {tr("Draw"), m_draw}};
     for (int i = 0; i < 5; ++i) {
         auto* name = new QLabel(cells[i].first);
@@ -99,7 +109,8 @@ QGroupBox* BackendDock::createStats() {
         grid->addWidget(cells[i].second, i / 2, (i % 2) * 2 + 1);
     }
     m_frame->setToolTip(tr("Time spent in paintGL (CPU), averaged over half a second"));
-    m_skinning->setToolTip(tr("CPU backends: deforming on the CPU; GPU backends: building the joint block"));
+    m_skinning->setToolTip(
+        tr("CPU backends: deforming on the CPU; GPU backends: building the joint block"));
     m_upload->setToolTip(tr("CPU backends: streaming the deformed vertices to the GPU"));
     for (int column : {1, 3}) grid->setColumnStretch(column, 1);
     return m_stats;
@@ -123,7 +134,8 @@ void BackendDock::setSession(Session* session) {
         connect(m_session, &Session::vsyncChanged, m_vsync, &QCheckBox::setChecked);
         connect(m_session, &Session::rendererInfoChanged, this, &BackendDock::onRendererChanged);
         m_vsync->setChecked(m_session->vsync());
-        connect(m_session, &Session::antialiasingChanged, this, &BackendDock::onAntialiasingChanged);
+        connect(m_session, &Session::antialiasingChanged, this,
+                &BackendDock::onAntialiasingChanged);
         onAntialiasingChanged(m_session->antialiasing());
     }
     refreshBackends();
@@ -143,7 +155,8 @@ void BackendDock::onNoticeChanged() {
 void BackendDock::elideNotice() {
     const QString notice = m_notice->toolTip();
     const int width = std::max(80, m_notice->width());
-    m_notice->setText(m_notice->fontMetrics().elidedText(QStringLiteral("⚠ ") + notice, Qt::ElideRight, width));
+    m_notice->setText(
+        m_notice->fontMetrics().elidedText(QStringLiteral("⚠ ") + notice, Qt::ElideRight, width));
 }
 
 void BackendDock::resizeEvent(QResizeEvent* event) {
@@ -159,10 +172,11 @@ void BackendDock::refreshBackends() {
         m_backends->addItem(QString::fromStdString(info.label));
         const int row = m_backends->count() - 1;
         m_backends->setItemData(row, QString::fromStdString(info.name), kNameRole);
-        m_backends->setItemData(row,
-                                QStringLiteral("%1: %2").arg(QString::fromStdString(info.name),
-                                                             QString::fromStdString(info.description)),
-                                Qt::ToolTipRole);
+        m_backends->setItemData(
+            row,
+            QStringLiteral("%1: %2").arg(QString::fromStdString(info.name),
+                                         QString::fromStdString(info.description)),
+            Qt::ToolTipRole);
     }
     onBackendChanged();
 }
@@ -174,7 +188,8 @@ void BackendDock::onBackendChanged() {
         const QSignalBlocker block(m_backends);
         m_backends->setCurrentIndex(row);
     }
-    m_backends->setToolTip(row >= 0 ? m_backends->itemData(row, Qt::ToolTipRole).toString() : QString());
+    m_backends->setToolTip(row >= 0 ? m_backends->itemData(row, Qt::ToolTipRole).toString()
+                                    : QString());
 }
 
 void BackendDock::onAntialiasingChanged(int samples) {
@@ -185,7 +200,8 @@ void BackendDock::onAntialiasingChanged(int samples) {
 void BackendDock::onRendererChanged() {
     // The numbers only mean something with the device they were measured on.
     const QString info = m_session ? m_session->rendererInfo() : QString();
-    const QString title = info.isEmpty() ? tr("Per frame, while playing") : tr("Per frame on %1").arg(info);
+    const QString title =
+        info.isEmpty() ? tr("Per frame, while playing") : tr("Per frame on %1").arg(info);
     m_stats->setTitle(fontMetrics().elidedText(title, Qt::ElideRight, 300));
     m_stats->setToolTip(info);
     // Say what "Automatic" means on this renderer.

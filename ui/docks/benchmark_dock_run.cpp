@@ -4,7 +4,6 @@
 #include <QCheckBox>
 #include <QDateTime>
 #include <QDir>
-#include <QSaveFile>
 #include <QFileDialog>
 #include <QLabel>
 #include <QListWidget>
@@ -12,6 +11,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSaveFile>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -190,8 +190,11 @@ bool BenchmarkDock::exportCsv(const QString& path, QString* error) const {
     QSaveFile file(path);
     const std::string csv = core::benchResultsToCsv(m_machine, m_model->results());
     if (!file.open(QIODevice::WriteOnly) ||
-        file.write(csv.data(), static_cast<qint64>(csv.size())) != static_cast<qint64>(csv.size()) || !file.commit())
-        return fail(tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+        file.write(csv.data(), static_cast<qint64>(csv.size())) !=
+            static_cast<qint64>(csv.size()) ||
+        !file.commit())
+        return fail(
+            tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
     return true;
 }
 

@@ -3,8 +3,8 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDoubleSpinBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QFontDatabase>
 #include <QGridLayout>
@@ -44,7 +44,8 @@ void TimelineDock::createActions() {
     auto make = [this](QStyle::StandardPixmap icon, const QString& text, const QKeySequence& key) {
         auto* action = new QAction(style()->standardIcon(icon), text, this);
         action->setShortcut(key);
-        action->setToolTip(QStringLiteral("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText)));
+        action->setToolTip(
+            QStringLiteral("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText)));
         return action;
     };
     m_first = make(QStyle::SP_MediaSkipBackward, tr("First Key"), QKeySequence(Qt::Key_Home));
@@ -53,11 +54,21 @@ void TimelineDock::createActions() {
     m_stepForward = make(QStyle::SP_MediaSeekForward, tr("Next Key"), QKeySequence(Qt::Key_Right));
     m_last = make(QStyle::SP_MediaSkipForward, tr("Last Key"), QKeySequence(Qt::Key_End));
     m_play->setObjectName(QStringLiteral("playAction"));
-    connect(m_play, &QAction::triggered, this, [this] { if (m_session) m_session->togglePlaying(); });
-    connect(m_stepBack, &QAction::triggered, this, [this] { if (m_session) m_session->stepKey(-1); });
-    connect(m_stepForward, &QAction::triggered, this, [this] { if (m_session) m_session->stepKey(1); });
-    connect(m_first, &QAction::triggered, this, [this] { if (m_session) m_session->goToFirstKey(); });
-    connect(m_last, &QAction::triggered, this, [this] { if (m_session) m_session->goToLastKey(); });
+    connect(m_play, &QAction::triggered, this, [this] {
+        if (m_session) m_session->togglePlaying();
+    });
+    connect(m_stepBack, &QAction::triggered, this, [this] {
+        if (m_session) m_session->stepKey(-1);
+    });
+    connect(m_stepForward, &QAction::triggered, this, [this] {
+        if (m_session) m_session->stepKey(1);
+    });
+    connect(m_first, &QAction::triggered, this, [this] {
+        if (m_session) m_session->goToFirstKey();
+    });
+    connect(m_last, &QAction::triggered, this, [this] {
+        if (m_session) m_session->goToLastKey();
+    });
 }
 
 QWidget* TimelineDock::createControls() {
@@ -96,27 +107,31 @@ void TimelineDock::createWidgets() {
     m_interpolation->setObjectName(QStringLiteral("interpolationCombo"));
     m_interpolation->addItem(tr("Slerp"), int(core::Interpolation::Slerp));
     m_interpolation->addItem(tr("Nearest key"), int(core::Interpolation::Nearest));
-    m_interpolation->setToolTip(tr("Between key frames: slerp blends positions and rotations smoothly; "
-                                   "nearest key holds each key (jerky, the lab's first step)"));
+    m_interpolation->setToolTip(
+        tr("Between key frames: slerp blends positions and rotations smoothly; "
+           "nearest key holds each key (jerky, the lab's first step)"));
     m_space = new QComboBox;
     m_space->setObjectName(QStringLiteral("spaceCombo"));
     m_space->addItem(tr("Local joints"), int(core::InterpolationSpace::Local));
     m_space->addItem(tr("World poses"), int(core::InterpolationSpace::World));
-    m_space->setToolTip(tr("Where keys are interpolated. Local joints: each joint's channels relative to its "
-                           "parent, then the hierarchy (what files and engines do; bone lengths stay). World "
-                           "poses: the lab's lerp of world positions and slerp of world orientations between "
-                           "keys (bones shorten between keys)."));
+    m_space->setToolTip(
+        tr("Where keys are interpolated. Local joints: each joint's channels relative to its "
+           "parent, then the hierarchy (what files and engines do; bone lengths stay). World "
+           "poses: the lab's lerp of world positions and slerp of world orientations between "
+           "keys (bones shorten between keys)."));
     m_blendClip = new QComboBox;
     m_blendClip->setObjectName(QStringLiteral("blendCombo"));
     m_blendClip->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     m_blendClip->setMinimumContentsLength(12);
-    m_blendClip->setToolTip(tr("A second clip mixed into the pose in local joint space, sampled at the same time"));
+    m_blendClip->setToolTip(
+        tr("A second clip mixed into the pose in local joint space, sampled at the same time"));
     m_blendWeight = new QDoubleSpinBox;
     m_blendWeight->setObjectName(QStringLiteral("blendWeightSpin"));
     m_blendWeight->setRange(0.0, 1.0);
     m_blendWeight->setSingleStep(0.1);
     m_blendWeight->setDecimals(2);
-    m_blendWeight->setToolTip(tr("Weight of the second clip: 0 shows the current clip alone, 1 the second clip alone"));
+    m_blendWeight->setToolTip(
+        tr("Weight of the second clip: 0 shows the current clip alone, 1 the second clip alone"));
     m_blendWeight->setKeyboardTracking(false);
     m_crossfadeSeconds = new QDoubleSpinBox;
     m_crossfadeSeconds->setObjectName(QStringLiteral("crossfadeSpin"));
@@ -129,7 +144,8 @@ void TimelineDock::createWidgets() {
     m_crossfadeSeconds->setKeyboardTracking(false);
     m_crossfade = new QAction(tr("Crossfade"), this);
     m_crossfade->setObjectName(QStringLiteral("crossfadeAction"));
-    m_crossfade->setToolTip(tr("Blend from the current clip to the second one over the chosen time, then play it"));
+    m_crossfade->setToolTip(
+        tr("Blend from the current clip to the second one over the chosen time, then play it"));
     m_timeLabel = new QLabel;
     m_timeLabel->setObjectName(QStringLiteral("timeLabel"));
     m_keyLabel = new QLabel;
@@ -144,7 +160,8 @@ QLayout* TimelineDock::layoutControls() {
     grid->setContentsMargins(6, 4, 6, 4);
     auto* transport = new QHBoxLayout;
     transport->setSpacing(0);
-    for (QAction* action : {m_first, m_stepBack, m_play, m_stepForward, m_last}) transport->addWidget(toolButton(action));
+    for (QAction* action : {m_first, m_stepBack, m_play, m_stepForward, m_last})
+        transport->addWidget(toolButton(action));
     // Three columns (transport | slider | time, clip | options | key) keep the dock
     // narrow enough to sit between the side docks at 1280 pixels.
     grid->addLayout(transport, 0, 0);
@@ -193,7 +210,8 @@ void TimelineDock::connectBlend() {
         if (m_session && !m_updating) m_session->setBlendWeight(w);
     });
     connect(m_crossfade, &QAction::triggered, this, [this] {
-        if (m_session) m_session->crossfadeTo(m_blendClip->currentIndex() - 1, m_crossfadeSeconds->value());
+        if (m_session)
+            m_session->crossfadeTo(m_blendClip->currentIndex() - 1, m_crossfadeSeconds->value());
     });
 }
 
@@ -202,7 +220,8 @@ void TimelineDock::refreshBlendClips() {
     m_blendClip->clear();
     m_blendClip->addItem(tr("none"));
     if (m_session)
-        for (const Clip& clip : m_session->clips()) m_blendClip->addItem(QString::fromStdString(clip.animation->name()));
+        for (const Clip& clip : m_session->clips())
+            m_blendClip->addItem(QString::fromStdString(clip.animation->name()));
     m_updating = false;
     onBlendChanged();
 }
@@ -242,11 +261,13 @@ void TimelineDock::connectControls() {
     });
     connect(m_interpolation, &QComboBox::currentIndexChanged, this, [this](int) {
         if (m_session && !m_updating)
-            m_session->setInterpolation(core::Interpolation(m_interpolation->currentData().toInt()));
+            m_session->setInterpolation(
+                core::Interpolation(m_interpolation->currentData().toInt()));
     });
     connect(m_space, &QComboBox::currentIndexChanged, this, [this](int) {
         if (m_session && !m_updating)
-            m_session->setInterpolationSpace(core::InterpolationSpace(m_space->currentData().toInt()));
+            m_session->setInterpolationSpace(
+                core::InterpolationSpace(m_space->currentData().toInt()));
     });
     connectBlend();
 }
@@ -284,10 +305,11 @@ void TimelineDock::setSession(Session* session) {
             m_interpolation->setCurrentIndex(m_interpolation->findData(int(i)));
             onTimeChanged();
         });
-        connect(m_session, &Session::interpolationSpaceChanged, this, [this](core::InterpolationSpace space) {
-            const QSignalBlocker block(m_space);
-            m_space->setCurrentIndex(m_space->findData(int(space)));
-        });
+        connect(m_session, &Session::interpolationSpaceChanged, this,
+                [this](core::InterpolationSpace space) {
+                    const QSignalBlocker block(m_space);
+                    m_space->setCurrentIndex(m_space->findData(int(space)));
+                });
         connect(m_session, &Session::blendChanged, this, &TimelineDock::onBlendChanged);
         const QSignalBlocker block(m_space);
         m_space->setCurrentIndex(m_space->findData(int(m_session->interpolationSpace())));
@@ -302,7 +324,8 @@ void TimelineDock::onClipsChanged() {
     if (m_session) {
         for (const Clip& clip : m_session->clips()) {
             const core::Animation& a = *clip.animation;
-            m_clips->addItem(tr("%1 · %2 keys").arg(QString::fromStdString(a.name())).arg(a.frameCount()));
+            m_clips->addItem(
+                tr("%1 · %2 keys").arg(QString::fromStdString(a.name())).arg(a.frameCount()));
             m_clips->setItemData(m_clips->count() - 1,
                                  tr("%1\n%2 keys (%3 keys/s), %4 s looping, %5 s once%6")
                                      .arg(QDir::toNativeSeparators(clip.path))
@@ -367,14 +390,16 @@ void TimelineDock::onTimeChanged() {
     if (key.ratio == 0.0f || nearest)
         m_keyLabel->setText(tr("key %1 / %2").arg(key.current).arg(a->frameCount() - 1));
     else
-        m_keyLabel->setText(tr("key %1 → %2  (%3)").arg(key.current).arg(key.next).arg(key.ratio, 0, 'f', 2));
+        m_keyLabel->setText(
+            tr("key %1 → %2  (%3)").arg(key.current).arg(key.next).arg(key.ratio, 0, 'f', 2));
 }
 
 void TimelineDock::onPlayingChanged() {
     const bool playing = m_session && m_session->isPlaying();
     m_play->setText(playing ? tr("Pause") : tr("Play"));
     m_play->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
-    m_play->setToolTip(QStringLiteral("%1 (%2)").arg(m_play->text(), m_play->shortcut().toString(QKeySequence::NativeText)));
+    m_play->setToolTip(QStringLiteral("%1 (%2)").arg(
+        m_play->text(), m_play->shortcut().toString(QKeySequence::NativeText)));
 }
 
 void TimelineDock::onSliderMoved(int value) {
@@ -387,7 +412,8 @@ void TimelineDock::updateEnabled() {
     const bool hasClip = m_session && m_session->currentAnimation();
     for (QAction* action : playbackActions()) action->setEnabled(hasClip);
     m_slider->setEnabled(hasClip);
-    for (QWidget* w : std::initializer_list<QWidget*>{m_speed, m_loop, m_interpolation, m_space, m_blendClip})
+    for (QWidget* w :
+         std::initializer_list<QWidget*>{m_speed, m_loop, m_interpolation, m_space, m_blendClip})
         w->setEnabled(hasClip);
     m_clips->setEnabled(m_session && !m_session->clips().empty());
 }

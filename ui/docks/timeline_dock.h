@@ -78,7 +78,7 @@ private:
     QAction* m_crossfade = nullptr;
     QLabel* m_timeLabel = nullptr;
     QLabel* m_keyLabel = nullptr;
-    bool m_updating = false;   // set while the dock writes its own widgets
+    bool m_updating = false;  // set while the dock writes its own widgets
     bool m_resumeAfterScrub = false;
 };
 

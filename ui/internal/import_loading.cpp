@@ -19,7 +19,9 @@ namespace ui::internal {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("ui::Session", text); }
+QString tr(const char* text) {
+    return QCoreApplication::translate("ui::Session", text);
+}
 
 QString patterns(const QStringList& extensions) {
     QStringList out;
@@ -60,12 +62,15 @@ QImage decodeTexture(const import::ImportedTexture& t, QString& source, QString&
         source = QStringLiteral("embedded %1").arg(QString::fromStdString(t.reference));
         format = QString::fromStdString(t.formatHint);
         image = QImage::fromData(t.encoded.data(), int(t.encoded.size()));
-    } else if (t.width > 0 && t.height > 0 && t.rgba.size() == size_t(t.width) * size_t(t.height) * 4) {
+    } else if (t.width > 0 && t.height > 0 &&
+               t.rgba.size() == size_t(t.width) * size_t(t.height) * 4) {
         source = QStringLiteral("embedded %1").arg(QString::fromStdString(t.reference));
-        image = QImage(t.rgba.data(), t.width, t.height, t.width * 4, QImage::Format_RGBA8888).copy();
+        image =
+            QImage(t.rgba.data(), t.width, t.height, t.width * 4, QImage::Format_RGBA8888).copy();
     }
     if (image.isNull())
-        error = tr("texture %1: Qt cannot read this image (%2 is not among the image formats it reads: %3); "
+        error = tr("texture %1: Qt cannot read this image (%2 is not among the image formats it "
+                   "reads: %3); "
                    "the checker is shown")
                     .arg(source, format.isEmpty() ? tr("its format") : format,
                          QString::fromLatin1(QImageReader::supportedImageFormats().join(' ')));
@@ -75,8 +80,9 @@ QImage decodeTexture(const import::ImportedTexture& t, QString& source, QString&
 // The scene's clips applied to `character`, once a mapping that matches fewer than half of
 // its animated joints has been confirmed by the user (nullopt with an error otherwise).
 std::optional<import::AppliedAnimation> applyConfirmed(const import::ImportedScene& scene,
-                                                       const core::Character& character, const QString& path,
-                                                       LoadControl* control, core::Report& report) {
+                                                       const core::Character& character,
+                                                       const QString& path, LoadControl* control,
+                                                       core::Report& report) {
     const QString name = QFileInfo(path).fileName();
     const std::string file = name.toStdString();
     if (scene.clips.empty()) {
@@ -90,7 +96,8 @@ std::optional<import::AppliedAnimation> applyConfirmed(const import::ImportedSce
         report.error(file, 0,
                      control && control->cancel.load()
                          ? std::string("import cancelled")
-                         : "not applied: the joint mapping was not confirmed (" + core::describeMapping(mapping) + ")");
+                         : "not applied: the joint mapping was not confirmed (" +
+                               core::describeMapping(mapping) + ")");
         return std::nullopt;
     }
     return import::applyAnimation(scene.skeleton(), scene.clips, character, mapping, report, file);
@@ -133,7 +140,8 @@ QStringList importExtensions() {
 
 bool isMotionFile(const QString& path) {
     const QString suffix = QFileInfo(path).suffix().toLower();
-    return isImportFile(path) && (suffix == QLatin1String("bvh") || suffix == QLatin1String("md5anim"));
+    return isImportFile(path) &&
+           (suffix == QLatin1String("bvh") || suffix == QLatin1String("md5anim"));
 }
 
 QString characterFileFilter() {
@@ -143,7 +151,8 @@ QString characterFileFilter() {
         filters << tr("Skinned meshes (*.basemesh)");
     } else {
         filters << tr("All supported (*.basemesh %1)").arg(patterns(imported))
-                << tr("Skinned meshes (*.basemesh)") << tr("Imported scenes (%1)").arg(patterns(imported));
+                << tr("Skinned meshes (*.basemesh)")
+                << tr("Imported scenes (%1)").arg(patterns(imported));
     }
     return (filters << tr("All files (*)")).join(QStringLiteral(";;"));
 }
@@ -155,7 +164,8 @@ QString animationFileFilter() {
         filters << tr("Animations (*.animation)");
     } else {
         filters << tr("All supported (*.animation %1)").arg(patterns(imported))
-                << tr("Animations (*.animation)") << tr("Imported scenes (%1)").arg(patterns(imported));
+                << tr("Animations (*.animation)")
+                << tr("Imported scenes (%1)").arg(patterns(imported));
     }
     return (filters << tr("All files (*)")).join(QStringLiteral(";;"));
 }
@@ -165,8 +175,9 @@ bool importCharacterFile(const QString& path, LoadControl* control, LoadOutcome&
     core::Report report;
     auto scene = importFile(path, control, report);
     if (scene && !scene->character)
-        report.error(QFileInfo(path).fileName().toStdString(), 0,
-                     "holds animation only: open a character first, then open this file as an animation");
+        report.error(
+            QFileInfo(path).fileName().toStdString(), 0,
+            "holds animation only: open a character first, then open this file as an animation");
     if (!scene || report.hasErrors()) {
         outcome = failureOf(path, report);
         return false;
@@ -179,7 +190,9 @@ bool importCharacterFile(const QString& path, LoadControl* control, LoadOutcome&
         QString source, error;
         outcome.texture = decodeTexture(*scene->texture, source, error);
         outcome.texturePath = outcome.texture.isNull() ? QString() : source;
-        if (!error.isEmpty()) outcome.warnings += (outcome.warnings.isEmpty() ? QString() : QStringLiteral("\n")) + error;
+        if (!error.isEmpty())
+            outcome.warnings +=
+                (outcome.warnings.isEmpty() ? QString() : QStringLiteral("\n")) + error;
     }
     outcome.character = std::make_shared<const core::Character>(std::move(*scene->character));
     outcome.characterPath = absolute;
@@ -192,13 +205,15 @@ bool importCharacterFile(const QString& path, LoadControl* control, LoadOutcome&
 #endif
 }
 
-bool importAnimationFile(const core::Character& character, const QString& path, LoadControl* control,
-                         LoadOutcome& outcome, std::vector<core::Animation>& clips) {
+bool importAnimationFile(const core::Character& character, const QString& path,
+                         LoadControl* control, LoadOutcome& outcome,
+                         std::vector<core::Animation>& clips) {
 #if SKIN_HAVE_IMPORT
     core::Report report;
     auto scene = importFile(path, control, report);
     std::optional<import::AppliedAnimation> applied;
-    if (scene && !report.hasErrors()) applied = applyConfirmed(*scene, character, path, control, report);
+    if (scene && !report.hasErrors())
+        applied = applyConfirmed(*scene, character, path, control, report);
     if (!applied || report.hasErrors()) {
         const QString warnings = outcome.warnings;
         outcome = failureOf(path, report);

@@ -41,7 +41,8 @@ bool importCharacterFile(const QString& path, LoadControl* control, LoadOutcome&
 // of the character's animated joints match, the user is asked first (confirmMapping(),
 // joint_mapping_dialog.h: a dialog on the GUI thread while this worker waits); Cancel, or no
 // one to ask, fails the file. False (failure fields set) on error.
-bool importAnimationFile(const core::Character& character, const QString& path, LoadControl* control,
-                         LoadOutcome& outcome, std::vector<core::Animation>& clips);
+bool importAnimationFile(const core::Character& character, const QString& path,
+                         LoadControl* control, LoadOutcome& outcome,
+                         std::vector<core::Animation>& clips);
 
 }  // namespace ui::internal

@@ -12,7 +12,9 @@ namespace ui::internal {
 
 namespace {
 
-QString toQString(const std::string& s) { return QString::fromStdString(s); }
+QString toQString(const std::string& s) {
+    return QString::fromStdString(s);
+}
 
 // Reads each animation for `character`; appends to outcome.clips. False on the first error.
 bool readClips(const core::Character& character, const QStringList& paths, LoadControl* control,
@@ -22,15 +24,14 @@ bool readClips(const core::Character& character, const QStringList& paths, LoadC
         std::vector<core::Animation> clips;
         if (isImportFile(path)) {
             if (!importAnimationFile(character, path, control, outcome, clips)) return false;
-            appendClips(outcome, std::move(clips), QFileInfo(path).absoluteFilePath(), keptClipNames);
+            appendClips(outcome, std::move(clips), QFileInfo(path).absoluteFilePath(),
+                        keptClipNames);
             continue;
         }
         core::Report report;
-        std::optional<core::Animation> animation =
-            core::io::readAnimationFile(toPath(path), jointCount, report,
-                                        character.skeleton.parents());
-        if (animation)
-            core::checkAnimationFits(character, *animation, path.toStdString(), report);
+        std::optional<core::Animation> animation = core::io::readAnimationFile(
+            toPath(path), jointCount, report, character.skeleton.parents());
+        if (animation) core::checkAnimationFits(character, *animation, path.toStdString(), report);
         if (!animation || report.hasErrors()) {
             const QString warnings = outcome.warnings;
             outcome = failureOf(path, report);
@@ -80,8 +81,9 @@ QString findTexture(const QString& meshPath) {
     const QFileInfo mesh(meshPath);
     const QString stem = mesh.completeBaseName();
     const QDir dir = mesh.absoluteDir();
-    for (const QString& candidate : {stem + ".png", QStringLiteral("texture.png"), "../texture/" + stem + ".png",
-                                     QStringLiteral("../texture/texture.png")}) {
+    for (const QString& candidate :
+         {stem + ".png", QStringLiteral("texture.png"), "../texture/" + stem + ".png",
+          QStringLiteral("../texture/texture.png")}) {
         const QString path = QDir::cleanPath(dir.filePath(candidate));
         if (QFileInfo(path).isFile()) return path;
     }
@@ -111,14 +113,19 @@ LoadOutcome loadCharacterFiles(const QString& meshPath, const QStringList& anima
     QStringList others;
     const QString absolute = QFileInfo(meshPath).absoluteFilePath();
     for (const QString& path : animations)
-        if (QFileInfo(path).absoluteFilePath() != absolute && !others.contains(path)) others << path;
+        if (QFileInfo(path).absoluteFilePath() != absolute && !others.contains(path))
+            others << path;
     if (!readClips(*shared, others, control, outcome, {})) return outcome;
     outcome.character = std::move(shared);
     outcome.characterPath = absolute;
-    if (outcome.texture.isNull()) outcome.texturePath = findTexture(meshPath);  // imports bring their own
-    if (outcome.texture.isNull() && !outcome.texturePath.isEmpty() && !outcome.texture.load(outcome.texturePath)) {
-        outcome.warnings = (outcome.warnings + '\n' + QStringLiteral("%1: not a readable image, drawing a checker")
-                                                          .arg(outcome.texturePath)).trimmed();
+    if (outcome.texture.isNull())
+        outcome.texturePath = findTexture(meshPath);  // imports bring their own
+    if (outcome.texture.isNull() && !outcome.texturePath.isEmpty() &&
+        !outcome.texture.load(outcome.texturePath)) {
+        outcome.warnings =
+            (outcome.warnings + '\n' +
+             QStringLiteral("%1: not a readable image, drawing a checker").arg(outcome.texturePath))
+                .trimmed();
         outcome.texturePath.clear();
     }
     outcome.ok = true;
