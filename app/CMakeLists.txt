@@ -1,7 +1,8 @@
 add_library(skinspect_cli_commands STATIC
     cli/options.cpp cli/json.cpp cli/loaded_files.cpp
     cli/cmd_info.cpp cli/cmd_check.cpp cli/cmd_skin.cpp cli/cmd_convert.cpp cli/scene_loading.cpp
-    cli/cmd_bench.cpp cli/bench_output.cpp)
+    cli/cmd_bench.cpp cli/bench_output.cpp
+    cli/cmd_compare.cpp cli/backend_set.cpp cli/info_joint.cpp cli/clip_analysis.cpp)
 target_link_libraries(skinspect_cli_commands PUBLIC skinspect_core)
 set_target_properties(skinspect_cli_commands PROPERTIES AUTOMOC OFF)
 # `bench` falls back to the source tree's data_skinning/ when none is beside the executable.

@@ -15,7 +15,14 @@ constexpr const char* kHelp =
     "\n"
     "usage: skinspect-cli COMMAND [ARGS]\n"
     "  info FILE...              counts, joint tree, frames and duration, weights, bind residual\n"
+    "  info FILE... --joint NAME [--anim A] [--clip C] [--time T] [--dqs]\n"
+    "                            the joint's matrix chain (local TRS, parent world, world,\n"
+    "                            inverse bind, skinning, determinant; --dqs: its dual\n"
+    "                            quaternion) and its twist about the bone axis at time T\n"
     "  check [--json] FILE...    validation report; exit 0 clean, 1 warnings, 2 errors\n"
+    "  check FILE... --anim A [--clip C] [--backend NAME]\n"
+    "                            also per clip of A: collapse findings under linear blend (or\n"
+    "                            NAME) and curve warnings; notes that leave the exit code alone\n"
     "  skin --mesh M [--anim A] [--clip C] [--time T] [--backend NAME] [--once] [--nearest]\n"
     "       [--interp local|world] [--blend CLIP2 [--blend-weight W]] [--allow-partial] --out "
     "OUT.obj\n"
@@ -28,6 +35,12 @@ constexpr const char* kHelp =
     "                            a character and its clips as glTF 2.0 (IN: .basemesh or "
     "imported)\n"
 #endif
+    "  compare --mesh M [--anim A] [--clip C] --a BACKEND --b BACKEND [--a-space local|world]\n"
+    "          [--b-space local|world] [--interp slerp|nearest] [--time T | --scan]\n"
+    "          [--threshold MM] [--json]\n"
+    "                            how far two backends' deformations are apart (mm): max, RMS,\n"
+    "                            % of model size, worst vertex; --scan: at every key and\n"
+    "                            mid-key, with each side's collapse findings\n"
     "  backends                  list the skinning backends\n"
     "  bench [--mesh M] [--anim A] [--vertices N,...] [--backends A,B,...] [--frames F]\n"
     "        [--runs R] [--threads T,...] [--positions-only] [--json|--csv]\n"
@@ -42,7 +55,7 @@ constexpr const char* kHelp =
     "                            (JOINT: name or index). Needs a display: xvfb-run -a\n"
 #endif
     "\n"
-    "Pose options (skin, render):\n"
+    "Pose options (skin, render; info --joint takes --once, --nearest, --interp):\n"
     "  --interp local|world      between keys: each joint's local channels (default) or the\n"
     "                            keys' world poses blended (the seed lab's method)\n"
     "  --blend CLIP2             crossfade with a second clip (name, index or file) at the\n"
@@ -70,6 +83,7 @@ int main(int argc, char** argv) {
     if (command == "skin") return cli::runSkin(args);
     if (command == "convert") return cli::runConvert(args);
     if (command == "backends") return cli::runBackends(args);
+    if (command == "compare") return cli::runCompare(args);
     if (command == "bench") return cli::runBench(args);
 #if SKIN_HAVE_RENDER
     if (command == "render") return cli::runRender(args);

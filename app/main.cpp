@@ -81,6 +81,8 @@ std::optional<Mode> parseMode(const QString& name) {
             return Mode::InfluenceCount;
         case render::DisplayMode::WeightError:
             return Mode::WeightError;
+        case render::DisplayMode::Scalar:
+            return std::nullopt;  // needs a field (Compare panel), not a start-up mode
     }
     return std::nullopt;
 }

@@ -10,6 +10,7 @@ option(SKIN_MARCH_NATIVE "Compile the core with -march=native (not portable)" OF
 
 file(GLOB SKIN_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/internal/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/simd/*.cpp

@@ -10,17 +10,46 @@ namespace {
 
 // Sampled from matplotlib's viridis at t = 0, 0.1, ..., 1 (CC0).
 constexpr std::array<glm::vec3, 11> kViridis{{
-    {0.267004f, 0.004874f, 0.329415f}, {0.282623f, 0.140926f, 0.457517f},
-    {0.253935f, 0.265254f, 0.529983f}, {0.206756f, 0.371758f, 0.553117f},
-    {0.163625f, 0.471133f, 0.558148f}, {0.127568f, 0.566949f, 0.550556f},
-    {0.134692f, 0.658636f, 0.517649f}, {0.266941f, 0.748751f, 0.440573f},
-    {0.477504f, 0.821444f, 0.318195f}, {0.741388f, 0.873449f, 0.149561f},
+    {0.267004f, 0.004874f, 0.329415f},
+    {0.282623f, 0.140926f, 0.457517f},
+    {0.253935f, 0.265254f, 0.529983f},
+    {0.206756f, 0.371758f, 0.553117f},
+    {0.163625f, 0.471133f, 0.558148f},
+    {0.127568f, 0.566949f, 0.550556f},
+    {0.134692f, 0.658636f, 0.517649f},
+    {0.266941f, 0.748751f, 0.440573f},
+    {0.477504f, 0.821444f, 0.318195f},
+    {0.741388f, 0.873449f, 0.149561f},
     {0.993248f, 0.906157f, 0.143936f},
 }};
 
+// ColorBrewer RdBu, 9 classes, from blue (u = -1) through #f7f7f7 to red (u = 1).
+constexpr std::array<glm::vec3, 9> kRdBu{{
+    {33.0f / 255.0f, 102.0f / 255.0f, 172.0f / 255.0f},   // #2166ac
+    {67.0f / 255.0f, 147.0f / 255.0f, 195.0f / 255.0f},   // #4393c3
+    {146.0f / 255.0f, 197.0f / 255.0f, 222.0f / 255.0f},  // #92c5de
+    {209.0f / 255.0f, 229.0f / 255.0f, 240.0f / 255.0f},  // #d1e5f0
+    {247.0f / 255.0f, 247.0f / 255.0f, 247.0f / 255.0f},  // #f7f7f7
+    {253.0f / 255.0f, 219.0f / 255.0f, 199.0f / 255.0f},  // #fddbc7
+    {244.0f / 255.0f, 165.0f / 255.0f, 130.0f / 255.0f},  // #f4a582
+    {214.0f / 255.0f, 96.0f / 255.0f, 77.0f / 255.0f},    // #d6604d
+    {178.0f / 255.0f, 24.0f / 255.0f, 43.0f / 255.0f},    // #b2182b
+}};
+
+// u in [-1, 1] -> kRdBu, linear between stops.
+glm::vec3 rdBu(float u) {
+    const float s = (std::clamp(u, -1.0f, 1.0f) + 1.0f) * 4.0f;
+    const int i = std::min(static_cast<int>(s), 7);
+    return glm::mix(kRdBu[static_cast<size_t>(i)], kRdBu[static_cast<size_t>(i) + 1],
+                    s - static_cast<float>(i));
+}
+
 glm::vec3 hsv(float h, float s, float v) {
-    const glm::vec3 k = glm::clamp(glm::abs(glm::fract(glm::vec3(h) + glm::vec3(1.0f, 2.0f / 3.0f, 1.0f / 3.0f)) * 6.0f - 3.0f) - 1.0f,
-                                   0.0f, 1.0f);
+    const glm::vec3 k = glm::clamp(
+        glm::abs(glm::fract(glm::vec3(h) + glm::vec3(1.0f, 2.0f / 3.0f, 1.0f / 3.0f)) * 6.0f -
+                 3.0f) -
+            1.0f,
+        0.0f, 1.0f);
     return v * glm::mix(glm::vec3(1.0f), k, s);
 }
 
@@ -29,10 +58,13 @@ glm::vec3 hsv(float h, float s, float v) {
 glm::vec3 viridis(float t) {
     const float s = std::clamp(t, 0.0f, 1.0f) * 10.0f;
     const int i = std::min(static_cast<int>(s), 9);
-    return glm::mix(kViridis[static_cast<size_t>(i)], kViridis[static_cast<size_t>(i) + 1], s - static_cast<float>(i));
+    return glm::mix(kViridis[static_cast<size_t>(i)], kViridis[static_cast<size_t>(i) + 1],
+                    s - static_cast<float>(i));
 }
 
-glm::vec3 weightColor(float weight) { return weight <= 0.0f ? kZeroWeightColor : viridis(weight); }
+glm::vec3 weightColor(float weight) {
+    return weight <= 0.0f ? kZeroWeightColor : viridis(weight);
+}
 
 glm::vec3 jointColor(int joint) {
     return hsv(std::fmod(static_cast<float>(joint) * 0.618034f, 1.0f), 0.65f, 0.95f);
@@ -40,16 +72,41 @@ glm::vec3 jointColor(int joint) {
 
 glm::vec3 influenceCountColor(int count) {
     constexpr std::array<glm::vec3, 5> kColors{{{0.1f, 0.1f, 0.1f},
-                                                 {0.26f, 0.46f, 0.86f},
-                                                 {0.30f, 0.74f, 0.36f},
-                                                 {0.96f, 0.70f, 0.20f},
-                                                 {0.86f, 0.22f, 0.20f}}};
+                                                {0.26f, 0.46f, 0.86f},
+                                                {0.30f, 0.74f, 0.36f},
+                                                {0.96f, 0.70f, 0.20f},
+                                                {0.86f, 0.22f, 0.20f}}};
     return kColors[static_cast<size_t>(std::clamp(count, 0, 4))];
 }
 
 glm::vec3 weightErrorColor(float error) {
     const float t = std::clamp((std::log10(std::max(error, 1e-12f)) + 6.0f) / 4.0f, 0.0f, 1.0f);
     return glm::mix(glm::vec3(0.78f, 0.78f, 0.76f), glm::vec3(0.90f, 0.10f, 0.08f), t);
+}
+
+// How far beyond an end a value must lie to count as clamped.
+float clampTolerance(float min, float max) {
+    return kScalarClampTolerance * std::max(std::abs(min), std::abs(max));
+}
+
+glm::vec3 sequentialScalarColor(float value, float min, float max) {
+    if (std::isnan(value)) return kNoScalarColor;
+    if (value > max + clampTolerance(min, max)) return kScalarAboveMaxColor;
+    if (!(value > min)) return viridis(0.0f);
+    // value > min, so t > 0; max == min (within the tolerance) gives +inf, clamped to 1.
+    return viridis((value - min) / (max - min));
+}
+
+glm::vec3 divergingScalarColor(float value, float min, float max) {
+    if (std::isnan(value)) return kNoScalarColor;
+    const float tolerance = clampTolerance(min, max);
+    if (value > max + tolerance) return kDivergingAboveMaxColor;
+    if (value < min - tolerance) return kDivergingBelowMinColor;
+    // Within the tolerance of an end u may pass +-1 (or be +-inf at max or min = 0): rdBu
+    // clamps it to the end stop.
+    if (value > 0.0f) return rdBu(value / max);
+    if (value < 0.0f) return rdBu(-value / min);
+    return rdBu(0.0f);
 }
 
 }  // namespace render

@@ -29,8 +29,9 @@ std::array<core::Influence, kGpuInfluences> gpuSlots(std::span<const core::Influ
         return out;
     }
     std::vector<core::Influence> sorted(slotList.begin(), slotList.end());
-    std::stable_sort(sorted.begin(), sorted.end(),
-                     [](const core::Influence& a, const core::Influence& b) { return a.weight > b.weight; });
+    std::stable_sort(
+        sorted.begin(), sorted.end(),
+        [](const core::Influence& a, const core::Influence& b) { return a.weight > b.weight; });
     std::copy_n(sorted.begin(), kGpuInfluences, out.begin());
     return out;
 }
@@ -60,7 +61,8 @@ std::vector<std::uint32_t> polygonEdges(const core::SkinnedMesh& mesh) {
     const auto idx = mesh.faceIndices();
     const auto offsets = mesh.faceOffsets();
     for (int f = 0; f < mesh.faceCount(); ++f) {
-        const std::uint32_t begin = offsets[static_cast<size_t>(f)], end = offsets[static_cast<size_t>(f) + 1];
+        const std::uint32_t begin = offsets[static_cast<size_t>(f)],
+                            end = offsets[static_cast<size_t>(f) + 1];
         for (std::uint32_t i = begin; i < end; ++i) {
             const std::uint32_t a = idx[i], b = idx[i + 1 < end ? i + 1 : begin];
             edges.emplace_back(std::min(a, b), std::max(a, b));
@@ -106,7 +108,13 @@ bool MeshBuffers::uploadStatic(const core::SkinnedMesh& mesh) {
     m_static.allocate(vertices.data(), vertices.size() * sizeof(GpuVertex), GL_STATIC_DRAW);
     // Positions then normals; sized once, refilled every frame by uploadDeformed().
     m_stream.create(GL_ARRAY_BUFFER);
-    m_stream.allocate(nullptr, static_cast<size_t>(m_vertexCount) * 2 * sizeof(glm::vec3), GL_STREAM_DRAW);
+    m_stream.allocate(nullptr, static_cast<size_t>(m_vertexCount) * 2 * sizeof(glm::vec3),
+                      GL_STREAM_DRAW);
+    // Zeros until setScalars(): attribute kScalar always reads defined, in-range data.
+    const std::vector<float> zeros(static_cast<size_t>(m_vertexCount), 0.0f);
+    m_scalars.create(GL_ARRAY_BUFFER);
+    m_scalars.allocate(zeros.data(), zeros.size() * sizeof(float), GL_DYNAMIC_DRAW);
+    m_scalarStamp.reset();
     // Element buffers bind to the VAO, which is bound by create().
     const auto tris = mesh.triangles();
     m_triangleIndices = static_cast<int>(tris.size());
@@ -123,34 +131,52 @@ bool MeshBuffers::uploadStatic(const core::SkinnedMesh& mesh) {
 void MeshBuffers::setupAttributes() {
     constexpr int stride = sizeof(GpuVertex);
     m_static.bind();
-    VertexArray::intAttribute(attrib::kJoints, 4, GL_UNSIGNED_SHORT, stride, offsetof(GpuVertex, joints));
-    VertexArray::floatAttribute(attrib::kWeights, 4, GL_FLOAT, stride, offsetof(GpuVertex, weights));
+    VertexArray::intAttribute(attrib::kJoints, 4, GL_UNSIGNED_SHORT, stride,
+                              offsetof(GpuVertex, joints));
+    VertexArray::floatAttribute(attrib::kWeights, 4, GL_FLOAT, stride,
+                                offsetof(GpuVertex, weights));
     for (unsigned k = 0; k < kGpuInfluences; ++k)
         VertexArray::floatAttribute(attrib::kLocal0 + k, 3, GL_FLOAT, stride,
                                     offsetof(GpuVertex, local) + k * 3 * sizeof(float));
     VertexArray::floatAttribute(attrib::kUv, 2, GL_FLOAT, stride, offsetof(GpuVertex, uv));
-    VertexArray::floatAttribute(attrib::kBindNormal, 3, GL_FLOAT, stride, offsetof(GpuVertex, bindNormal));
-    VertexArray::floatAttribute(attrib::kBindPosition, 3, GL_FLOAT, stride, offsetof(GpuVertex, bindPosition));
+    VertexArray::floatAttribute(attrib::kBindNormal, 3, GL_FLOAT, stride,
+                                offsetof(GpuVertex, bindNormal));
+    VertexArray::floatAttribute(attrib::kBindPosition, 3, GL_FLOAT, stride,
+                                offsetof(GpuVertex, bindPosition));
     m_stream.bind();
     VertexArray::floatAttribute(attrib::kPosition, 3, GL_FLOAT, 0, 0);
     VertexArray::floatAttribute(attrib::kNormal, 3, GL_FLOAT, 0,
                                 static_cast<size_t>(m_vertexCount) * sizeof(glm::vec3));
+    m_scalars.bind();
+    VertexArray::floatAttribute(attrib::kScalar, 1, GL_FLOAT, 0, 0);
 }
 
 void MeshBuffers::release() {
     m_vao.release();
     m_static.release();
     m_stream.release();
+    m_scalars.release();
+    m_scalarStamp.reset();
     m_triangles.release();
     m_edges.release();
     m_vertexCount = m_triangleIndices = m_edgeIndices = 0;
 }
 
-void MeshBuffers::uploadDeformed(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals) {
+void MeshBuffers::uploadDeformed(std::span<const glm::vec3> positions,
+                                 std::span<const glm::vec3> normals) {
     const size_t block = static_cast<size_t>(m_vertexCount) * sizeof(glm::vec3);
     m_stream.orphan();
     if (positions.size_bytes() == block) m_stream.write(0, positions.data(), block);
     if (normals.size_bytes() == block) m_stream.write(block, normals.data(), block);
+}
+
+bool MeshBuffers::setScalars(std::span<const float> values, std::uint64_t version) {
+    if (!isCreated() || values.size() != static_cast<size_t>(m_vertexCount)) return false;
+    if (!m_scalarStamp.changed(version, values.data(), values.size())) return true;
+    // Orphan + write: a field that changes every frame does not wait for the last draw.
+    m_scalars.orphan();
+    m_scalars.write(0, values.data(), values.size_bytes());
+    return true;
 }
 
 void MeshBuffers::drawTriangles() const {
@@ -164,6 +190,8 @@ void MeshBuffers::drawEdges() const {
     m_triangles.bind();  // leave the VAO as drawTriangles() expects it
 }
 
-void MeshBuffers::drawPoints() const { internal::gl()->glDrawArrays(GL_POINTS, 0, m_vertexCount); }
+void MeshBuffers::drawPoints() const {
+    internal::gl()->glDrawArrays(GL_POINTS, 0, m_vertexCount);
+}
 
 }  // namespace render

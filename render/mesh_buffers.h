@@ -4,8 +4,9 @@
 // bind position),
 // index buffers for the triangles and for the polygon edges (wireframe shows the file's
 // quads, not the triangulation), and one streaming buffer for CPU-deformed positions and
-// normals (or positions and normals a compute shader writes: gpu-lbs-compute), all in one
-// vertex array. Move-only; empty state without a context.
+// normals (or positions and normals a compute shader writes: gpu-lbs-compute), and one
+// buffer of per-vertex scalars (DisplayMode::Scalar), all in one vertex array. Move-only;
+// empty state without a context.
 //
 // Attribute locations are fixed here and in shaders/skinner.vert (keep both in sync).
 
@@ -16,6 +17,7 @@
 
 #include "core/skinned_mesh.h"
 #include "render/gl_buffer.h"
+#include "render/internal/upload_stamp.h"
 #include "render/vertex_array.h"
 
 namespace render {
@@ -24,14 +26,15 @@ namespace render {
 inline constexpr int kGpuInfluences = 4;
 
 namespace attrib {
-inline constexpr unsigned kJoints = 0;      // uvec4
-inline constexpr unsigned kWeights = 1;     // vec4
-inline constexpr unsigned kLocal0 = 2;      // vec3 x 4: locations 2..5
-inline constexpr unsigned kUv = 6;          // vec2
-inline constexpr unsigned kBindNormal = 7;  // vec3
-inline constexpr unsigned kPosition = 8;    // vec3, streamed (CPU backends) or computed
-inline constexpr unsigned kNormal = 9;      // vec3, streamed (CPU backends) or computed
+inline constexpr unsigned kJoints = 0;         // uvec4
+inline constexpr unsigned kWeights = 1;        // vec4
+inline constexpr unsigned kLocal0 = 2;         // vec3 x 4: locations 2..5
+inline constexpr unsigned kUv = 6;             // vec2
+inline constexpr unsigned kBindNormal = 7;     // vec3
+inline constexpr unsigned kPosition = 8;       // vec3, streamed (CPU backends) or computed
+inline constexpr unsigned kNormal = 9;         // vec3, streamed (CPU backends) or computed
 inline constexpr unsigned kBindPosition = 10;  // vec3 (gpu-lbs-palette)
+inline constexpr unsigned kScalar = 11;        // float, setScalars() (every skinning path)
 }  // namespace attrib
 
 class MeshBuffers {
@@ -53,6 +56,18 @@ public:
     // shader may write it as a shader storage buffer instead of uploadDeformed().
     const Buffer& deformedBuffer() const { return m_stream; }
 
+    // The per-vertex scalars behind attribute kScalar (zeros after create()). Uploads
+    // `values` unless `version` is non-zero and it, values.data() and the size equal the
+    // last upload's (internal::UploadStamp). True when the buffer holds `values`; false, uploading
+    // nothing, when values.size() != vertexCount() (empty included).
+    bool setScalars(std::span<const float> values, std::uint64_t version);
+
+    // The polygon edges' index buffer (GL_ELEMENT_ARRAY_BUFFER, edgeIndexCount() uint32
+    // indices, 2 per edge), for another vertex array drawing the same edges over positions
+    // of its own (render::GhostWireframe). Valid while the mesh is created.
+    const Buffer& edgeBuffer() const { return m_edges; }
+    int edgeIndexCount() const { return m_edgeIndices; }
+
     void bind() const { m_vao.bind(); }
     // Draw calls; the vertex array must be bound.
     void drawTriangles() const;
@@ -66,6 +81,8 @@ private:
     VertexArray m_vao;
     Buffer m_static;
     Buffer m_stream;
+    Buffer m_scalars;
+    internal::UploadStamp m_scalarStamp;
     Buffer m_triangles;
     Buffer m_edges;
     int m_vertexCount = 0;

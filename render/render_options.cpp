@@ -6,13 +6,14 @@
 namespace render {
 namespace {
 
-constexpr std::array<std::pair<DisplayMode, const char*>, 6> kNames{{
+constexpr std::array<std::pair<DisplayMode, const char*>, 7> kNames{{
     {DisplayMode::Shaded, "shaded"},
     {DisplayMode::Wireframe, "wireframe"},
     {DisplayMode::Weights, "weights"},
     {DisplayMode::Dominant, "dominant"},
     {DisplayMode::Influences, "influences"},
     {DisplayMode::WeightError, "weight-error"},
+    {DisplayMode::Scalar, "scalar"},
 }};
 
 }  // namespace

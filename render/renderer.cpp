@@ -11,7 +11,9 @@
 namespace render {
 namespace {
 
-double msSince(const QElapsedTimer& t) { return static_cast<double>(t.nsecsElapsed()) * 1e-6; }
+double msSince(const QElapsedTimer& t) {
+    return static_cast<double>(t.nsecsElapsed()) * 1e-6;
+}
 
 // Key light above-left of the viewer, so relief reads the way it does in most 3D tools.
 glm::vec3 keyLightDirection(const OrbitCamera& camera) {
@@ -29,9 +31,10 @@ Renderer::~Renderer() {
 
 void Renderer::cleanupOnDestroy(QOpenGLContext* context, QSurface* surface) {
     QObject::disconnect(m_destroyConnection);
-    m_destroyConnection = QObject::connect(context, &QOpenGLContext::aboutToBeDestroyed, [this, context, surface] {
-        if (context->makeCurrent(surface)) cleanup();
-    });
+    m_destroyConnection =
+        QObject::connect(context, &QOpenGLContext::aboutToBeDestroyed, [this, context, surface] {
+            if (context->makeCurrent(surface)) cleanup();
+        });
 }
 
 bool Renderer::initialize(QString* error) {
@@ -57,6 +60,7 @@ bool Renderer::initialize(QString* error) {
 void Renderer::cleanup() {
     m_programs.clear();
     m_skeleton.release();
+    m_ghost.release();
     m_mesh.release();
     m_multisample.release();
     m_texture.release();
@@ -73,7 +77,8 @@ bool Renderer::setCharacter(const core::Character& character, QString* error) {
     const size_t n = static_cast<size_t>(character.mesh.vertexCount());
     m_positions.assign(n, glm::vec3(0.0f));
     m_normals.assign(n, glm::vec3(0.0f, 1.0f, 0.0f));
-    if (!m_mesh.create(character.mesh, error) || !m_skeleton.create(character.skeleton.parents(), error)) {
+    if (!m_mesh.create(character.mesh, error) ||
+        !m_skeleton.create(character.skeleton.parents(), error)) {
         clearCharacter();
         return false;
     }
@@ -86,6 +91,7 @@ bool Renderer::setCharacter(const core::Character& character, QString* error) {
 }
 
 void Renderer::clearCharacter() {
+    m_ghost.release();  // it draws the mesh's edge buffer
     m_mesh.release();
     m_skeleton.release();
     m_backendPrepared = false;
@@ -94,12 +100,15 @@ void Renderer::clearCharacter() {
     // joint count is never picked for this character by mistake.
 }
 
-bool Renderer::prepareBackend(core::SkinningBackend& backend, const core::Character& character, QString* error) {
+bool Renderer::prepareBackend(core::SkinningBackend& backend, const core::Character& character,
+                              QString* error) {
     if (backend.info().device == core::SkinningDevice::Gpu) {
         // Drawn from the renderer's own buffers: the deformer only, no read-back objects.
         auto* gpu = dynamic_cast<GpuSkinningBackend*>(&backend);
         if (!gpu) {
-            if (error) *error = QStringLiteral("%1: not a drawable GPU backend").arg(QString::fromStdString(backend.info().name));
+            if (error)
+                *error = QStringLiteral("%1: not a drawable GPU backend")
+                             .arg(QString::fromStdString(backend.info().name));
             return false;
         }
         return gpu->prepareForDrawing(character, error);
@@ -110,8 +119,8 @@ bool Renderer::prepareBackend(core::SkinningBackend& backend, const core::Charac
     return false;
 }
 
-bool Renderer::setBackend(std::unique_ptr<core::SkinningBackend> backend, const core::Character& character,
-                          QString* error) {
+bool Renderer::setBackend(std::unique_ptr<core::SkinningBackend> backend,
+                          const core::Character& character, QString* error) {
     if (!backend) {
         if (error) *error = QStringLiteral("no backend");
         return false;
@@ -125,10 +134,12 @@ bool Renderer::setBackend(std::unique_ptr<core::SkinningBackend> backend, const 
     return true;
 }
 
-bool Renderer::setBackend(const std::string& name, const core::Character& character, QString* error) {
+bool Renderer::setBackend(const std::string& name, const core::Character& character,
+                          QString* error) {
     std::unique_ptr<core::SkinningBackend> backend = allBackends().create(name);
     if (!backend) {
-        if (error) *error = QStringLiteral("unknown backend '%1'").arg(QString::fromStdString(name));
+        if (error)
+            *error = QStringLiteral("unknown backend '%1'").arg(QString::fromStdString(name));
         return false;
     }
     return setBackend(std::move(backend), character, error);
@@ -173,7 +184,8 @@ bool Renderer::skinFrame(const core::Pose& pose) {
     t.start();
     if (!m_gpuBackend) {
         if (!m_backend->skin(pose, m_positions, m_normals)) {
-            m_error = QStringLiteral("backend %1 failed to skin").arg(QString::fromStdString(backendName()));
+            m_error = QStringLiteral("backend %1 failed to skin")
+                          .arg(QString::fromStdString(backendName()));
             return false;
         }
         m_stats.skinMs = msSince(t);
@@ -185,8 +197,10 @@ bool Renderer::skinFrame(const core::Pose& pose) {
     // GPU skinning: the CPU part is the joint block or the matrices (one buffer write);
     // compute then fills the stream buffer, ordered before the draw reads it.
     GpuDeformer& gpu = m_gpuBackend->deformer();
-    if (!gpu.update(pose) || !gpu.dispatch(m_mesh.deformedBuffer(), true, GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT)) {
-        m_error = QStringLiteral("backend %1 failed to skin").arg(QString::fromStdString(backendName()));
+    if (!gpu.update(pose) ||
+        !gpu.dispatch(m_mesh.deformedBuffer(), true, GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT)) {
+        m_error =
+            QStringLiteral("backend %1 failed to skin").arg(QString::fromStdString(backendName()));
         return false;
     }
     m_stats.skinMs = msSince(t);
@@ -194,7 +208,8 @@ bool Renderer::skinFrame(const core::Pose& pose) {
     return true;
 }
 
-void Renderer::setFrameUniforms(const ShaderProgram& p, const DrawOptions& o, const OrbitCamera& c) const {
+void Renderer::setFrameUniforms(const ShaderProgram& p, const DrawOptions& o,
+                                const OrbitCamera& c) const {
     const float aspect = static_cast<float>(m_width) / static_cast<float>(m_height);
     p.bind();
     p.setUniform("u_viewProj", c.projection(aspect) * c.view());
@@ -205,8 +220,37 @@ void Renderer::setFrameUniforms(const ShaderProgram& p, const DrawOptions& o, co
     p.setUniform("u_lineColor", glm::vec4(0.04f, 0.05f, 0.07f, 0.45f));
 }
 
+// This frame's scalar field and ghost positions, uploaded where their versions changed. A
+// missing or mis-sized one is just not drawn; false (m_error) when the ghost's program
+// does not build.
+bool Renderer::uploadOverlays(const DrawOptions& options, bool& hasScalars, bool& hasGhost) {
+    QElapsedTimer t;
+    t.start();
+    hasScalars = options.mode == DisplayMode::Scalar &&
+                 m_mesh.setScalars(options.scalars, options.scalarVersion);
+    hasGhost = false;
+    if (!options.ghostPositions.empty()) {
+        if (!m_ghost.isCreated() && !m_ghost.create(m_mesh, &m_error)) {
+            qWarning("render::Renderer: %s", qPrintable(m_error));
+            return false;
+        }
+        hasGhost = m_ghost.setPositions(options.ghostPositions, options.ghostVersion);
+    }
+    m_stats.uploadMs += msSince(t);
+    return true;
+}
+
+void Renderer::setScalarUniforms(const ShaderProgram& p, const DrawOptions& o,
+                                 bool hasScalars) const {
+    p.setUniform("u_hasScalars", hasScalars ? 1 : 0);
+    p.setUniform("u_scalarRange", glm::vec2(o.scalarMin, o.scalarMax));
+    p.setUniform("u_scalarRamp", o.scalarRamp == ScalarRamp::Diverging ? 1 : 0);
+}
+
 bool Renderer::drawMesh(const DrawOptions& options, const OrbitCamera& camera) {
     auto* f = internal::gl();
+    bool hasScalars = false, hasGhost = false;
+    if (!uploadOverlays(options, hasScalars, hasGhost)) return false;
     SkinnerVariant variant;
     if (m_gpuBackend) variant.skinning = m_gpuBackend->deformer().shaderDefines();
     variant.mode = options.mode;
@@ -214,11 +258,13 @@ bool Renderer::drawMesh(const DrawOptions& options, const OrbitCamera& camera) {
     if (!fill) return false;  // m_error has the compiler's message
     const bool wire = options.mode == DisplayMode::Wireframe;
     setFrameUniforms(*fill, options, camera);
+    if (options.mode == DisplayMode::Scalar) setScalarUniforms(*fill, options, hasScalars);
     if (variant.skinsInShader()) m_gpuBackend->deformer().bindBlocks();
     m_texture.bind(0);
     m_mesh.bind();
-    if (wire) {
-        // Push the faces back a little so the edges drawn at the same depth win.
+    if (wire || hasGhost) {
+        // Push the faces back a little so the edges drawn at the same depth win (the mesh's
+        // own, and the ghost's where both deformations agree).
         f->glEnable(GL_POLYGON_OFFSET_FILL);
         f->glPolygonOffset(1.0f, 1.0f);
     }
@@ -237,14 +283,20 @@ bool Renderer::drawMesh(const DrawOptions& options, const OrbitCamera& camera) {
         }
     }
     VertexArray::unbind();
+    if (hasGhost) {
+        const float aspect = static_cast<float>(m_width) / static_cast<float>(m_height);
+        m_ghost.draw(camera.projection(aspect) * camera.view(), options.ghostColor);
+    }
     return true;
 }
 
-void Renderer::drawSkeleton(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera) {
+void Renderer::drawSkeleton(const core::Pose& pose, const DrawOptions& options,
+                            const OrbitCamera& camera) {
     const float aspect = static_cast<float>(m_width) / static_cast<float>(m_height);
-    const float size = options.jointSizePx > 0 ? options.jointSizePx : std::max(7.0f, m_height / 60.0f);
-    m_skeleton.draw(pose, options.selectedJoint, camera.projection(aspect) * camera.view(), glm::vec2(m_width, m_height),
-                    size);
+    const float size =
+        options.jointSizePx > 0 ? options.jointSizePx : std::max(7.0f, m_height / 60.0f);
+    m_skeleton.draw(pose, options.selectedJoint, camera.projection(aspect) * camera.view(),
+                    glm::vec2(m_width, m_height), size);
 }
 
 bool Renderer::draw(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera) {
@@ -264,10 +316,13 @@ bool Renderer::draw(const core::Pose& pose, const DrawOptions& options, const Or
     return drawn;
 }
 
-bool Renderer::drawCharacter(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera) {
+bool Renderer::drawCharacter(const core::Pose& pose, const DrawOptions& options,
+                             const OrbitCamera& camera) {
     if (!hasCharacter()) return true;  // an empty viewport is not an error
     if (pose.jointCount() != m_jointCount) {
-        m_error = QStringLiteral("pose has %1 joints, the character %2").arg(pose.jointCount()).arg(m_jointCount);
+        m_error = QStringLiteral("pose has %1 joints, the character %2")
+                      .arg(pose.jointCount())
+                      .arg(m_jointCount);
         return false;
     }
     if (!m_backend || !m_backendPrepared) {
@@ -294,7 +349,8 @@ bool Renderer::drawCharacter(const core::Pose& pose, const DrawOptions& options,
     return drawn;
 }
 
-glm::vec3 Renderer::projectJoint(const core::Pose& pose, int joint, const OrbitCamera& camera) const {
+glm::vec3 Renderer::projectJoint(const core::Pose& pose, int joint,
+                                 const OrbitCamera& camera) const {
     if (joint < 0 || joint >= pose.jointCount()) return {0.0f, 0.0f, -1.0f};
     return camera.project(pose.positions[static_cast<size_t>(joint)], m_width, m_height);
 }

@@ -30,8 +30,9 @@
 #include "core/pose.h"
 #include "core/skinning_backend.h"
 #include "render/camera.h"
-#include "render/gpu_timer.h"
+#include "render/ghost_wireframe.h"
 #include "render/gpu_backends.h"
+#include "render/gpu_timer.h"
 #include "render/mesh_buffers.h"
 #include "render/multisample_target.h"
 #include "render/render_options.h"
@@ -73,8 +74,8 @@ public:
     // *error when it is null or cannot deform the character here (its method's
     // precondition, or for a GPU backend checkGpuMethod(): influences, OpenGL 4.3 for
     // compute); the previous backend then stays selected.
-    bool setBackend(std::unique_ptr<core::SkinningBackend> backend, const core::Character& character,
-                    QString* error);
+    bool setBackend(std::unique_ptr<core::SkinningBackend> backend,
+                    const core::Character& character, QString* error);
     // The same with a new backend of that name from render::allBackends(); false with
     // *error for an unknown name.
     bool setBackend(const std::string& name, const core::Character& character, QString* error);
@@ -102,7 +103,9 @@ public:
 
     // Clears and draws the character in `pose` (its joint count); with no character only
     // the background (true). False when the pose does not fit or a shader failed, with
-    // errorString() saying why (cleared by the next successful draw).
+    // errorString() saying why (cleared by the next successful draw). options.scalars and
+    // options.ghostPositions are read during the call only (uploaded when their version
+    // says they changed); a mis-sized one is drawn as absent, not an error.
     bool draw(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera);
     const FrameStats& lastFrameStats() const { return m_stats; }
     // Waits for this frame's GPU timer result (offscreen use; the viewport need not).
@@ -120,8 +123,12 @@ private:
     ShaderProgram* program(const SkinnerVariant& variant);
     bool skinFrame(const core::Pose& pose);
     bool drawMesh(const DrawOptions& options, const OrbitCamera& camera);
-    void drawSkeleton(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera);
-    bool drawCharacter(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera);
+    bool uploadOverlays(const DrawOptions& options, bool& hasScalars, bool& hasGhost);
+    void setScalarUniforms(const ShaderProgram& p, const DrawOptions& o, bool hasScalars) const;
+    void drawSkeleton(const core::Pose& pose, const DrawOptions& options,
+                      const OrbitCamera& camera);
+    bool drawCharacter(const core::Pose& pose, const DrawOptions& options,
+                       const OrbitCamera& camera);
     void setFrameUniforms(const ShaderProgram& p, const DrawOptions& o, const OrbitCamera& c) const;
 
     bool m_initialized = false;
@@ -129,12 +136,13 @@ private:
     QString m_error;
     int m_width = 1, m_height = 1;
 
-    bool prepareBackend(core::SkinningBackend& backend, const core::Character& character, QString* error);
+    bool prepareBackend(core::SkinningBackend& backend, const core::Character& character,
+                        QString* error);
 
     std::unique_ptr<core::SkinningBackend> m_backend;
     GpuSkinningBackend* m_gpuBackend = nullptr;  // m_backend when it is a GPU one
-    bool m_backendPrepared = false;               // for the current character
-    std::vector<glm::vec3> m_positions;  // CPU backend output, vertexCount
+    bool m_backendPrepared = false;              // for the current character
+    std::vector<glm::vec3> m_positions;          // CPU backend output, vertexCount
     std::vector<glm::vec3> m_normals;
     int m_jointCount = 0;
     int m_samples = 0;
@@ -143,6 +151,7 @@ private:
     MultisampleTarget m_multisample;
     Texture m_texture;
     SkeletonOverlay m_skeleton;
+    GhostWireframe m_ghost;  // created at the first frame that has ghost positions
     GpuTimer m_timer;
     struct CachedProgram {
         SkinnerVariant variant;

@@ -20,6 +20,9 @@ QStringList skinnerDefines(const SkinnerVariant& variant) {
         case DisplayMode::WeightError:
             defines << QStringLiteral("MODE_WEIGHT_ERROR");
             break;
+        case DisplayMode::Scalar:
+            defines << QStringLiteral("MODE_SCALAR");
+            break;
         case DisplayMode::Shaded:
         case DisplayMode::Wireframe:
             break;  // wireframe = shaded + a WIREFRAME_PASS variant

@@ -4,6 +4,8 @@
 //   MODE_DOMINANT      colour of the largest-weight joint
 //   MODE_INFLUENCES    number of non-zero weights (1 blue .. 4 red)
 //   MODE_WEIGHT_ERROR  |sum of weights - 1|, grey (exact) to red (>= 1e-2)
+//   MODE_SCALAR        a caller's per-vertex value: viridis or ColorBrewer RdBu over
+//                      u_scalarRange, clamped values in their own colours
 //   WIREFRAME_PASS     the polygon edges drawn over the shaded mesh, flat u_lineColor
 // Overlay colours are lit more softly than the texture (u_lit = 0 turns light off, for
 // pixel-exact tests) so the ramp stays readable in shadow.
@@ -14,12 +16,16 @@ in vec2 v_uv;
 in float v_weight;
 in vec3 v_color;
 in float v_error;
+in float v_scalar;
 
 uniform sampler2D u_texture;
 uniform vec3 u_eye;         // world eye position
 uniform vec3 u_lightDir;    // world, unit, from the surface towards the light
 uniform int u_lit;          // 0: unlit overlays (tests)
 uniform vec4 u_lineColor;   // WIREFRAME_PASS
+uniform int u_hasScalars;   // MODE_SCALAR: 0 when the caller gave no (usable) field
+uniform vec2 u_scalarRange; // MODE_SCALAR: (min, max) of the legend
+uniform int u_scalarRamp;   // MODE_SCALAR: 0 sequential, 1 diverging
 
 out vec4 fragColor;
 
@@ -37,12 +43,46 @@ vec3 viridis(float t) {
     return mix(stops[i], stops[i + 1], s - float(i));
 }
 
+#if defined(MODE_SCALAR)
+// ColorBrewer RdBu, 9 classes, blue (u = -1) to red (u = 1); render/color_ramps.cpp too.
+vec3 rdBu(float u) {
+    const vec3 stops[9] = vec3[9](
+        vec3(33.0, 102.0, 172.0) / 255.0, vec3(67.0, 147.0, 195.0) / 255.0,
+        vec3(146.0, 197.0, 222.0) / 255.0, vec3(209.0, 229.0, 240.0) / 255.0,
+        vec3(247.0, 247.0, 247.0) / 255.0, vec3(253.0, 219.0, 199.0) / 255.0,
+        vec3(244.0, 165.0, 130.0) / 255.0, vec3(214.0, 96.0, 77.0) / 255.0,
+        vec3(178.0, 24.0, 43.0) / 255.0);
+    float s = (clamp(u, -1.0, 1.0) + 1.0) * 4.0;
+    int i = min(int(s), 7);
+    return mix(stops[i], stops[i + 1], s - float(i));
+}
+
+// render::sequentialScalarColor() / divergingScalarColor(), tolerance included.
+vec3 scalarColor(float v) {
+    if (u_hasScalars == 0 || isnan(v)) return vec3(0.42, 0.42, 0.44);  // kNoScalarColor
+    float lo = u_scalarRange.x, hi = u_scalarRange.y;
+    float tol = 1e-4 * max(abs(lo), abs(hi));  // kScalarClampTolerance
+    if (u_scalarRamp == 0) {
+        if (v > hi + tol) return vec3(1.0, 0.45, 0.85);  // kScalarAboveMaxColor
+        if (!(v > lo)) return viridis(0.0);
+        return viridis((v - lo) / (hi - lo));
+    }
+    if (v > hi + tol) return vec3(103.0, 0.0, 31.0) / 255.0;  // kDivergingAboveMaxColor
+    if (v < lo - tol) return vec3(5.0, 48.0, 97.0) / 255.0;   // kDivergingBelowMinColor
+    if (v > 0.0) return rdBu(v / hi);
+    if (v < 0.0) return rdBu(-v / lo);
+    return rdBu(0.0);
+}
+#endif
+
 vec3 baseColor() {
 #if defined(MODE_WEIGHTS)
     // Interpolated weights are exactly 0 only inside all-zero triangles.
     return v_weight <= 0.0 ? vec3(0.42, 0.42, 0.44) : viridis(v_weight);
 #elif defined(MODE_DOMINANT) || defined(MODE_INFLUENCES)
     return v_color;
+#elif defined(MODE_SCALAR)
+    return scalarColor(v_scalar);
 #elif defined(MODE_WEIGHT_ERROR)
     float t = clamp((log(max(v_error, 1e-12)) / log(10.0) + 6.0) / 4.0, 0.0, 1.0);
     return mix(vec3(0.78, 0.78, 0.76), vec3(0.90, 0.10, 0.08), t);
@@ -78,7 +118,7 @@ void main() {
     fragColor = u_lineColor;
 #else
     vec3 base = baseColor();
-#if defined(MODE_WEIGHTS) || defined(MODE_DOMINANT) || defined(MODE_INFLUENCES) || defined(MODE_WEIGHT_ERROR)
+#if defined(MODE_WEIGHTS) || defined(MODE_DOMINANT) || defined(MODE_INFLUENCES) || defined(MODE_WEIGHT_ERROR) || defined(MODE_SCALAR)
     vec3 color = u_lit != 0 ? lighting(base, 0.55, 0.5) : base;
 #else
     vec3 color = lighting(base, 0.22, 0.8);

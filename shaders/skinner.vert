@@ -6,6 +6,7 @@
 //   otherwise        positions and normals come already deformed, from a CPU backend or a
 //                    compute skinner (shaders/skinner.comp), as attributes 8 and 9.
 //   MODE_WEIGHTS, MODE_DOMINANT, MODE_INFLUENCES, MODE_WEIGHT_ERROR  overlay inputs.
+//   MODE_SCALAR      a caller's per-vertex value, attribute 11 (its own buffer, every path)
 // Attribute locations match render/mesh_buffers.h.
 
 layout(location = 0) in uvec4 a_joints;
@@ -22,6 +23,9 @@ layout(location = 10) in vec3 a_bindPosition;
 layout(location = 8) in vec3 a_position;
 layout(location = 9) in vec3 a_normal;
 #endif
+#ifdef MODE_SCALAR
+layout(location = 11) in float a_scalar;
+#endif
 
 uniform mat4 u_viewProj;
 uniform int u_joint;  // MODE_WEIGHTS: the joint whose weights are shown
@@ -32,6 +36,7 @@ out vec2 v_uv;
 out float v_weight;    // MODE_WEIGHTS
 out vec3 v_color;      // MODE_DOMINANT / MODE_INFLUENCES: per-vertex colour
 out float v_error;     // MODE_WEIGHT_ERROR: |sum of weights - 1|
+out float v_scalar;    // MODE_SCALAR: interpolated, mapped per fragment
 
 vec3 hsv2rgb(float h, float s, float v) {
     vec3 k = clamp(abs(fract(vec3(h) + vec3(1.0, 2.0 / 3.0, 1.0 / 3.0)) * 6.0 - 3.0) - 1.0, 0.0, 1.0);
@@ -77,6 +82,11 @@ void main() {
     v_weight = 0.0;
     v_color = vec3(1.0);
     v_error = 0.0;
+#endif
+#ifdef MODE_SCALAR
+    v_scalar = a_scalar;
+#else
+    v_scalar = 0.0;
 #endif
     gl_Position = u_viewProj * vec4(tf_position, 1.0);
 }

@@ -39,6 +39,15 @@ if(TARGET skinspect_render)
     target_compile_definitions(tst_cli_clips PRIVATE SKIN_HAVE_RENDER=1)
 endif()
 
+# skinspect-cli compare, info --joint and check --anim on CPU backends, against the methods'
+# double references (links the core for them); the GPU side is render/tst_cli_compare_gl.
+skin_add_test(app ${CMAKE_CURRENT_SOURCE_DIR}/app/tst_cli_compare.cpp Qt6::Core skinspect_core)
+target_compile_definitions(tst_cli_compare PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>")
+add_dependencies(tst_cli_compare skinspect-cli)
+if(TARGET skinspect_import)
+    target_compile_definitions(tst_cli_compare PRIVATE SKIN_HAVE_IMPORT=1)
+endif()
+
 # skinspect-cli bench end to end; with render/ it also runs a GPU backend (label gl).
 skin_add_test(app ${CMAKE_CURRENT_SOURCE_DIR}/app/tst_cli_bench.cpp Qt6::Core)
 target_compile_definitions(tst_cli_bench PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>")
@@ -53,7 +62,8 @@ endif()
 if(TARGET skinspect_render)
     skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_camera.cpp skinspect_render)
     skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_render_options.cpp skinspect_render)
-    foreach(unit gpu_skinning render_image shader_program gl33_fallback)
+    skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_color_ramps.cpp skinspect_render)
+    foreach(unit gpu_skinning render_image render_scalar shader_program gl33_fallback)
         skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_${unit}.cpp skinspect_render)
         set_tests_properties(render.${unit} PROPERTIES LABELS "render;gl")
     endforeach()
@@ -62,6 +72,11 @@ if(TARGET skinspect_render)
     target_compile_definitions(tst_cli_render PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>")
     add_dependencies(tst_cli_render skinspect-cli)
     set_tests_properties(render.cli_render PROPERTIES LABELS "render;gl")
+    # skinspect-cli compare / check --backend with GPU backends (read back) against the CPU.
+    skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_cli_compare_gl.cpp Qt6::Core)
+    target_compile_definitions(tst_cli_compare_gl PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>")
+    add_dependencies(tst_cli_compare_gl skinspect-cli)
+    set_tests_properties(render.cli_compare_gl PROPERTIES LABELS "render;gl")
 endif()
 
 # The conformance test: every registered backend against its method's reference, on the
@@ -97,8 +112,23 @@ if(TARGET skinspect_ui)
     # The Benchmark dock runs real benchmarks, a GPU one among them, and the main window.
     skin_add_test(ui ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_benchmark_dock.cpp skinspect_ui)
     set_tests_properties(ui.benchmark_dock PROPERTIES LABELS "ui;gl")
+    # The Compare panel: its state (GPU backends through the probe) and the dock in the window.
+    foreach(unit comparison compare_dock)
+        skin_add_test(ui ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_${unit}.cpp skinspect_ui)
+        set_tests_properties(ui.${unit} PROPERTIES LABELS "ui;gl")
+    endforeach()
+    # The inspector views (Joint Inspector chain, Vertex dock with its GPU read-back, Curves
+    # dock) in the real window, on the shipped character and imported models.
+    foreach(unit joint_inspector vertex_dock curves_dock)
+        skin_add_test(ui ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_${unit}.cpp skinspect_ui)
+        set_tests_properties(ui.${unit} PROPERTIES LABELS "ui;gl")
+        if(TARGET skinspect_import)
+            target_compile_definitions(tst_${unit} PRIVATE SKIN_ASSIMP_MODELS_DIR="/usr/share/assimp/models")
+            add_dependencies(tst_${unit} skinspect-import-worker)
+        endif()
+    endforeach()
     if(TARGET skinspect_import)  # SKIN_HAVE_IMPORT comes with skinspect_ui
-        foreach(target tst_session tst_main_window tst_joint_mapping_dialog)
+        foreach(target tst_session tst_main_window tst_joint_mapping_dialog tst_compare_dock)
             target_compile_definitions(${target} PRIVATE SKIN_HAVE_IMPORT=1
                                        SKIN_ASSIMP_MODELS_DIR="/usr/share/assimp/models"
                                        SKIN_IMPORT_WORKER="$<TARGET_FILE:skinspect-import-worker>")

@@ -25,9 +25,12 @@
 #include "render/gpu_backends.h"
 #include "ui/docks/backend_dock.h"
 #include "ui/docks/benchmark_dock.h"
+#include "ui/docks/compare_dock.h"
+#include "ui/docks/curves_dock.h"
 #include "ui/docks/joint_inspector_dock.h"
 #include "ui/docks/skeleton_dock.h"
 #include "ui/docks/timeline_dock.h"
+#include "ui/docks/vertex_dock.h"
 #include "ui/docks/weights_dock.h"
 #include "ui/internal/import_loading.h"
 #include "ui/internal/legend_content.h"
@@ -39,7 +42,7 @@ namespace ui {
 
 namespace {
 
-constexpr int kStateVersion = 2;  // bump when the dock set changes
+constexpr int kStateVersion = 3;  // bump when the dock set changes
 constexpr int kStatusMessageMs = 6000;
 constexpr int kErrorLinesShown = 8;
 
@@ -79,12 +82,18 @@ void MainWindow::createDocks() {
     m_timelineDock = new TimelineDock(this);
     m_backendDock = new BackendDock(this);
     m_benchmarkDock = new BenchmarkDock(this);
+    m_vertexDock = new VertexDock(this);
+    m_curvesDock = new CurvesDock(this);
+    m_compareDock = new CompareDock(this);
+    m_compareDock->setSession(m_session);
     m_skeletonDock->setSession(m_session);
     m_inspectorDock->setSession(m_session);
     m_weightsDock->setSession(m_session);
     m_timelineDock->setSession(m_session);
     m_backendDock->setSession(m_session);
     m_benchmarkDock->setSession(m_session);
+    m_vertexDock->setSession(m_session);
+    m_curvesDock->setSession(m_session);
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     placeDocks();
@@ -113,6 +122,25 @@ void MainWindow::placeDocks() {
     m_benchmarkDock->setFloating(false);
     addDockWidget(Qt::BottomDockWidgetArea, m_benchmarkDock, Qt::Vertical);
     m_benchmarkDock->hide();
+    // The picked vertex's derivation: a tab behind the weights (whose "Picked vertex" group
+    // gives the quick look). The curves want the width under the viewport: like the
+    // benchmark, closed until View ▸ Curves.
+    removeDockWidget(m_vertexDock);
+    m_vertexDock->setFloating(false);
+    tabifyDockWidget(m_weightsDock, m_vertexDock);
+    m_vertexDock->show();
+    m_weightsDock->raise();
+    removeDockWidget(m_curvesDock);
+    m_curvesDock->setFloating(false);
+    addDockWidget(Qt::BottomDockWidgetArea, m_curvesDock, Qt::Vertical);
+    m_curvesDock->hide();
+    // Compare: a tab beside the weights (it wants the column's height for its chart),
+    // closed until View ▸ Compare; it computes only while shown.
+    removeDockWidget(m_compareDock);
+    m_compareDock->setFloating(false);
+    tabifyDockWidget(m_weightsDock, m_compareDock);
+    m_compareDock->hide();
+    m_weightsDock->raise();
 }
 
 void MainWindow::scheduleDefaultSizes() {
@@ -183,8 +211,31 @@ void MainWindow::createViewMenu() {
     for (QDockWidget* dock :
          {static_cast<QDockWidget*>(m_skeletonDock), static_cast<QDockWidget*>(m_inspectorDock),
           static_cast<QDockWidget*>(m_weightsDock), static_cast<QDockWidget*>(m_timelineDock),
-          static_cast<QDockWidget*>(m_backendDock), static_cast<QDockWidget*>(m_benchmarkDock)})
+          static_cast<QDockWidget*>(m_backendDock), static_cast<QDockWidget*>(m_benchmarkDock),
+          static_cast<QDockWidget*>(m_vertexDock), static_cast<QDockWidget*>(m_curvesDock),
+          static_cast<QDockWidget*>(m_compareDock)})
         menu->addAction(dock->toggleViewAction());
+    // Shown from the menu, the compare tab comes to the front with the width its figures need.
+    connect(m_compareDock->toggleViewAction(), &QAction::triggered, this, [this](bool shown) {
+        if (!shown) return;
+        QTimer::singleShot(0, this, [this] {
+            m_compareDock->raise();
+            if (!m_compareDock->isFloating() && m_compareDock->width() < 360)
+                resizeDocks({m_compareDock}, {380}, Qt::Horizontal);
+        });
+    });
+    // Shown from the menu, the vertex tab comes to the front and the curves get a height.
+    connect(m_vertexDock->toggleViewAction(), &QAction::triggered, this, [this](bool shown) {
+        if (shown) QTimer::singleShot(0, m_vertexDock, &QDockWidget::raise);
+    });
+    connect(m_curvesDock->toggleViewAction(), &QAction::triggered, this, [this](bool shown) {
+        if (!shown) return;
+        QTimer::singleShot(0, this, [this] {
+            m_curvesDock->raise();
+            if (!m_curvesDock->isFloating() && m_curvesDock->height() < 260)
+                resizeDocks({m_curvesDock}, {300}, Qt::Vertical);
+        });
+    });
     // Shown from the menu, the benchmark gets room for its table and chart.
     connect(m_benchmarkDock->toggleViewAction(), &QAction::triggered, this, [this](bool shown) {
         if (!shown) return;
@@ -345,6 +396,7 @@ void MainWindow::saveSettings() const {
 void MainWindow::closeEvent(QCloseEvent* event) {
     saveSettings();
     m_benchmarkDock->cancel();  // the dock joins its worker when destroyed
+    m_compareDock->cancelScan();
     QMainWindow::closeEvent(event);
 }
 

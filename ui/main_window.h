@@ -1,6 +1,7 @@
 #pragma once
 // The inspector's main window: the viewport in the centre, one dock per panel (skeleton,
-// joint inspector, weights, timeline, backend, benchmark), the File / View / Playback / Help menus,
+// joint inspector, weights, vertex, compare, timeline, backend, benchmark, curves), the
+// File / View / Playback / Help menus,
 // drag and drop of files, and the window geometry and dock layout kept in QSettings.
 //
 // The window owns the Session; docks and viewport only talk to it. Errors while loading
@@ -27,11 +28,14 @@ namespace ui {
 
 class BackendDock;
 class BenchmarkDock;
+class CompareDock;
+class CurvesDock;
 class JointInspectorDock;
 class RecentFiles;
 class Session;
 class SkeletonDock;
 class TimelineDock;
+class VertexDock;
 class ViewportWidget;
 class WeightsDock;
 
@@ -49,6 +53,9 @@ public:
     TimelineDock* timelineDock() const { return m_timelineDock; }
     BackendDock* backendDock() const { return m_backendDock; }
     BenchmarkDock* benchmarkDock() const { return m_benchmarkDock; }
+    VertexDock* vertexDock() const { return m_vertexDock; }
+    CurvesDock* curvesDock() const { return m_curvesDock; }
+    CompareDock* compareDock() const { return m_compareDock; }
     // The dialog of the last load error while it is open, else nullptr.
     QMessageBox* errorDialog() const { return m_errorDialog; }
     // The import report dialog while it is open, else nullptr.
@@ -122,6 +129,9 @@ private:
     TimelineDock* m_timelineDock = nullptr;
     BackendDock* m_backendDock = nullptr;
     BenchmarkDock* m_benchmarkDock = nullptr;
+    VertexDock* m_vertexDock = nullptr;
+    CurvesDock* m_curvesDock = nullptr;
+    CompareDock* m_compareDock = nullptr;
     RecentFiles* m_recent = nullptr;
 
     QAction* m_reloadAction = nullptr;

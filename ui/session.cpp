@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "render/gpu_backends.h"
+#include "ui/comparison.h"
+#include "ui/internal/deformation_probe.h"
 #include "ui/internal/format.h"
 #include "ui/internal/import_loading.h"
 #include "ui/internal/loading.h"
@@ -37,6 +39,7 @@ Session::Session(QObject* parent) : QObject(parent) {
     m_playTimer.setInterval(kPlayTimerMs);
     m_playTimer.setTimerType(Qt::PreciseTimer);
     connect(&m_playTimer, &QTimer::timeout, this, &Session::tick);
+    m_comparison = new Comparison(this);  // last: it reads the state above
 }
 
 Session::~Session() {
@@ -46,6 +49,12 @@ Session::~Session() {
 
 const core::BackendRegistry& Session::backends() const {
     return render::allBackends();
+}
+
+internal::DeformationProbe& Session::deformationProbe() {
+    if (!m_probe) m_probe = std::make_unique<internal::DeformationProbe>(backends());
+    m_probe->setCharacter(m_character);
+    return *m_probe;
 }
 
 double Session::now() const {

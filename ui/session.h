@@ -66,7 +66,9 @@ struct LoadOutcome {
 
 namespace internal {
 struct LoadControl;
+class DeformationProbe;
 }
+class Comparison;
 
 class Session : public QObject {
     Q_OBJECT
@@ -77,7 +79,9 @@ public:
         WeightHeatmap,
         DominantJoint,
         InfluenceCount,
-        WeightError
+        WeightError,
+        Difference,   // |A - B| of the Comparison's two backends per vertex
+        VolumeChange  // log2 one-ring area ratio of the active backend's deformation
     };
     Q_ENUM(DisplayMode)
 
@@ -162,6 +166,12 @@ public:
     // one registry (CPU and GPU backends).
     const core::BackendRegistry& backends() const;
     QString backendName() const { return m_backendName; }
+    // Deforms the current character with any backend of backends() and returns what that
+    // backend computed (GPU backends: read back from the GPU, in an offscreen context of the
+    // probe's own): for comparing backends and devices. Follows the character.
+    internal::DeformationProbe& deformationProbe();
+    // The Compare panel's state and live difference (owned by the Session, never null).
+    Comparison* comparison() const { return m_comparison; }
     // Why the backend was last replaced (a seed-formula backend refused a clip that scales
     // joints, and the matrix palette of the same device took over); empty when it was not.
     QString backendNotice() const { return m_backendNotice; }
@@ -288,6 +298,8 @@ private:
     QTimer m_playTimer;
 
     std::unique_ptr<core::SkinningBackend> m_cpuBackend;  // for picking, inspector, export
+    std::unique_ptr<internal::DeformationProbe> m_probe;  // made on first use
+    Comparison* m_comparison = nullptr;                   // child QObject
     std::vector<glm::vec3> m_deformedPositions;
     std::vector<glm::vec3> m_deformedNormals;
     bool m_deformedDirty = true;

@@ -16,6 +16,7 @@
 #include "render/context_format.h"
 #include "render/offscreen.h"
 #include "render/renderer.h"
+#include "ui/comparison.h"
 #include "ui/internal/format.h"
 #include "ui/internal/picking.h"
 #include "ui/session.h"
@@ -45,6 +46,8 @@ render::DisplayMode toRender(Session::DisplayMode mode) {
         case Session::DisplayMode::DominantJoint: return render::DisplayMode::Dominant;
         case Session::DisplayMode::InfluenceCount: return render::DisplayMode::Influences;
         case Session::DisplayMode::WeightError: return render::DisplayMode::WeightError;
+        case Session::DisplayMode::Difference:
+        case Session::DisplayMode::VolumeChange: return render::DisplayMode::Scalar;
     }
     return render::DisplayMode::Shaded;
 }
@@ -129,6 +132,7 @@ ViewportWidget::~ViewportWidget() { cleanup(); }
 void ViewportWidget::setSession(Session* session) {
     if (m_session == session) return;
     if (m_session) disconnect(m_session, nullptr, this, nullptr);
+    if (m_session) disconnect(m_session->comparison(), nullptr, this, nullptr);
     m_session = session;
     if (m_session) {
         auto redraw = [this] {
@@ -148,6 +152,12 @@ void ViewportWidget::setSession(Session* session) {
         connect(m_session, &Session::skeletonVisibleChanged, this, redraw);
         connect(m_session, &Session::vsyncChanged, this, redraw);
         connect(m_session, &Session::antialiasingChanged, this, redraw);
+        // The Compare heatmaps and the ghost (their values are read in paintGL).
+        const Comparison* comparison = m_session->comparison();
+        connect(comparison, &Comparison::resultsChanged, this, redraw);
+        connect(comparison, &Comparison::ghostVisibleChanged, this, redraw);
+        connect(comparison, &Comparison::autoRangeChanged, this, redraw);
+        connect(comparison, &Comparison::rangeMaxChanged, this, redraw);
     }
     onCharacterChanged();
 }
@@ -258,7 +268,35 @@ render::DrawOptions ViewportWidget::drawOptions() const {
     options.weightJoint = m_session->heatmapJoint();
     options.skeleton = m_session->isSkeletonVisible();
     options.selectedJoint = m_session->selectedJoint();
+    setCompareOptions(options);
     return options;
+}
+
+void ViewportWidget::setCompareOptions(render::DrawOptions& options) const {
+    Comparison& comparison = *m_session->comparison();
+    switch (m_session->displayMode()) {
+        case Session::DisplayMode::Difference:
+            options.scalars = comparison.distances();  // metres, like the range below
+            options.scalarMin = 0.0f;
+            options.scalarMax = static_cast<float>(comparison.displayMaxMetres());
+            options.scalarRamp = render::ScalarRamp::Sequential;
+            options.scalarVersion = comparison.resultVersion();
+            break;
+        case Session::DisplayMode::VolumeChange:
+            options.scalars = comparison.volumeLogRatio();
+            options.scalarMin = -Comparison::kVolumeRangeLog2;
+            options.scalarMax = Comparison::kVolumeRangeLog2;
+            options.scalarRamp = render::ScalarRamp::Diverging;
+            options.scalarVersion = comparison.volumeVersion();
+            break;
+        default: break;
+    }
+    if (comparison.isGhostVisible()) {
+        options.ghostPositions = comparison.positionsB();
+        options.ghostVersion = comparison.resultVersion();
+        // Over a heatmap the edges must leave its colours readable.
+        if (options.mode == render::DisplayMode::Scalar) options.ghostColor.a = 0.3f;
+    }
 }
 
 void ViewportWidget::paintGL() {

@@ -88,6 +88,9 @@ private:
     void onCharacterChanged();
     bool syncRenderer();
     render::DrawOptions drawOptions() const;
+    // The Compare modes' scalars and the ghost: spans into the Comparison's buffers, valid
+    // until its next recomputation (m_drawn keeps them only for tests to look at).
+    void setCompareOptions(render::DrawOptions& options) const;
     void paintOverlay(QPainter& painter);
     void paintMessage(QPainter& painter, const QString& text);
     void recordFrame(double frameMs);

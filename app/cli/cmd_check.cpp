@@ -1,13 +1,19 @@
-// skinspect-cli check FILE… [--json]: the validation report. Exit code 0 when clean,
-// 1 with warnings only, 2 with any error.
+// skinspect-cli check FILE… [--anim A [--clip C] [--backend NAME] [--allow-partial]] [--json]:
+// the validation report. Exit code 0 when clean, 1 with warnings only, 2 with any error
+// (and 2 for usage errors). --anim A is read for the first character among FILE like
+// `skin --anim` (its diagnostics count like any file's), and each of its clips (or the one
+// --clip names) gets the notes of clip_analysis.h: collapse findings under linear blend
+// (or --backend) and curve warnings. The notes never change the exit code.
 
 #include <cstdio>
 #include <filesystem>
 
+#include "app/cli/clip_analysis.h"
 #include "app/cli/commands.h"
 #include "app/cli/json.h"
 #include "app/cli/loaded_files.h"
 #include "app/cli/options.h"
+#include "app/cli/scene_loading.h"
 
 namespace cli {
 namespace {
@@ -32,8 +38,23 @@ float addCharacterChecks(LoadedFile& f) {
     return residual;
 }
 
+void writeAnalysisJson(JsonWriter& j, const std::vector<ClipAnalysis>& analyses) {
+    j.beginArray("clipNotes");
+    for (const ClipAnalysis& a : analyses) {
+        j.beginObject().value("clip", a.clip).value("backend", a.backend).value("method", a.method);
+        j.value("scanTimes", a.scanTimes);
+        if (!a.notRun.empty()) j.value("collapseNotRun", a.notRun);
+        j.beginArray("collapse");
+        for (const std::string& text : a.findingTexts) j.value(nullptr, text);
+        j.endArray().beginArray("curveWarnings");
+        for (const std::string& text : a.curveWarnings) j.value(nullptr, text);
+        j.endArray().endObject();
+    }
+    j.endArray();
+}
+
 void writeJson(const std::vector<LoadedFile>& files, const std::vector<float>& residuals,
-               int errors, int warnings, int exitCode) {
+               const std::vector<ClipAnalysis>& analyses, int errors, int warnings, int exitCode) {
     JsonWriter j;
     j.beginObject().beginArray("files");
     for (size_t i = 0; i < files.size(); ++i) {
@@ -55,20 +76,72 @@ void writeJson(const std::vector<LoadedFile>& files, const std::vector<float>& r
         }
         j.endArray().endObject();
     }
-    j.endArray().value("errors", errors).value("warnings", warnings).value("exitCode", exitCode);
+    j.endArray();
+    writeAnalysisJson(j, analyses);
+    j.value("errors", errors).value("warnings", warnings).value("exitCode", exitCode);
     j.endObject();
     std::printf("%s\n", j.text().c_str());
+}
+
+// The file of --anim, read for the first character among `files` (an error entry when
+// there is none), appended to `files`.
+void loadAnim(const Options& o, std::vector<LoadedFile>& files) {
+    LoadedFile f;
+    f.path = *o.value("anim");
+    f.kind = kindOf(f.path);
+    if (const core::Character* c = firstCharacter(files))
+        readClipsFor(f.path, *c, o.has("allow-partial"), f.clips, f.report);
+    else
+        f.report.error(f.path, 0, "--anim needs a character among the files to apply it to");
+    files.push_back(std::move(f));
+}
+
+// The clips of --anim to analyse (all, or --clip's); false with `error` for an unknown clip.
+bool clipsToAnalyse(const Options& o, const LoadedFile& anim,
+                    std::vector<const core::Animation*>& clips, std::string& error) {
+    if (!o.value("clip")) {
+        for (const core::Animation& clip : anim.clips) clips.push_back(&clip);
+        return true;
+    }
+    const int index = findClip(anim.clips, *o.value("clip"));
+    if (index < 0) {
+        error = "--clip: no clip '" + *o.value("clip") + "' in " + anim.path;
+        return false;
+    }
+    clips.push_back(&anim.clips[static_cast<size_t>(index)]);
+    return true;
+}
+
+void printAnalysis(const ClipAnalysis& a) {
+    std::printf("clip '%s' (notes, not counted as warnings):\n", a.clip.c_str());
+    if (!a.notRun.empty())
+        std::printf("  collapse check not run: %s\n", a.notRun.c_str());
+    else
+        std::printf("  collapse under %s (%s) at %d scan time%s:%s\n", a.backend.c_str(),
+                    a.method.c_str(), a.scanTimes, a.scanTimes == 1 ? "" : "s",
+                    a.findingTexts.empty() ? " none" : "");
+    for (const std::string& text : a.findingTexts) std::printf("    %s\n", text.c_str());
+    std::printf("  curves:%s\n", a.curveWarnings.empty() ? " no sign flip or speed jump" : "");
+    for (const std::string& text : a.curveWarnings) std::printf("    %s\n", text.c_str());
+}
+
+int usage(const std::string& error) {
+    std::fprintf(stderr,
+                 "usage: skinspect-cli check [--json] FILE... [--anim A [--clip C] [--backend "
+                 "NAME] [--allow-partial]]\n%s\n",
+                 error.c_str());
+    return 2;
 }
 
 }  // namespace
 
 int runCheck(const std::vector<std::string>& args) {
-    const Options o = parseOptions(args, {}, {"json"});
-    if (!o.error.empty() || o.positional.empty()) {
-        std::fprintf(stderr, "usage: skinspect-cli check [--json] FILE...\n%s\n", o.error.c_str());
-        return 2;
-    }
+    const Options o = parseOptions(args, {"anim", "clip", "backend"}, {"json", "allow-partial"});
+    if (!o.error.empty() || o.positional.empty()) return usage(o.error);
+    if (!o.value("anim") && (o.value("clip") || o.value("backend") || o.has("allow-partial")))
+        return usage("--clip, --backend and --allow-partial need --anim");
     std::vector<LoadedFile> files = loadFiles(o.positional);
+    if (o.value("anim")) loadAnim(o, files);
     int errors = 0, warnings = 0;
     std::vector<float> residuals;
     for (LoadedFile& f : files) {
@@ -76,9 +149,20 @@ int runCheck(const std::vector<std::string>& args) {
         for (const core::Diagnostic& d : f.report.items())
             ++(d.severity == core::Severity::Error ? errors : warnings);
     }
+    std::vector<ClipAnalysis> analyses;
+    if (o.value("anim") && files.back().ok()) {
+        std::vector<const core::Animation*> clips;
+        std::string error;
+        if (!clipsToAnalyse(o, files.back(), clips, error) ||
+            !analyseClips(*firstCharacter(files), clips, o.value("backend"), analyses, error)) {
+            while (!error.empty() && error.back() == '\n') error.pop_back();
+            std::fprintf(stderr, "skinspect-cli check: %s\n", error.c_str());
+            return 2;
+        }
+    }
     const int exitCode = errors > 0 ? 2 : warnings > 0 ? 1 : 0;
     if (o.has("json")) {
-        writeJson(files, residuals, errors, warnings, exitCode);
+        writeJson(files, residuals, analyses, errors, warnings, exitCode);
         return exitCode;
     }
     for (const LoadedFile& f : files) {
@@ -86,6 +170,7 @@ int runCheck(const std::vector<std::string>& args) {
         for (const core::Diagnostic& d : f.report.items()) std::printf("  %s\n", d.text().c_str());
         if (!f.importReport.empty()) std::printf("%s", f.importReport.c_str());
     }
+    for (const ClipAnalysis& a : analyses) printAnalysis(a);
     std::printf("%d errors, %d warnings\n", errors, warnings);
     return exitCode;
 }

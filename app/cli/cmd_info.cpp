@@ -1,10 +1,12 @@
 // skinspect-cli info FILE…: counts, joint tree, frames and duration, weight statistics,
-// bind residual.
+// bind residual. With --joint NAME: that joint's matrix chain and twist instead
+// (info_joint.h).
 
 #include <cstdio>
 #include <functional>
 
 #include "app/cli/commands.h"
+#include "app/cli/info_joint.h"
 #include "app/cli/loaded_files.h"
 #include "app/cli/options.h"
 #include "core/mesh_stats.h"
@@ -80,11 +82,18 @@ void printSkeleton(const LoadedFile& f) {
 }  // namespace
 
 int runInfo(const std::vector<std::string>& args) {
-    const Options o = parseOptions(args, {}, {});
-    if (!o.error.empty() || o.positional.empty()) {
-        std::fprintf(stderr, "usage: skinspect-cli info FILE...\n%s\n", o.error.c_str());
+    const Options o = parseOptions(args, kJointValuedOptions, kJointSwitches);
+    const bool poseOptions = !o.values.empty() || !o.flags.empty();
+    if (!o.error.empty() || o.positional.empty() || (poseOptions && !o.value("joint"))) {
+        std::fprintf(
+            stderr,
+            "usage: skinspect-cli info FILE... [--joint NAME|INDEX [--anim A] [--clip C] "
+            "[--time T] [--dqs]\n"
+            "       [--once] [--nearest] [--interp local|world] [--allow-partial]]\n%s\n",
+            o.error.empty() && poseOptions ? "the pose options need --joint" : o.error.c_str());
         return 2;
     }
+    if (o.value("joint")) return runInfoJoint(o);
     int exitCode = 0;
     for (const LoadedFile& f : loadFiles(o.positional)) {
         if (!f.ok()) {

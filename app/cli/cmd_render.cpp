@@ -71,7 +71,9 @@ std::string parseMode(const std::string& text, const core::Skeleton& skeleton,
                       render::DrawOptions& draw) {
     const size_t colon = text.find(':');
     const auto mode = render::displayModeFromString(text.substr(0, colon));
-    if (!mode) return "--mode: unknown mode '" + text + "'";
+    // Scalar draws a field the caller computes; the command line has none to give it.
+    if (!mode || *mode == render::DisplayMode::Scalar)
+        return "--mode: unknown mode '" + text + "'";
     draw.mode = *mode;
     if (*mode != render::DisplayMode::Weights)
         return colon == std::string::npos ? "" : "--mode: only weights takes a joint";

@@ -18,6 +18,9 @@ int runCheck(const std::vector<std::string>& args);
 int runSkin(const std::vector<std::string>& args);
 int runConvert(const std::vector<std::string>& args);
 int runBackends(const std::vector<std::string>& args);
+// Two backends' deformations of one character apart, at a time or over a clip
+// (core/analysis/clip_scan.h); GPU backends too when built with render/.
+int runCompare(const std::vector<std::string>& args);
 // Times the skinning backends (core/benchmark_runner.h); GPU ones too when built with render/.
 int runBench(const std::vector<std::string>& args);
 // Built only with render/ (SKIN_HAVE_RENDER): offscreen OpenGL render to an image.

@@ -49,10 +49,9 @@ bool applyImported(const std::string& path, const core::Character& c, bool allow
 }
 #endif
 
-// Clips from --anim FILE, fitted to `loaded.character`.
-bool clipsFromFile(const std::string& path, const LoadedCharacter& loaded, bool allowPartial,
+// Clips from --anim FILE, fitted to `c` (readClipsFor()).
+bool clipsFromFile(const std::string& path, const core::Character& c, bool allowPartial,
                    std::vector<core::Animation>& clips, core::Report& report) {
-    const core::Character& c = loaded.character;
     if (isSeedFile(path)) {
         std::optional<core::Animation> anim = core::io::readAnimationFile(
             path, c.skeleton.jointCount(), report, c.skeleton.parents());
@@ -69,18 +68,6 @@ bool clipsFromFile(const std::string& path, const LoadedCharacter& loaded, bool 
 #endif
 }
 
-// Index of --clip among `clips`: a name, or an index; -1 when none matches.
-int findClip(const std::vector<core::Animation>& clips, const std::string& selector) {
-    for (size_t i = 0; i < clips.size(); ++i)
-        if (clips[i].name() == selector) return static_cast<int>(i);
-    int index = -1;
-    const char* end = selector.data() + selector.size();
-    const auto [ptr, ec] = std::from_chars(selector.data(), end, index);
-    if (ec != std::errc() || ptr != end || index < 0 || index >= static_cast<int>(clips.size()))
-        return -1;
-    return index;
-}
-
 // The clips --clip and --blend choose from: those of --anim (read into `storage`), else the
 // character's own.
 bool clipList(const Options& o, LoadedCharacter& loaded, std::vector<core::Animation>& storage,
@@ -90,7 +77,7 @@ bool clipList(const Options& o, LoadedCharacter& loaded, std::vector<core::Anima
     if (!animPath) return true;
     core::Report report;
     storage.clear();
-    if (!clipsFromFile(*animPath, loaded, o.has("allow-partial"), storage, report)) {
+    if (!clipsFromFile(*animPath, loaded.character, o.has("allow-partial"), storage, report)) {
         error = report.text();
         return false;
     }
@@ -118,21 +105,6 @@ bool pickClip(const Options& o, const std::vector<core::Animation>& clips,
         return false;
     }
     clip = &clips[static_cast<size_t>(index)];
-    return true;
-}
-
-// --once, --nearest and --interp local|world.
-bool readSampleOptions(const Options& o, core::SampleOptions& options, std::string& error) {
-    options.looping = !o.has("once");
-    options.interpolation =
-        o.has("nearest") ? core::Interpolation::Nearest : core::Interpolation::Slerp;
-    const std::string space = o.value("interp").value_or("local");
-    if (space != "local" && space != "world") {
-        error = "--interp: expected local or world, got '" + space + "'";
-        return false;
-    }
-    options.space =
-        space == "world" ? core::InterpolationSpace::World : core::InterpolationSpace::Local;
     return true;
 }
 
@@ -167,7 +139,7 @@ bool chooseBlend(const Options& o, const LoadedCharacter& loaded,
         return false;
     }
     core::Report report;
-    if (!clipsFromFile(*selector, loaded, o.has("allow-partial"), storage, report) ||
+    if (!clipsFromFile(*selector, loaded.character, o.has("allow-partial"), storage, report) ||
         storage.empty()) {
         error = storage.empty() && !report.hasErrors() ? "--blend: " + *selector + " holds no clip"
                                                        : report.text();
@@ -203,6 +175,36 @@ core::Bounds united(const core::Bounds& a, const core::Bounds& b) {
 }
 
 }  // namespace
+
+int findClip(const std::vector<core::Animation>& clips, const std::string& selector) {
+    for (size_t i = 0; i < clips.size(); ++i)
+        if (clips[i].name() == selector) return static_cast<int>(i);
+    int index = -1;
+    const char* end = selector.data() + selector.size();
+    const auto [ptr, ec] = std::from_chars(selector.data(), end, index);
+    if (ec != std::errc() || ptr != end || index < 0 || index >= static_cast<int>(clips.size()))
+        return -1;
+    return index;
+}
+
+bool readSampleOptions(const Options& o, core::SampleOptions& options, std::string& error) {
+    options.looping = !o.has("once");
+    options.interpolation =
+        o.has("nearest") ? core::Interpolation::Nearest : core::Interpolation::Slerp;
+    const std::string space = o.value("interp").value_or("local");
+    if (space != "local" && space != "world") {
+        error = "--interp: expected local or world, got '" + space + "'";
+        return false;
+    }
+    options.space =
+        space == "world" ? core::InterpolationSpace::World : core::InterpolationSpace::Local;
+    return true;
+}
+
+bool readClipsFor(const std::string& path, const core::Character& character, bool allowPartial,
+                  std::vector<core::Animation>& clips, core::Report& report) {
+    return clipsFromFile(path, character, allowPartial, clips, report);
+}
 
 bool isSeedFile(const std::string& path) {
     const std::string ext = std::filesystem::path(path).extension().string();

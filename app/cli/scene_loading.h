@@ -13,6 +13,7 @@
 #include "core/clip_bounds.h"
 #include "core/pose.h"
 #include "core/report.h"
+#include "core/sampling.h"
 #include "core/skinning/method_module.h"
 #if SKIN_HAVE_IMPORT
 #include "import/import_scene.h"
@@ -64,5 +65,20 @@ bool choosePose(const Options& options, LoadedCharacter& loaded, core::Pose& pos
 bool chooseClip(const Options& options, LoadedCharacter& loaded,
                 std::vector<core::Animation>& storage, const core::Animation*& clip,
                 std::string& error);
+
+// The clips of an animation file for `character`, as --anim reads it: a seed .animation
+// (checked to fit), or an imported file whose clips are applied by joint name (refused
+// without `allowPartial` when the mapping needs confirmation). Appends to `clips`; false
+// with errors in `report`.
+bool readClipsFor(const std::string& path, const core::Character& character, bool allowPartial,
+                  std::vector<core::Animation>& clips, core::Report& report);
+
+// Index of a clip among `clips` by name, else by index (a --clip selector); -1 when none.
+int findClip(const std::vector<core::Animation>& clips, const std::string& selector);
+
+// --once, --nearest and --interp local|world into `options` (what choosePose() samples
+// with). False with `error` set for another --interp value.
+bool readSampleOptions(const Options& options, core::SampleOptions& sampleOptions,
+                       std::string& error);
 
 }  // namespace cli

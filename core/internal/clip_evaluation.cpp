@@ -97,16 +97,16 @@ glm::dmat3 rotationMatrix(const glm::dquat& q) {
 
 }  // namespace
 
+LocalTransform evaluateNodeLocal(const Animation& clip, const EvaluationPoint& at, int node) {
+    const ClipNode& n = clip.nodes()[static_cast<size_t>(node)];
+    return {evaluate(n.translation, n.rest.translation, at),
+            evaluate(n.rotation, n.rest.rotation, at), evaluate(n.scale, n.rest.scale, at)};
+}
+
 void evaluateLocal(const Animation& clip, const EvaluationPoint& at,
                    std::vector<LocalTransform>& local) {
-    const auto nodes = clip.nodes();
-    local.resize(nodes.size());
-    for (size_t n = 0; n < nodes.size(); ++n) {
-        const ClipNode& node = nodes[n];
-        local[n].translation = evaluate(node.translation, node.rest.translation, at);
-        local[n].rotation = evaluate(node.rotation, node.rest.rotation, at);
-        local[n].scale = evaluate(node.scale, node.rest.scale, at);
-    }
+    local.resize(clip.nodes().size());
+    for (size_t n = 0; n < local.size(); ++n) local[n] = evaluateNodeLocal(clip, at, int(n));
 }
 
 void forwardKinematics(const Animation& clip, Scratch& s, Pose& out) {

@@ -33,6 +33,10 @@ struct Scratch {
 void evaluateLocal(const Animation& clip, const EvaluationPoint& at,
                    std::vector<LocalTransform>& local);
 
+// One node's local transform at `at` (0 <= node < clip.nodes().size()): what evaluateLocal()
+// gives for that node, without evaluating the others (the analysis views).
+LocalTransform evaluateNodeLocal(const Animation& clip, const EvaluationPoint& at, int node);
+
 // World transforms of the nodes from their local transforms, and the joints' world pose
 // into `out` (scales only when the clip has scale).
 void forwardKinematics(const Animation& clip, Scratch& scratch, Pose& out);

@@ -70,6 +70,8 @@ private slots:
         QTest::addColumn<QString>("message");
         const QString mesh = data("arm.basemesh");
         QTest::newRow("mode") << QStringList{"--mesh", mesh, "--mode", "xray", "--out", "x.png"} << "unknown mode 'xray'";
+        // The scalar mode draws a field the command line cannot give: refused, not grey.
+        QTest::newRow("scalar-mode") << QStringList{"--mesh", mesh, "--mode", "scalar", "--out", "x.png"} << "unknown mode 'scalar'";
         QTest::newRow("joint") << QStringList{"--mesh", mesh, "--mode", "weights:knee", "--out", "x.png"} << "no joint 'knee'";
         QTest::newRow("no-joint") << QStringList{"--mesh", mesh, "--mode", "weights", "--out", "x.png"} << "weights:JOINT";
         QTest::newRow("size") << QStringList{"--mesh", mesh, "--size", "big", "--out", "x.png"} << "expected WxH";

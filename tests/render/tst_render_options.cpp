@@ -10,7 +10,7 @@ class TstRenderOptions : public QObject {
 
 private slots:
     void displayModeNamesRoundTrip() {
-        for (int m = 0; m <= int(render::DisplayMode::WeightError); ++m) {
+        for (int m = 0; m <= int(render::DisplayMode::Scalar); ++m) {
             const auto mode = render::DisplayMode(m);
             QCOMPARE(render::displayModeFromString(render::toString(mode)), std::optional(mode));
         }

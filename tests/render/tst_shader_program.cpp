@@ -19,17 +19,20 @@ private slots:
 
     void composesVersionAndDefines() {
         const render::ShaderSource source{"shaders/x.vert", "void main() {}\n"};
-        const QByteArray text = render::composeShaderText(source, {"MODE_WEIGHTS", "MAX_JOINTS 64"});
-        QVERIFY(text.startsWith("#version 330 core\n#define MODE_WEIGHTS\n#define MAX_JOINTS 64\n#line 1\n"));
+        const QByteArray text =
+            render::composeShaderText(source, {"MODE_WEIGHTS", "MAX_JOINTS 64"});
+        QVERIFY(text.startsWith(
+            "#version 330 core\n#define MODE_WEIGHTS\n#define MAX_JOINTS 64\n#line 1\n"));
         QVERIFY(text.endsWith("void main() {}\n"));
-        QVERIFY(render::composeShaderText(source, {}, 430).startsWith("#version 430 core\n#line 1\n"));
+        QVERIFY(
+            render::composeShaderText(source, {}, 430).startsWith("#version 430 core\n#line 1\n"));
     }
 
     void paletteDefines() {
         render::SkinnerVariant variant;
         variant.skinning = {"PALETTE_SKINNING", "MAX_JOINTS 128", "JOINT_VEC4S 4"};
-        QCOMPARE(render::skinnerDefines(variant),
-                 QStringList({"SKIN_IN_SHADER", "PALETTE_SKINNING", "MAX_JOINTS 128", "JOINT_VEC4S 4"}));
+        QCOMPARE(render::skinnerDefines(variant), QStringList({"SKIN_IN_SHADER", "PALETTE_SKINNING",
+                                                               "MAX_JOINTS 128", "JOINT_VEC4S 4"}));
         variant.skinning = {};
         QCOMPARE(render::skinnerDefines(variant), QStringList());
     }
@@ -45,7 +48,8 @@ private slots:
             QString error;
             render::ComputeSkinner skinner;
             QVERIFY(!skinner.create(core::SkinnedMesh(), defines(row), &error));
-            QVERIFY2(error.startsWith("needs OpenGL 4.3 compute shaders; this context is 3."), qPrintable(error));
+            QVERIFY2(error.startsWith("needs OpenGL 4.3 compute shaders; this context is 3."),
+                     qPrintable(error));
             return;
         }
         render::ProgramDesc desc;
@@ -68,9 +72,10 @@ private slots:
         QTest::addColumn<bool>("feedback");
         std::vector<std::pair<QStringList, std::string>> kinds{{QStringList(), "streamed"}};
         for (const render::GpuMethodRow& row : render::gpuMethodRows())
-            if (row.stage == render::GpuStage::VertexShader) kinds.push_back({defines(row), row.info.name});
+            if (row.stage == render::GpuStage::VertexShader)
+                kinds.push_back({defines(row), row.info.name});
         for (const auto& [skinning, name] : kinds) {
-            for (int mode = 0; mode <= int(render::DisplayMode::WeightError); ++mode)
+            for (int mode = 0; mode <= int(render::DisplayMode::Scalar); ++mode)
                 QTest::addRow("%s-%s", name.c_str(), render::toString(render::DisplayMode(mode)))
                     << skinning << mode << false << false;
             QTest::addRow("%s-wireframe-pass", name.c_str()) << skinning << 1 << true << false;
@@ -99,13 +104,15 @@ private slots:
         QString error;
         QVERIFY(render::loadShaderFile("skinner.frag", desc.fragment, &error));
         // Goes through the same loader path as the real files, only the text is broken.
-        desc.vertex = {"shaders/broken.vert", "void main() {\n    gl_Position = vec4(undeclared, 1.0);\n}\n"};
+        desc.vertex = {"shaders/broken.vert",
+                       "void main() {\n    gl_Position = vec4(undeclared, 1.0);\n}\n"};
         desc.defines = {"SKIN_IN_SHADER"};
         render::ShaderProgram program;
         QVERIFY(!program.build(desc, &error));
         QVERIFY(!program.isLinked());
         qInfo("%s", qPrintable(error));
-        QVERIFY2(error.startsWith("shaders/broken.vert [SKIN_IN_SHADER]: compile failed:\n"), qPrintable(error));
+        QVERIFY2(error.startsWith("shaders/broken.vert [SKIN_IN_SHADER]: compile failed:\n"),
+                 qPrintable(error));
         QVERIFY2(error.contains("undeclared"), qPrintable(error));  // the driver's log is in it
         QVERIFY2(error.contains("2"), qPrintable(error));           // ... with the file's line
     }
@@ -133,13 +140,15 @@ private slots:
 private:
     // The method's #defines for a 64-joint block.
     static QStringList defines(const render::GpuMethodRow& row) {
-        return {QString(row.define), "MAX_JOINTS 64", QString("JOINT_VEC4S %1").arg(row.info.module->floatsPerJoint / 4)};
+        return {QString(row.define), "MAX_JOINTS 64",
+                QString("JOINT_VEC4S %1").arg(row.info.module->floatsPerJoint / 4)};
     }
 
     static void rows(render::GpuStage stage) {
         QTest::addColumn<QString>("backend");
         for (const render::GpuMethodRow& row : render::gpuMethodRows())
-            if (row.stage == stage) QTest::newRow(row.info.name.c_str()) << QString::fromStdString(row.info.name);
+            if (row.stage == stage)
+                QTest::newRow(row.info.name.c_str()) << QString::fromStdString(row.info.name);
     }
 
     render::OffscreenContext m_context;

@@ -99,6 +99,7 @@ private slots:
     void badFileShowsDialog_data();
     void badFileShowsDialog();
     void dockLayoutSurvivesRestart();
+    void defaultLayoutLeavesTheTreeRoom();
     void weightsLegendFollowsMode();
     void dropFilesOpensThem();
     void exportAndScreenshot();
@@ -441,6 +442,20 @@ void TestMainWindow::dockLayoutSurvivesRestart() {
     window->resetLayout();
     QCOMPARE(window->dockWidgetArea(window->weightsDock()), Qt::RightDockWidgetArea);
     QVERIFY(window->backendDock()->isVisible());
+}
+
+// At the default 1280 x 800 the timeline sits between the side columns; its controls once
+// needed ~650 px and squeezed the joint tree's column to ~150 px (names cut to "nec...").
+void TestMainWindow::defaultLayoutLeavesTheTreeRoom() {
+    auto window = openWindow({data("arm.basemesh")}, QSize(1280, 800));
+    QVERIFY(window);
+    QTRY_COMPARE(window->size(), QSize(1280, 800));
+    QTest::qWait(50);
+    QVERIFY2(window->skeletonDock()->width() >= 200,
+             qPrintable(QStringLiteral("skeleton column %1 px, timeline %2 px (minimum %3)")
+                            .arg(window->skeletonDock()->width())
+                            .arg(window->timelineDock()->width())
+                            .arg(window->timelineDock()->minimumSizeHint().width())));
 }
 
 void TestMainWindow::weightsLegendFollowsMode() {

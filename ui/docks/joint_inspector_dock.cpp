@@ -7,8 +7,11 @@
 #include <QVBoxLayout>
 #include <glm/gtc/quaternion.hpp>
 
+#include "core/analysis/joint_chain.h"
+#include "core/analysis/twist.h"
 #include "core/quaternion.h"
 #include "ui/internal/format.h"
+#include "ui/internal/joint_chain_view.h"
 #include "ui/session.h"
 
 namespace ui {
@@ -30,7 +33,9 @@ void addSection(QFormLayout* form, const QString& title) {
 }  // namespace
 
 JointInspectorDock::JointInspectorDock(QWidget* parent)
-    : QDockWidget(tr("Joint Inspector"), parent), m_title(new QLabel) {
+    : QDockWidget(tr("Joint Inspector"), parent),
+      m_title(new QLabel),
+      m_chain(new internal::JointChainView) {
     setObjectName(QStringLiteral("jointInspectorDock"));
     auto* content = new QWidget;
     auto* layout = new QVBoxLayout(content);
@@ -74,6 +79,8 @@ JointInspectorDock::JointInspectorDock(QWidget* parent)
     addSection(form, tr("Skin weights"));
     m_vertexCount = addField(form, tr("Vertices"), QStringLiteral("vertexCount"));
     m_maxWeight = addField(form, tr("Largest weight"), QStringLiteral("maxWeight"));
+    m_chain->setObjectName(QStringLiteral("jointChain"));
+    layout->addWidget(m_chain);
     layout->addStretch(1);
 
     auto* scroll = new QScrollArea;
@@ -105,6 +112,8 @@ void JointInspectorDock::setSession(Session* session) {
         connect(m_session, &Session::characterChanged, this, &JointInspectorDock::onCharacterChanged);
         connect(m_session, &Session::selectedJointChanged, this, &JointInspectorDock::refresh);
         connect(m_session, &Session::poseChanged, this, &JointInspectorDock::refresh);
+        // The dual quaternion block comes with the method (the pose does not change).
+        connect(m_session, &Session::backendNameChanged, this, &JointInspectorDock::refresh);
     }
     onCharacterChanged();
 }
@@ -117,9 +126,11 @@ QString JointInspectorDock::fieldText(const QString& field) const {
 
 void JointInspectorDock::onCharacterChanged() {
     m_stats.clear();
+    m_boneAxes.clear();
     if (m_session && m_session->character()) {
         const core::Character& c = *m_session->character();
         m_stats = core::jointWeightStats(c.mesh, c.skeleton.jointCount());
+        m_boneAxes = core::boneAxes(c);
     }
     refresh();
 }
@@ -136,6 +147,7 @@ void JointInspectorDock::clearFields(const QString& why) {
     for (QLabel* label : {m_parent, m_children, m_worldPosition, m_worldQuat, m_worldEuler, m_fromBind,
                           m_localPosition, m_localQuat, m_localEuler, m_vertexCount, m_maxWeight})
         label->setText(QStringLiteral("–"));
+    m_chain->clear();
 }
 
 void JointInspectorDock::showJoint(int joint) {
@@ -178,6 +190,29 @@ void JointInspectorDock::showJoint(int joint) {
     const core::JointWeightStats stats = j < m_stats.size() ? m_stats[j] : core::JointWeightStats{};
     m_vertexCount->setText(tr("%1 of %2 influenced").arg(stats.vertexCount).arg(c.mesh.vertexCount()));
     m_maxWeight->setText(stats.vertexCount > 0 ? QString::number(stats.maxWeight, 'f', 4) : tr("none"));
+    showChain(joint);
+}
+
+void JointInspectorDock::showChain(int joint) {
+    const core::Character& c = *m_session->character();
+    const core::Animation* clip = m_session->currentAnimation();
+    const core::SampleOptions options{m_session->isLooping(), m_session->interpolation(),
+                                      m_session->interpolationSpace()};
+    const core::JointChain chain = core::jointChain(c, clip, m_session->time(), options, joint);
+    const core::BackendInfo* backend =
+        m_session->backends().find(m_session->backendName().toStdString());
+    const bool dualQuaternion =
+        backend && backend->method() == core::SkinningMethod::DualQuaternion;
+    // The twist is of the pose shown (blend included); the chain is of the current clip.
+    const double twist = core::twistDegrees(c, m_boneAxes, m_session->pose(), joint);
+    QString note;
+    if (clip && m_session->blendClip() >= 0 && m_session->blendWeight() > 0.0)
+        note = tr("The matrices are of clip '%1' alone; the viewport blends in a second clip.")
+                   .arg(QString::fromStdString(clip->name()));
+    else if (!clip)
+        note = tr("No clip: the bind pose.");
+    m_chain->showChain(c, chain, twist, m_boneAxes[static_cast<size_t>(joint)], dualQuaternion,
+                       note);
 }
 
 }  // namespace ui

@@ -83,7 +83,7 @@ void TimelineDock::createWidgets() {
     m_clips = new QComboBox;
     m_clips->setObjectName(QStringLiteral("clipCombo"));
     m_clips->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    m_clips->setMinimumContentsLength(15);
+    m_clips->setMinimumContentsLength(12);
     m_clips->setToolTip(tr("Clips loaded for this character (File ▸ Open Animation… adds more)"));
     m_slider = new QSlider(Qt::Horizontal);
     m_slider->setObjectName(QStringLiteral("timeSlider"));
@@ -162,11 +162,15 @@ QLayout* TimelineDock::layoutControls() {
     transport->setSpacing(0);
     for (QAction* action : {m_first, m_stepBack, m_play, m_stepForward, m_last})
         transport->addWidget(toolButton(action));
-    // Three columns (transport | slider | time, clip | options | key) keep the dock
-    // narrow enough to sit between the side docks at 1280 pixels.
+    // Columns (transport | slider | time and key, clip | options) keep the dock narrow
+    // enough to sit between the side docks at 1280 pixels with room for the joint tree.
     grid->addLayout(transport, 0, 0);
     grid->addWidget(m_slider, 0, 1);
-    grid->addWidget(m_timeLabel, 0, 2);
+    auto* clock = new QHBoxLayout;
+    clock->addWidget(m_timeLabel);
+    clock->addSpacing(8);
+    clock->addWidget(m_keyLabel);
+    grid->addLayout(clock, 0, 2);
     auto* options = new QHBoxLayout;
     options->addWidget(new QLabel(tr("Speed")));
     options->addWidget(m_speed);
@@ -177,8 +181,7 @@ QLayout* TimelineDock::layoutControls() {
     options->addWidget(m_space);
     options->addStretch(1);
     grid->addWidget(m_clips, 1, 0);
-    grid->addLayout(options, 1, 1);
-    grid->addWidget(m_keyLabel, 1, 2);
+    grid->addLayout(options, 1, 1, 1, 2);
     grid->addLayout(layoutBlend(), 2, 0, 1, 3);
     grid->setColumnStretch(1, 1);
     return grid;

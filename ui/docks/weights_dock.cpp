@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 
 #include "core/mesh_stats.h"
+#include "ui/comparison.h"
 #include "ui/internal/color_legend.h"
 #include "ui/internal/format.h"
 #include "ui/internal/sized_widget.h"
@@ -84,7 +85,9 @@ QWidget* WeightsDock::createVertexGroup() {
     m_vertexBlend = monoLabel(QStringLiteral("vertexBlend"));
     form->addRow(tr("Bind position"), m_vertexBind);
     form->addRow(tr("Deformed"), m_vertexDeformed);
-    form->addRow(tr("Σ contributions"), m_vertexBlend);
+    // The contributions below are the seed formula's, whatever the active method: the Vertex
+    // dock derives the vertex under the active one.
+    form->addRow(tr("Σ seed formula"), m_vertexBlend);
     m_influences = new VertexInfluenceModel(this);
     m_table = new QTableView;
     m_table->setObjectName(QStringLiteral("influenceTable"));
@@ -112,8 +115,20 @@ QWidget* WeightsDock::createVertexGroup() {
 void WeightsDock::setSession(Session* session) {
     if (m_session == session) return;
     if (m_session) disconnect(m_session, nullptr, this, nullptr);
+    if (m_session) disconnect(m_session->comparison(), nullptr, this, nullptr);
     m_session = session;
     if (m_session) {
+        // The Compare modes' legends follow the live difference and the volume field.
+        Comparison* comparison = m_session->comparison();
+        auto legendFor = [this](Mode mode) {
+            return [this, mode] {
+                if (m_session && m_session->displayMode() == mode && isVisible()) updateLegend();
+            };
+        };
+        connect(comparison, &Comparison::resultsChanged, this, legendFor(Mode::Difference));
+        connect(comparison, &Comparison::autoRangeChanged, this, legendFor(Mode::Difference));
+        connect(comparison, &Comparison::rangeMaxChanged, this, legendFor(Mode::Difference));
+        connect(comparison, &Comparison::volumeChanged, this, legendFor(Mode::VolumeChange));
         connect(m_session, &Session::characterChanged, this, &WeightsDock::onCharacterChanged);
         connect(m_session, &Session::displayModeChanged, this, &WeightsDock::onModeChanged);
         connect(m_session, &Session::heatmapJointChanged, this, &WeightsDock::onHeatmapJointChanged);
@@ -164,7 +179,8 @@ void WeightsDock::onHeatmapJointChanged() {
 void WeightsDock::updateLegend() {
     const Mode mode = m_session ? m_session->displayMode() : Mode::Shaded;
     const core::Character* c = m_session ? m_session->character().get() : nullptr;
-    LegendContent content = legendContent(mode, c, m_session ? m_session->heatmapJoint() : 0, m_dominantCounts);
+    LegendContent content = legendContent(mode, c, m_session ? m_session->heatmapJoint() : 0, m_dominantCounts,
+                                          m_session ? m_session->comparison() : nullptr);
     if (content.ramp)
         m_legend->setRamp(std::move(content.ramp), std::move(content.ticks), std::move(content.swatches));
     else

@@ -7,6 +7,7 @@
 
 #include "core/mesh_stats.h"
 #include "render/color_ramps.h"
+#include "ui/internal/compare_legend.h"
 #include "ui/internal/format.h"
 
 namespace ui {
@@ -96,7 +97,9 @@ std::vector<std::pair<Session::DisplayMode, QString>> displayModeNames() {
             {Mode::WeightHeatmap, tr("Weight heatmap (one joint)")},
             {Mode::DominantJoint, tr("Dominant joint")},
             {Mode::InfluenceCount, tr("Influence count")},
-            {Mode::WeightError, tr("Weight-sum error")}};
+            {Mode::WeightError, tr("Weight-sum error")},
+            {Mode::Difference, tr("Difference |A − B| (Compare)")},
+            {Mode::VolumeChange, tr("Volume change")}};
 }
 
 std::vector<int> dominantJointCounts(const core::Character& character) {
@@ -110,13 +113,19 @@ std::vector<int> dominantJointCounts(const core::Character& character) {
 }
 
 LegendContent legendContent(Session::DisplayMode mode, const core::Character* character, int heatmapJoint,
-                            const std::vector<int>& dominantCounts) {
+                            const std::vector<int>& dominantCounts, Comparison* comparison) {
     if (!character) return {};
     switch (mode) {
         case Mode::WeightHeatmap: return heatmap(*character, heatmapJoint);
         case Mode::DominantJoint: return dominant(*character, heatmapJoint, dominantCounts);
         case Mode::InfluenceCount: return influences(*character);
         case Mode::WeightError: return weightError(*character);
+        case Mode::Difference:
+            if (comparison) return differenceLegend(*comparison);
+            break;
+        case Mode::VolumeChange:
+            if (comparison) return volumeLegend(*comparison);
+            break;
         case Mode::Shaded:
         case Mode::Wireframe: break;
     }

@@ -14,6 +14,8 @@
 
 namespace ui {
 
+class Comparison;
+
 struct LegendContent {
     std::function<QColor(float)> ramp;  // empty: swatches only
     std::vector<ColorLegend::Tick> ticks;
@@ -26,7 +28,9 @@ std::vector<std::pair<Session::DisplayMode, QString>> displayModeNames();
 // Per joint, how many vertices have it as their largest weight.
 std::vector<int> dominantJointCounts(const core::Character& character);
 // `character` may be null (no legend). dominantCounts from dominantJointCounts().
+// `comparison` gives the Difference and VolumeChange legends (compare_legend.h); without
+// it those modes get a note only.
 LegendContent legendContent(Session::DisplayMode mode, const core::Character* character, int heatmapJoint,
-                            const std::vector<int>& dominantCounts);
+                            const std::vector<int>& dominantCounts, Comparison* comparison = nullptr);
 
 }  // namespace ui
