@@ -67,7 +67,7 @@ struct LoadOutcome {
 namespace internal {
 struct LoadControl;
 class DeformationProbe;
-}
+}  // namespace internal
 class Comparison;
 
 class Session : public QObject {

@@ -30,8 +30,8 @@ namespace {
 Q_LOGGING_CATEGORY(lcFrames, "skinspect.frames", QtWarningMsg)
 
 constexpr float kOrbitDegreesPerPixel = 0.4f;
-constexpr float kZoomPerWheelStep = 1.12f;    // one 15° notch
-constexpr int kClickSlopPx = 4;               // a press that moves less is a click
+constexpr float kZoomPerWheelStep = 1.12f;  // one 15° notch
+constexpr int kClickSlopPx = 4;             // a press that moves less is a click
 constexpr float kPickRadiusPx = 10.0f;
 constexpr float kDefaultYaw = 30.0f;
 constexpr float kDefaultPitch = 12.0f;
@@ -40,20 +40,28 @@ constexpr int kVertexMarkerPx = 7;
 
 render::DisplayMode toRender(Session::DisplayMode mode) {
     switch (mode) {
-        case Session::DisplayMode::Shaded: return render::DisplayMode::Shaded;
-        case Session::DisplayMode::Wireframe: return render::DisplayMode::Wireframe;
-        case Session::DisplayMode::WeightHeatmap: return render::DisplayMode::Weights;
-        case Session::DisplayMode::DominantJoint: return render::DisplayMode::Dominant;
-        case Session::DisplayMode::InfluenceCount: return render::DisplayMode::Influences;
-        case Session::DisplayMode::WeightError: return render::DisplayMode::WeightError;
+        case Session::DisplayMode::Shaded:
+            return render::DisplayMode::Shaded;
+        case Session::DisplayMode::Wireframe:
+            return render::DisplayMode::Wireframe;
+        case Session::DisplayMode::WeightHeatmap:
+            return render::DisplayMode::Weights;
+        case Session::DisplayMode::DominantJoint:
+            return render::DisplayMode::Dominant;
+        case Session::DisplayMode::InfluenceCount:
+            return render::DisplayMode::Influences;
+        case Session::DisplayMode::WeightError:
+            return render::DisplayMode::WeightError;
         case Session::DisplayMode::Difference:
-        case Session::DisplayMode::VolumeChange: return render::DisplayMode::Scalar;
+        case Session::DisplayMode::VolumeChange:
+            return render::DisplayMode::Scalar;
     }
     return render::DisplayMode::Shaded;
 }
 
 // Text on a translucent dark plate, readable over any mesh colour.
-void drawLabel(QPainter& painter, const QPointF& topLeft, const QString& text, const QColor& color) {
+void drawLabel(QPainter& painter, const QPointF& topLeft, const QString& text,
+               const QColor& color) {
     const QFontMetrics fm = painter.fontMetrics();
     const QRectF box(topLeft, QSizeF(fm.horizontalAdvance(text) + 8, fm.height() + 2));
     painter.setPen(Qt::NoPen);
@@ -105,11 +113,13 @@ void ViewportWidget::watchShaders() {
     const QString dir = qEnvironmentVariable("SKINSPECT_SHADER_DIR");
     if (dir.isEmpty()) return;
     m_shaderWatcher = new QFileSystemWatcher(this);
-    for (const QFileInfo& file : QDir(dir).entryInfoList({"*.vert", "*.frag", "*.geom"}, QDir::Files))
+    for (const QFileInfo& file :
+         QDir(dir).entryInfoList({"*.vert", "*.frag", "*.geom"}, QDir::Files))
         m_shaderWatcher->addPath(file.absoluteFilePath());
     connect(m_shaderWatcher, &QFileSystemWatcher::fileChanged, this, [this](const QString& path) {
         // Editors replace files on save: watch the new one.
-        if (!m_shaderWatcher->files().contains(path) && QFileInfo::exists(path)) m_shaderWatcher->addPath(path);
+        if (!m_shaderWatcher->files().contains(path) && QFileInfo::exists(path))
+            m_shaderWatcher->addPath(path);
         reloadShaders();
     });
 #endif
@@ -127,7 +137,9 @@ void ViewportWidget::reloadShaders() {
     update();
 }
 
-ViewportWidget::~ViewportWidget() { cleanup(); }
+ViewportWidget::~ViewportWidget() {
+    cleanup();
+}
 
 void ViewportWidget::setSession(Session* session) {
     if (m_session == session) return;
@@ -180,15 +192,16 @@ void ViewportWidget::setCamera(const render::OrbitCamera& camera) {
 
 void ViewportWidget::frameAll() {
     if (!m_session || !m_session->character()) return;
-    const float aspect = static_cast<float>(deviceWidth()) / static_cast<float>(std::max(deviceHeight(), 1));
+    const float aspect =
+        static_cast<float>(deviceWidth()) / static_cast<float>(std::max(deviceHeight(), 1));
     // The whole current clip is framed, so that it stays in view while it plays.
     const core::Animation* clip = m_session->currentAnimation();
     if (clip && clip->jointCount() == m_session->character()->skeleton.jointCount()) {
         const core::Bounds bounds = core::clipBounds(*m_session->character(), *clip);
         m_camera.frameAll(bounds.min, bounds.max, aspect);
     } else {
-        const render::OrbitCamera framed = render::frameCharacter(*m_session->character(), m_session->pose(),
-                                                                  m_camera.yawDeg, m_camera.pitchDeg, aspect);
+        const render::OrbitCamera framed = render::frameCharacter(
+            *m_session->character(), m_session->pose(), m_camera.yawDeg, m_camera.pitchDeg, aspect);
         m_camera.target = framed.target;
         m_camera.distance = framed.distance;
     }
@@ -198,13 +211,21 @@ void ViewportWidget::frameAll() {
 
 int ViewportWidget::samples() const {
     const int chosen = m_session ? m_session->antialiasing() : Session::kAutoAntialiasing;
-    return chosen == Session::kAutoAntialiasing ? render::defaultSamplesFor(m_glRenderer.toStdString()) : chosen;
+    return chosen == Session::kAutoAntialiasing
+               ? render::defaultSamplesFor(m_glRenderer.toStdString())
+               : chosen;
 }
 
-std::string ViewportWidget::drawnBackend() const { return m_renderer ? m_renderer->backendName() : std::string(); }
+std::string ViewportWidget::drawnBackend() const {
+    return m_renderer ? m_renderer->backendName() : std::string();
+}
 
-int ViewportWidget::deviceWidth() const { return std::max(1, static_cast<int>(std::lround(width() * devicePixelRatioF()))); }
-int ViewportWidget::deviceHeight() const { return std::max(1, static_cast<int>(std::lround(height() * devicePixelRatioF()))); }
+int ViewportWidget::deviceWidth() const {
+    return std::max(1, static_cast<int>(std::lround(width() * devicePixelRatioF())));
+}
+int ViewportWidget::deviceHeight() const {
+    return std::max(1, static_cast<int>(std::lround(height() * devicePixelRatioF())));
+}
 
 glm::vec2 ViewportWidget::toDevice(const QPointF& position) const {
     const auto dpr = static_cast<float>(devicePixelRatioF());
@@ -215,7 +236,8 @@ glm::vec2 ViewportWidget::toDevice(const QPointF& position) const {
 
 void ViewportWidget::initializeGL() {
     initializeOpenGLFunctions();
-    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewportWidget::cleanup, Qt::DirectConnection);
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewportWidget::cleanup,
+            Qt::DirectConnection);
     m_renderer = std::make_unique<render::Renderer>();
     m_error.clear();
     if (!m_renderer->initialize(&m_error)) m_renderer.reset();
@@ -224,10 +246,8 @@ void ViewportWidget::initializeGL() {
     m_glRenderer = QString::fromLatin1(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
     if (m_session) {
         const QSurfaceFormat f = context()->format();
-        m_session->setRendererInfo(tr("%1 (OpenGL %2.%3)")
-                                       .arg(m_glRenderer)
-                                       .arg(f.majorVersion())
-                                       .arg(f.minorVersion()));
+        m_session->setRendererInfo(
+            tr("%1 (OpenGL %2.%3)").arg(m_glRenderer).arg(f.majorVersion()).arg(f.minorVersion()));
     }
 }
 
@@ -257,7 +277,8 @@ bool ViewportWidget::syncRenderer() {
     if (m_backendDirty && character) {
         m_backendDirty = false;
         const std::string name = m_session->backendName().toStdString();
-        if (!m_renderer->setBackend(m_session->backends().create(name), *character, &m_error)) return false;
+        if (!m_renderer->setBackend(m_session->backends().create(name), *character, &m_error))
+            return false;
     }
     return true;
 }
@@ -289,7 +310,8 @@ void ViewportWidget::setCompareOptions(render::DrawOptions& options) const {
             options.scalarRamp = render::ScalarRamp::Diverging;
             options.scalarVersion = comparison.volumeVersion();
             break;
-        default: break;
+        default:
+            break;
     }
     if (comparison.isGhostVisible()) {
         options.ghostPositions = comparison.positionsB();
@@ -321,16 +343,18 @@ void ViewportWidget::paintGL() {
     m_drawn = m_session ? drawOptions() : render::DrawOptions{};
     m_renderer->setSamples(samples());
     const core::Pose empty;
-    const bool drawn = m_renderer->draw(hasCharacter ? m_session->pose() : empty, m_drawn, m_camera);
+    const bool drawn =
+        m_renderer->draw(hasCharacter ? m_session->pose() : empty, m_drawn, m_camera);
     // QPainter re-syncs only the state it owns: the depth test the renderer left on would
     // hide the 2D overlay behind the mesh.
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     painter.endNativePainting();
     if (!hasCharacter) {
-        return paintMessage(painter, m_error.isEmpty()
-                                         ? tr("Open a character (File ▸ Open Character…) or drop a .basemesh here.")
-                                         : m_error);
+        return paintMessage(
+            painter, m_error.isEmpty()
+                         ? tr("Open a character (File ▸ Open Character…) or drop a .basemesh here.")
+                         : m_error);
     }
     if (!drawn) m_error = m_renderer->errorString();
     paintOverlay(painter);
@@ -349,7 +373,8 @@ void ViewportWidget::paintOverlay(QPainter& painter) {
     const int joint = m_session->selectedJoint();
     if (joint >= 0 && m_drawn.skeleton) {
         const QPointF p = jointPosition(joint);
-        drawLabel(painter, p + QPointF(10, -22), QStringLiteral("%1 #%2").arg(jointName(character.skeleton, joint)).arg(joint),
+        drawLabel(painter, p + QPointF(10, -22),
+                  QStringLiteral("%1 #%2").arg(jointName(character.skeleton, joint)).arg(joint),
                   QColor(255, 214, 170));
     }
     const int vertex = m_session->selectedVertex();
@@ -359,12 +384,13 @@ void ViewportWidget::paintOverlay(QPainter& painter) {
         painter.drawEllipse(p, kVertexMarkerPx, kVertexMarkerPx);
         painter.setPen(QPen(QColor(255, 80, 200), 2));
         painter.drawEllipse(p, kVertexMarkerPx, kVertexMarkerPx);
-        drawLabel(painter, p + QPointF(kVertexMarkerPx + 3, kVertexMarkerPx - 2), tr("vertex %1").arg(vertex),
-                  QColor(255, 150, 225));
+        drawLabel(painter, p + QPointF(kVertexMarkerPx + 3, kVertexMarkerPx - 2),
+                  tr("vertex %1").arg(vertex), QColor(255, 150, 225));
     }
     if (!m_error.isEmpty()) {
         painter.setPen(QColor(255, 120, 100));
-        painter.drawText(rect().adjusted(8, 8, -8, -8), Qt::AlignLeft | Qt::AlignBottom | Qt::TextWordWrap, m_error);
+        painter.drawText(rect().adjusted(8, 8, -8, -8),
+                         Qt::AlignLeft | Qt::AlignBottom | Qt::TextWordWrap, m_error);
     }
 }
 
@@ -392,9 +418,12 @@ void ViewportWidget::recordFrame(double frameMs) {
     stats.frameMs = m_sumFrame / n;
     stats.gpuTimed = m_sumGpuTimed;
     m_session->setFrameStats(stats);
-    qCDebug(lcFrames, "%.1f fps, frame %.2f ms (skinning %.3f, upload %.3f, draw %.2f%s), %dx%d px, %s, MSAA %d",
-            stats.fps, stats.frameMs, stats.skinningMs, stats.uploadMs, stats.drawMs, stats.gpuTimed ? " gpu" : "",
-            deviceWidth(), deviceHeight(), m_renderer->backendName().c_str(), m_renderer->samples());
+    qCDebug(
+        lcFrames,
+        "%.1f fps, frame %.2f ms (skinning %.3f, upload %.3f, draw %.2f%s), %dx%d px, %s, MSAA %d",
+        stats.fps, stats.frameMs, stats.skinningMs, stats.uploadMs, stats.drawMs,
+        stats.gpuTimed ? " gpu" : "", deviceWidth(), deviceHeight(),
+        m_renderer->backendName().c_str(), m_renderer->samples());
     m_statsFrames = 0;
     m_sumSkin = m_sumUpload = m_sumDraw = m_sumFrame = 0.0;
 }
@@ -416,8 +445,8 @@ void ViewportWidget::scheduleNextFrame() {
 
 QPointF ViewportWidget::jointPosition(int joint) const {
     if (!m_session || joint < 0 || joint >= m_session->pose().jointCount()) return {-1, -1};
-    const glm::vec3 p =
-        m_camera.project(m_session->pose().positions[static_cast<size_t>(joint)], deviceWidth(), deviceHeight());
+    const glm::vec3 p = m_camera.project(m_session->pose().positions[static_cast<size_t>(joint)],
+                                         deviceWidth(), deviceHeight());
     const double dpr = devicePixelRatioF();
     return {p.x / dpr, p.y / dpr};
 }
@@ -426,7 +455,8 @@ QPointF ViewportWidget::vertexPosition(int vertex) const {
     if (!m_session || !m_session->character()) return {-1, -1};
     const std::span<const glm::vec3> positions = m_session->deformedPositions();
     if (vertex < 0 || vertex >= static_cast<int>(positions.size())) return {-1, -1};
-    const glm::vec3 p = m_camera.project(positions[static_cast<size_t>(vertex)], deviceWidth(), deviceHeight());
+    const glm::vec3 p =
+        m_camera.project(positions[static_cast<size_t>(vertex)], deviceWidth(), deviceHeight());
     const double dpr = devicePixelRatioF();
     return {p.x / dpr, p.y / dpr};
 }
@@ -440,8 +470,10 @@ int ViewportWidget::jointAt(const QPoint& position) const {
 
 int ViewportWidget::vertexAt(const QPoint& position) const {
     if (!m_session || !m_session->character()) return -1;
-    const picking::Ray ray = picking::rayThroughPixel(m_camera, toDevice(position), deviceWidth(), deviceHeight());
-    return picking::pickVertex(m_session->deformedPositions(), m_session->character()->mesh.triangles(), ray);
+    const picking::Ray ray =
+        picking::rayThroughPixel(m_camera, toDevice(position), deviceWidth(), deviceHeight());
+    return picking::pickVertex(m_session->deformedPositions(),
+                               m_session->character()->mesh.triangles(), ray);
 }
 
 void ViewportWidget::pick(const QPoint& position) {
@@ -493,7 +525,9 @@ void ViewportWidget::updateHover(const QPoint& position) {
     m_hoveredJoint = joint;
     setCursor(joint >= 0 ? Qt::PointingHandCursor : Qt::ArrowCursor);
     if (joint >= 0 && m_session && m_session->character())
-        setToolTip(QStringLiteral("%1 #%2").arg(jointName(m_session->character()->skeleton, joint)).arg(joint));
+        setToolTip(QStringLiteral("%1 #%2")
+                       .arg(jointName(m_session->character()->skeleton, joint))
+                       .arg(joint));
     else
         setToolTip(QString());
 }

@@ -119,9 +119,9 @@ private:
     int m_hoveredJoint = -1;
 
     QFileSystemWatcher* m_shaderWatcher = nullptr;  // debug builds with SKINSPECT_SHADER_DIR
-    QTimer m_frameTimer;           // paces continuous redraws
-    QElapsedTimer m_frameStart;    // start of the last paintGL(), for pacing
-    QElapsedTimer m_statsClock;    // averaging window for the frame stats
+    QTimer m_frameTimer;                            // paces continuous redraws
+    QElapsedTimer m_frameStart;                     // start of the last paintGL(), for pacing
+    QElapsedTimer m_statsClock;                     // averaging window for the frame stats
     int m_statsFrames = 0;
     double m_sumSkin = 0.0, m_sumUpload = 0.0, m_sumDraw = 0.0, m_sumFrame = 0.0;
     bool m_sumGpuTimed = false;

@@ -87,8 +87,8 @@ bool readFlags(const Options& o, Setup& s, std::string& error) {
     s.interpolation = o.has("nearest") ? "nearest" : "slerp";
     for (Side* side : {&s.a, &s.b}) {
         side->scan.options.looping = !o.has("once");
-        side->scan.options.interpolation = o.has("nearest") ? core::Interpolation::Nearest
-                                                            : core::Interpolation::Slerp;
+        side->scan.options.interpolation =
+            o.has("nearest") ? core::Interpolation::Nearest : core::Interpolation::Slerp;
     }
     if (!readSpace(o, "a-space", s.a, error) || !readSpace(o, "b-space", s.b, error)) return false;
     s.time = o.number("time", error).value_or(0.0);

@@ -16,14 +16,18 @@ namespace {
 
 const char* bindSourceText(core::BindPoseSource s) {
     switch (s) {
-        case core::BindPoseSource::SkeletonFile: return "from the .skeleton file";
-        case core::BindPoseSource::FittedFromMesh: return "fitted from the mesh's local coordinates";
-        case core::BindPoseSource::Imported: return "imported";
+        case core::BindPoseSource::SkeletonFile:
+            return "from the .skeleton file";
+        case core::BindPoseSource::FittedFromMesh:
+            return "fitted from the mesh's local coordinates";
+        case core::BindPoseSource::Imported:
+            return "imported";
     }
     return "";
 }
 
-void printJointTree(const core::Skeleton& skeleton, const std::vector<core::JointWeightStats>* stats) {
+void printJointTree(const core::Skeleton& skeleton,
+                    const std::vector<core::JointWeightStats>* stats) {
     std::function<void(int, int)> print = [&](int joint, int depth) {
         std::printf("    %*s%d %s", depth * 2, "", joint, skeleton.name(joint).c_str());
         if (stats) {
@@ -46,16 +50,18 @@ void printCharacter(const LoadedFile& f) {
     std::printf("  vertices %d, polygons %d, triangles %d\n", m.vertexCount(), m.faceCount(),
                 m.triangleCount());
     const glm::vec3 lo = m.boundsMin(), hi = m.boundsMax();
-    std::printf("  bounds (%.4g, %.4g, %.4g) .. (%.4g, %.4g, %.4g), size %.4g\n", lo.x, lo.y,
-                lo.z, hi.x, hi.y, hi.z, m.size());
+    std::printf("  bounds (%.4g, %.4g, %.4g) .. (%.4g, %.4g, %.4g), size %.4g\n", lo.x, lo.y, lo.z,
+                hi.x, hi.y, hi.z, m.size());
     const std::string source = c.bindPoseSource == core::BindPoseSource::Imported ? "from the file"
-                               : c.skeleton.isFlat() ? "no .skeleton file: flat, named by index"
-                                                     : core::skeletonPathFor(f.path).filename().string();
+                               : c.skeleton.isFlat()
+                                   ? "no .skeleton file: flat, named by index"
+                                   : core::skeletonPathFor(f.path).filename().string();
     std::printf("  joints %d (%s)\n", c.skeleton.jointCount(), source.c_str());
     std::printf("  bind pose %s\n", bindSourceText(c.bindPoseSource));
     std::printf("  bind residual %.3g m\n", core::bindResidual(c));
     const core::InfluenceStats s = core::influenceStats(m);
-    std::printf("  influences per vertex %d; vertices by non-zero influences:", m.influencesPerVertex());
+    std::printf("  influences per vertex %d; vertices by non-zero influences:",
+                m.influencesPerVertex());
     for (size_t k = 0; k < s.nonZeroHistogram.size(); ++k)
         if (s.nonZeroHistogram[k] > 0) std::printf(" %zu:%d", k, s.nonZeroHistogram[k]);
     std::printf("\n  weight sums %.7g .. %.7g, smallest non-zero weight %.3g\n", s.minWeightSum,
@@ -69,13 +75,15 @@ void printAnimation(const std::string& path, const core::Animation& a) {
     std::printf("%s: animation '%s'\n", path.c_str(), a.name().c_str());
     std::printf("  frames %d, joints %d, key rate %g per second\n", a.frameCount(), a.jointCount(),
                 a.keyRate());
-    std::printf("  duration %.4g s looping, %.4g s played once\n", a.duration(true), a.duration(false));
+    std::printf("  duration %.4g s looping, %.4g s played once\n", a.duration(true),
+                a.duration(false));
 }
 
 void printSkeleton(const LoadedFile& f) {
     const core::Skeleton& s = f.skeleton->skeleton;
     std::printf("%s: skeleton, %d joints, %zu roots, bind pose %s\n", f.path.c_str(),
-                s.jointCount(), s.roots().size(), f.skeleton->bindPose ? "included" : "not included");
+                s.jointCount(), s.roots().size(),
+                f.skeleton->bindPose ? "included" : "not included");
     printJointTree(s, nullptr);
 }
 

@@ -72,8 +72,7 @@ std::string parseMode(const std::string& text, const core::Skeleton& skeleton,
     const size_t colon = text.find(':');
     const auto mode = render::displayModeFromString(text.substr(0, colon));
     // Scalar draws a field the caller computes; the command line has none to give it.
-    if (!mode || *mode == render::DisplayMode::Scalar)
-        return "--mode: unknown mode '" + text + "'";
+    if (!mode || *mode == render::DisplayMode::Scalar) return "--mode: unknown mode '" + text + "'";
     draw.mode = *mode;
     if (*mode != render::DisplayMode::Weights)
         return colon == std::string::npos ? "" : "--mode: only weights takes a joint";

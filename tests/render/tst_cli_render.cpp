@@ -35,16 +35,19 @@ private slots:
     void backendsListsGpu() {
         const Result r = runCli({"backends"});
         QCOMPARE(r.exitCode, 0);
-        QVERIFY2(r.out.contains("gpu-lbs-seed") && r.out.contains("cpu-lbs-seed"), qPrintable(r.out));
+        QVERIFY2(r.out.contains("gpu-lbs-seed") && r.out.contains("cpu-lbs-seed"),
+                 qPrintable(r.out));
     }
 
     void renderModes_data() {
         QTest::addColumn<QStringList>("extra");
         QTest::newRow("shaded") << QStringList{};
-        QTest::newRow("wireframe-cpu") << QStringList{"--mode", "wireframe", "--backend", "cpu-lbs-seed"};
+        QTest::newRow("wireframe-cpu")
+            << QStringList{"--mode", "wireframe", "--backend", "cpu-lbs-seed"};
         QTest::newRow("weights-by-name") << QStringList{"--mode", "weights:elbow"};
         QTest::newRow("weights-by-index") << QStringList{"--mode", "weights:2"};
-        QTest::newRow("dominant-skeleton") << QStringList{"--mode", "dominant", "--skeleton", "--select", "wrist"};
+        QTest::newRow("dominant-skeleton")
+            << QStringList{"--mode", "dominant", "--skeleton", "--select", "wrist"};
         QTest::newRow("influences") << QStringList{"--mode", "influences"};
         QTest::newRow("weight-error") << QStringList{"--mode", "weight-error", "--timings"};
     }
@@ -52,8 +55,10 @@ private slots:
     void renderModes() {
         QFETCH(QStringList, extra);
         const QString out = m_dir.filePath(QString(QTest::currentDataTag()) + ".png");
-        const Result r = runCli(QStringList{"render", "--mesh", data("arm.basemesh"), "--anim", data("arm_bend.animation"),
-                                            "--time", "0.3", "--size", "200x150", "--out", out} + extra);
+        const Result r = runCli(QStringList{"render", "--mesh", data("arm.basemesh"), "--anim",
+                                            data("arm_bend.animation"), "--time", "0.3", "--size",
+                                            "200x150", "--out", out} +
+                                extra);
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QVERIFY2(r.out.contains("wrote"), qPrintable(r.out));
         if (extra.contains("--timings")) QVERIFY2(r.out.contains("timings ("), qPrintable(r.out));
@@ -61,21 +66,33 @@ private slots:
         QCOMPARE(image.size(), QSize(200, 150));
         int covered = 0;  // pixels that are not the background (the corner's colour)
         for (int y = 0; y < image.height(); ++y)
-            for (int x = 0; x < image.width(); ++x) covered += image.pixel(x, y) != image.pixel(0, 0);
-        QVERIFY2(covered > image.width() * image.height() / 50, qPrintable(QString::number(covered)));
+            for (int x = 0; x < image.width(); ++x)
+                covered += image.pixel(x, y) != image.pixel(0, 0);
+        QVERIFY2(covered > image.width() * image.height() / 50,
+                 qPrintable(QString::number(covered)));
     }
 
     void renderErrors_data() {
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("message");
         const QString mesh = data("arm.basemesh");
-        QTest::newRow("mode") << QStringList{"--mesh", mesh, "--mode", "xray", "--out", "x.png"} << "unknown mode 'xray'";
+        QTest::newRow("mode") << QStringList{"--mesh", mesh, "--mode", "xray", "--out", "x.png"}
+                              << "unknown mode 'xray'";
         // The scalar mode draws a field the command line cannot give: refused, not grey.
-        QTest::newRow("scalar-mode") << QStringList{"--mesh", mesh, "--mode", "scalar", "--out", "x.png"} << "unknown mode 'scalar'";
-        QTest::newRow("joint") << QStringList{"--mesh", mesh, "--mode", "weights:knee", "--out", "x.png"} << "no joint 'knee'";
-        QTest::newRow("no-joint") << QStringList{"--mesh", mesh, "--mode", "weights", "--out", "x.png"} << "weights:JOINT";
-        QTest::newRow("size") << QStringList{"--mesh", mesh, "--size", "big", "--out", "x.png"} << "expected WxH";
-        QTest::newRow("backend") << QStringList{"--mesh", mesh, "--backend", "warp", "--out", "x.png"} << "unknown backend 'warp'";
+        QTest::newRow("scalar-mode")
+            << QStringList{"--mesh", mesh, "--mode", "scalar", "--out", "x.png"}
+            << "unknown mode 'scalar'";
+        QTest::newRow("joint") << QStringList{"--mesh",       mesh,    "--mode",
+                                              "weights:knee", "--out", "x.png"}
+                               << "no joint 'knee'";
+        QTest::newRow("no-joint") << QStringList{"--mesh",  mesh,    "--mode",
+                                                 "weights", "--out", "x.png"}
+                                  << "weights:JOINT";
+        QTest::newRow("size") << QStringList{"--mesh", mesh, "--size", "big", "--out", "x.png"}
+                              << "expected WxH";
+        QTest::newRow("backend") << QStringList{"--mesh", mesh,    "--backend",
+                                                "warp",   "--out", "x.png"}
+                                 << "unknown backend 'warp'";
         QTest::newRow("no-out") << QStringList{"--mesh", mesh} << "--mesh and --out are required";
     }
 
@@ -92,14 +109,17 @@ private slots:
         env.remove("DISPLAY");
         env.remove("WAYLAND_DISPLAY");
         env.remove("QT_QPA_PLATFORM");
-        const Result r = runCli({"render", "--mesh", data("arm.basemesh"), "--out", m_dir.filePath("n.png")}, env);
+        const Result r = runCli(
+            {"render", "--mesh", data("arm.basemesh"), "--out", m_dir.filePath("n.png")}, env);
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("cannot create an OpenGL 3.3 context"), qPrintable(r.err));
     }
 
     void gpuSkinMatchesCpuObj() {
         const QString gpu = m_dir.filePath("gpu.obj"), cpu = m_dir.filePath("cpu.obj");
-        const QStringList common{"skin", "--mesh", data("arm.basemesh"), "--anim", data("arm_bend.animation"), "--time", "0.23"};
+        const QStringList common{
+            "skin",   "--mesh", data("arm.basemesh"), "--anim", data("arm_bend.animation"),
+            "--time", "0.23"};
         Result r = runCli(common + QStringList{"--backend", "gpu-lbs-seed", "--out", gpu});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         r = runCli(common + QStringList{"--backend", "cpu-lbs-seed", "--out", cpu});
@@ -112,7 +132,8 @@ private slots:
         for (qsizetype i = 0; i < la.size(); ++i) {
             if (!la[i].startsWith("v ") && !la[i].startsWith("vn ")) continue;
             const QList<QByteArray> ta = la[i].split(' '), tb = lb[i].split(' ');
-            for (int k = 1; k < 4; ++k) worst = std::max(worst, std::abs(ta[k].toDouble() - tb[k].toDouble()));
+            for (int k = 1; k < 4; ++k)
+                worst = std::max(worst, std::abs(ta[k].toDouble() - tb[k].toDouble()));
         }
         QVERIFY2(worst < 3e-5, qPrintable(QString::number(worst)));
     }

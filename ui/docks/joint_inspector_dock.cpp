@@ -99,8 +99,10 @@ QLabel* JointInspectorDock::addField(QFormLayout* form, const QString& label, co
     value->setFont(mono);
     value->setTextInteractionFlags(Qt::TextSelectableByMouse);
     form->addRow(label, value);
-    if (label == tr("Rotation")) value->setToolTip(tr("Unit quaternion, x y z w (the files' order)"));
-    if (label == tr("Euler XYZ")) value->setToolTip(tr("Degrees about X, then Y, then Z (glm::eulerAngles)"));
+    if (label == tr("Rotation"))
+        value->setToolTip(tr("Unit quaternion, x y z w (the files' order)"));
+    if (label == tr("Euler XYZ"))
+        value->setToolTip(tr("Degrees about X, then Y, then Z (glm::eulerAngles)"));
     return value;
 }
 
@@ -109,7 +111,8 @@ void JointInspectorDock::setSession(Session* session) {
     if (m_session) disconnect(m_session, nullptr, this, nullptr);
     m_session = session;
     if (m_session) {
-        connect(m_session, &Session::characterChanged, this, &JointInspectorDock::onCharacterChanged);
+        connect(m_session, &Session::characterChanged, this,
+                &JointInspectorDock::onCharacterChanged);
         connect(m_session, &Session::selectedJointChanged, this, &JointInspectorDock::refresh);
         connect(m_session, &Session::poseChanged, this, &JointInspectorDock::refresh);
         // The dual quaternion block comes with the method (the pose does not change).
@@ -138,14 +141,16 @@ void JointInspectorDock::onCharacterChanged() {
 void JointInspectorDock::refresh() {
     if (!m_session || !m_session->character()) return clearFields(tr("No character loaded."));
     const int joint = m_session->selectedJoint();
-    if (joint < 0) return clearFields(tr("Select a joint in the skeleton tree or click one in the viewport."));
+    if (joint < 0)
+        return clearFields(tr("Select a joint in the skeleton tree or click one in the viewport."));
     showJoint(joint);
 }
 
 void JointInspectorDock::clearFields(const QString& why) {
     m_title->setText(why);
-    for (QLabel* label : {m_parent, m_children, m_worldPosition, m_worldQuat, m_worldEuler, m_fromBind,
-                          m_localPosition, m_localQuat, m_localEuler, m_vertexCount, m_maxWeight})
+    for (QLabel* label :
+         {m_parent, m_children, m_worldPosition, m_worldQuat, m_worldEuler, m_fromBind,
+          m_localPosition, m_localQuat, m_localEuler, m_vertexCount, m_maxWeight})
         label->setText(QStringLiteral("–"));
     m_chain->clear();
 }
@@ -163,7 +168,9 @@ void JointInspectorDock::showJoint(int joint) {
                          .arg(key.current));
     const int parent = s.parent(joint);
     m_parent->setText(parent < 0 ? tr("none (root)")
-                                 : QStringLiteral("<a href=\"%1\">%2</a> #%1").arg(parent).arg(jointName(s, parent).toHtmlEscaped()));
+                                 : QStringLiteral("<a href=\"%1\">%2</a> #%1")
+                                       .arg(parent)
+                                       .arg(jointName(s, parent).toHtmlEscaped()));
     m_children->setText(childList(s, joint, true));
 
     const glm::vec3 p = pose.positions[j];
@@ -179,8 +186,10 @@ void JointInspectorDock::showJoint(int joint) {
     glm::vec3 localP = p;
     glm::quat localQ = q;
     if (parent >= 0) {
-        const glm::quat parentInverse = glm::conjugate(pose.orientations[static_cast<size_t>(parent)]);
-        localP = core::applyRotation(parentInverse, p - pose.positions[static_cast<size_t>(parent)]);
+        const glm::quat parentInverse =
+            glm::conjugate(pose.orientations[static_cast<size_t>(parent)]);
+        localP =
+            core::applyRotation(parentInverse, p - pose.positions[static_cast<size_t>(parent)]);
         localQ = parentInverse * q;
     }
     m_localPosition->setText(formatVec(localP, kDecimals) + QStringLiteral(" m"));
@@ -188,8 +197,10 @@ void JointInspectorDock::showJoint(int joint) {
     m_localEuler->setText(formatEulerDegrees(localQ));
 
     const core::JointWeightStats stats = j < m_stats.size() ? m_stats[j] : core::JointWeightStats{};
-    m_vertexCount->setText(tr("%1 of %2 influenced").arg(stats.vertexCount).arg(c.mesh.vertexCount()));
-    m_maxWeight->setText(stats.vertexCount > 0 ? QString::number(stats.maxWeight, 'f', 4) : tr("none"));
+    m_vertexCount->setText(
+        tr("%1 of %2 influenced").arg(stats.vertexCount).arg(c.mesh.vertexCount()));
+    m_maxWeight->setText(stats.vertexCount > 0 ? QString::number(stats.maxWeight, 'f', 4)
+                                               : tr("none"));
     showChain(joint);
 }
 

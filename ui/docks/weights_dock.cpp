@@ -13,8 +13,8 @@
 #include "ui/comparison.h"
 #include "ui/internal/color_legend.h"
 #include "ui/internal/format.h"
-#include "ui/internal/sized_widget.h"
 #include "ui/internal/legend_content.h"
+#include "ui/internal/sized_widget.h"
 #include "ui/models/vertex_influence_model.h"
 #include "ui/session.h"
 
@@ -53,7 +53,8 @@ QWidget* WeightsDock::createDisplayGroup() {
     for (const auto& [mode, text] : displayModeNames()) m_mode->addItem(text, int(mode));
     m_joint = new QComboBox;
     m_joint->setObjectName(QStringLiteral("heatmapJointCombo"));
-    m_joint->setToolTip(tr("The joint whose weights the heatmap shows (also set by selecting a joint)"));
+    m_joint->setToolTip(
+        tr("The joint whose weights the heatmap shows (also set by selecting a joint)"));
     m_legend = new ColorLegend;
     m_legend->setObjectName(QStringLiteral("colorLegend"));
     m_legendNote = new QLabel;
@@ -96,7 +97,8 @@ QWidget* WeightsDock::createVertexGroup() {
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setSelectionMode(QAbstractItemView::SingleSelection);
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_table->horizontalHeader()->setSectionResizeMode(VertexInfluenceModel::JointColumn, QHeaderView::Stretch);
+    m_table->horizontalHeader()->setSectionResizeMode(VertexInfluenceModel::JointColumn,
+                                                      QHeaderView::Stretch);
     m_table->horizontalHeader()->setStretchLastSection(false);
     m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table->setWordWrap(false);
@@ -104,7 +106,8 @@ QWidget* WeightsDock::createVertexGroup() {
     m_table->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     m_table->setToolTip(tr("Double-click a row to select its joint"));
     connect(m_table, &QTableView::doubleClicked, this, [this](const QModelIndex& index) {
-        if (m_session) m_session->setSelectedJoint(index.data(VertexInfluenceModel::JointRole).toInt());
+        if (m_session)
+            m_session->setSelectedJoint(index.data(VertexInfluenceModel::JointRole).toInt());
     });
     layout->addWidget(m_vertexTitle);
     layout->addLayout(form);
@@ -131,7 +134,8 @@ void WeightsDock::setSession(Session* session) {
         connect(comparison, &Comparison::volumeChanged, this, legendFor(Mode::VolumeChange));
         connect(m_session, &Session::characterChanged, this, &WeightsDock::onCharacterChanged);
         connect(m_session, &Session::displayModeChanged, this, &WeightsDock::onModeChanged);
-        connect(m_session, &Session::heatmapJointChanged, this, &WeightsDock::onHeatmapJointChanged);
+        connect(m_session, &Session::heatmapJointChanged, this,
+                &WeightsDock::onHeatmapJointChanged);
         connect(m_session, &Session::selectedVertexChanged, this, &WeightsDock::onVertexChanged);
         connect(m_session, &Session::poseChanged, this, &WeightsDock::onPoseChanged);
         connect(m_session, &Session::backendNameChanged, this, &WeightsDock::updateVertexPositions);
@@ -179,10 +183,12 @@ void WeightsDock::onHeatmapJointChanged() {
 void WeightsDock::updateLegend() {
     const Mode mode = m_session ? m_session->displayMode() : Mode::Shaded;
     const core::Character* c = m_session ? m_session->character().get() : nullptr;
-    LegendContent content = legendContent(mode, c, m_session ? m_session->heatmapJoint() : 0, m_dominantCounts,
-                                          m_session ? m_session->comparison() : nullptr);
+    LegendContent content =
+        legendContent(mode, c, m_session ? m_session->heatmapJoint() : 0, m_dominantCounts,
+                      m_session ? m_session->comparison() : nullptr);
     if (content.ramp)
-        m_legend->setRamp(std::move(content.ramp), std::move(content.ticks), std::move(content.swatches));
+        m_legend->setRamp(std::move(content.ramp), std::move(content.ticks),
+                          std::move(content.swatches));
     else
         m_legend->setSwatches(std::move(content.swatches));
     m_legend->setVisible(content.ramp || !m_legend->labels().isEmpty());
@@ -197,7 +203,10 @@ void WeightsDock::onVertexChanged() {
                                    ? tr("Click the mesh in the viewport to pick a vertex.")
                                    : tr("No character loaded."));
     } else {
-        m_vertexTitle->setText(tr("<b>Vertex %1</b>, %2").arg(vertex).arg(countOf(m_influences->rowCount(), tr("influence"), tr("influences"))));
+        m_vertexTitle->setText(
+            tr("<b>Vertex %1</b>, %2")
+                .arg(vertex)
+                .arg(countOf(m_influences->rowCount(), tr("influence"), tr("influences"))));
     }
     updateVertexPositions();
 }
@@ -211,7 +220,8 @@ void WeightsDock::onPoseChanged() {
 void WeightsDock::updateVertexPositions() {
     const int vertex = m_influences->vertex();
     if (!m_session || vertex < 0 || !m_session->character()) {
-        for (QLabel* label : {m_vertexBind, m_vertexDeformed, m_vertexBlend}) label->setText(QStringLiteral("–"));
+        for (QLabel* label : {m_vertexBind, m_vertexDeformed, m_vertexBlend})
+            label->setText(QStringLiteral("–"));
         return;
     }
     const auto v = static_cast<size_t>(vertex);
@@ -222,7 +232,8 @@ void WeightsDock::updateVertexPositions() {
 }
 
 QString WeightsDock::vertexSummary() const {
-    return QStringList{m_vertexTitle->text(), m_vertexBind->text(), m_vertexDeformed->text(), m_vertexBlend->text()}
+    return QStringList{m_vertexTitle->text(), m_vertexBind->text(), m_vertexDeformed->text(),
+                       m_vertexBlend->text()}
         .join('\n');
 }
 

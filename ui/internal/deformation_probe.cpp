@@ -89,7 +89,8 @@ core::SkinningBackend* DeformationProbe::backendFor(const std::string& name, QSt
     }
     std::unique_ptr<core::SkinningBackend> backend = m_registry.create(name);
     if (!backend) {
-        if (error) *error = QStringLiteral("unknown backend \"%1\"").arg(QString::fromStdString(name));
+        if (error)
+            *error = QStringLiteral("unknown backend \"%1\"").arg(QString::fromStdString(name));
         return nullptr;
     }
     core::Report report;
@@ -116,7 +117,8 @@ bool DeformationProbe::deform(const std::string& name, const core::Pose& pose,
     if (gpu) {
         scope = std::make_unique<CurrentContextScope>(*m_gl);
         if (!scope->ok()) {
-            if (error) *error = QStringLiteral("cannot make the comparison's OpenGL context current");
+            if (error)
+                *error = QStringLiteral("cannot make the comparison's OpenGL context current");
             return false;
         }
     }
@@ -125,10 +127,11 @@ bool DeformationProbe::deform(const std::string& name, const core::Pose& pose,
     const auto count = static_cast<std::size_t>(m_character->mesh.vertexCount());
     positions.resize(count);
     if (normals) normals->resize(count);
-    if (!backend->skin(pose, positions, normals ? std::span<glm::vec3>(*normals)
-                                                : std::span<glm::vec3>())) {
+    if (!backend->skin(pose, positions,
+                       normals ? std::span<glm::vec3>(*normals) : std::span<glm::vec3>())) {
         if (error)
-            *error = QStringLiteral("%1 could not deform the pose").arg(QString::fromStdString(name));
+            *error =
+                QStringLiteral("%1 could not deform the pose").arg(QString::fromStdString(name));
         return false;
     }
     return true;

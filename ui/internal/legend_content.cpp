@@ -19,19 +19,27 @@ constexpr int kDominantListed = 5;
 constexpr float kErrorLogMin = -6.0f;  // weightErrorColor's ramp spans 1e-6 .. 1e-2
 constexpr float kErrorLogSpan = 4.0f;
 
-QString tr(const char* text) { return QCoreApplication::translate("ui::legend", text); }
-QString vertices(int n) { return countOf(n, tr("vertex"), tr("vertices")); }
+QString tr(const char* text) {
+    return QCoreApplication::translate("ui::legend", text);
+}
+QString vertices(int n) {
+    return countOf(n, tr("vertex"), tr("vertices"));
+}
 
-QColor toQColor(const glm::vec3& c) { return QColor::fromRgbF(c.r, c.g, c.b); }
+QColor toQColor(const glm::vec3& c) {
+    return QColor::fromRgbF(c.r, c.g, c.b);
+}
 
 LegendContent heatmap(const core::Character& c, int joint) {
     LegendContent out;
     out.ramp = [](float t) { return toQColor(render::viridis(t)); };
     for (int i = 0; i <= 4; ++i) out.ticks.push_back({i / 4.0f, QString::number(i / 4.0, 'f', 2)});
     out.swatches.push_back({toQColor(render::kZeroWeightColor), tr("weight 0: not influenced")});
-    const std::vector<core::JointWeightStats> stats = core::jointWeightStats(c.mesh, c.skeleton.jointCount());
-    const core::JointWeightStats s = joint < static_cast<int>(stats.size()) ? stats[static_cast<size_t>(joint)]
-                                                                           : core::JointWeightStats{};
+    const std::vector<core::JointWeightStats> stats =
+        core::jointWeightStats(c.mesh, c.skeleton.jointCount());
+    const core::JointWeightStats s = joint < static_cast<int>(stats.size())
+                                         ? stats[static_cast<size_t>(joint)]
+                                         : core::JointWeightStats{};
     out.note = tr("%1 influences %2, largest weight %3.")
                    .arg(jointName(c.skeleton, joint), vertices(s.vertexCount))
                    .arg(static_cast<double>(s.maxWeight), 0, 'f', 3);
@@ -44,7 +52,8 @@ LegendContent dominant(const core::Character& c, int chosen, const std::vector<i
     LegendContent out;
     std::vector<int> joints(counts.size());
     std::iota(joints.begin(), joints.end(), 0);
-    joints.erase(std::remove_if(joints.begin(), joints.end(), [&](int j) { return counts[static_cast<size_t>(j)] == 0; }),
+    joints.erase(std::remove_if(joints.begin(), joints.end(),
+                                [&](int j) { return counts[static_cast<size_t>(j)] == 0; }),
                  joints.end());
     const int dominating = static_cast<int>(joints.size());
     std::stable_sort(joints.begin(), joints.end(), [&](int a, int b) {
@@ -53,11 +62,14 @@ LegendContent dominant(const core::Character& c, int chosen, const std::vector<i
     });
     for (size_t i = 0; i < joints.size() && i < kDominantListed; ++i) {
         const int j = joints[i];
-        out.swatches.push_back({toQColor(render::jointColor(j)),
-                                QStringLiteral("%1: %2").arg(jointName(c.skeleton, j), vertices(counts[static_cast<size_t>(j)]))});
+        out.swatches.push_back(
+            {toQColor(render::jointColor(j)),
+             QStringLiteral("%1: %2").arg(jointName(c.skeleton, j),
+                                          vertices(counts[static_cast<size_t>(j)]))});
     }
     const int more = dominating - kDominantListed;
-    out.note = tr("Each vertex in its largest-weight joint's colour (%1).").arg(countOf(dominating, tr("joint"), tr("joints")));
+    out.note = tr("Each vertex in its largest-weight joint's colour (%1).")
+                   .arg(countOf(dominating, tr("joint"), tr("joints")));
     if (more > 0) out.note += ' ' + tr("Listed: the selected one, then the largest.");
     return out;
 }
@@ -67,8 +79,10 @@ LegendContent influences(const core::Character& c) {
     const core::InfluenceStats stats = core::influenceStats(c.mesh);
     for (size_t k = 1; k < stats.nonZeroHistogram.size(); ++k) {
         const int n = stats.nonZeroHistogram[k];
-        out.swatches.push_back({toQColor(render::influenceCountColor(static_cast<int>(k))),
-                                QStringLiteral("%1: %2").arg(countOf(static_cast<int>(k), tr("influence"), tr("influences")), vertices(n))});
+        out.swatches.push_back(
+            {toQColor(render::influenceCountColor(static_cast<int>(k))),
+             QStringLiteral("%1: %2").arg(
+                 countOf(static_cast<int>(k), tr("influence"), tr("influences")), vertices(n))});
     }
     out.note = tr("Number of non-zero weights per vertex (the format stores %1 slots).")
                    .arg(c.mesh.influencesPerVertex());
@@ -77,15 +91,23 @@ LegendContent influences(const core::Character& c) {
 
 LegendContent weightError(const core::Character& c) {
     LegendContent out;
-    out.ramp = [](float t) { return toQColor(render::weightErrorColor(std::pow(10.0f, kErrorLogMin + kErrorLogSpan * t))); };
-    out.ticks = {{0.0f, QStringLiteral("≤1e-6")}, {0.25f, QStringLiteral("1e-5")}, {0.5f, QStringLiteral("1e-4")},
-                 {0.75f, QStringLiteral("1e-3")}, {1.0f, QStringLiteral("≥1e-2")}};
+    out.ramp = [](float t) {
+        return toQColor(
+            render::weightErrorColor(std::pow(10.0f, kErrorLogMin + kErrorLogSpan * t)));
+    };
+    out.ticks = {{0.0f, QStringLiteral("≤1e-6")},
+                 {0.25f, QStringLiteral("1e-5")},
+                 {0.5f, QStringLiteral("1e-4")},
+                 {0.75f, QStringLiteral("1e-3")},
+                 {1.0f, QStringLiteral("≥1e-2")}};
     const core::InfluenceStats stats = core::influenceStats(c.mesh);
-    const double worst = std::max(std::abs(stats.maxWeightSum - 1.0f), std::abs(stats.minWeightSum - 1.0f));
-    out.note = tr("|Σ weights − 1| per vertex, log scale. This mesh: sums in [%1, %2], worst error %3.")
-                   .arg(static_cast<double>(stats.minWeightSum), 0, 'f', 6)
-                   .arg(static_cast<double>(stats.maxWeightSum), 0, 'f', 6)
-                   .arg(worst, 0, 'g', 3);
+    const double worst =
+        std::max(std::abs(stats.maxWeightSum - 1.0f), std::abs(stats.minWeightSum - 1.0f));
+    out.note =
+        tr("|Σ weights − 1| per vertex, log scale. This mesh: sums in [%1, %2], worst error %3.")
+            .arg(static_cast<double>(stats.minWeightSum), 0, 'f', 6)
+            .arg(static_cast<double>(stats.maxWeightSum), 0, 'f', 6)
+            .arg(worst, 0, 'g', 3);
     return out;
 }
 
@@ -112,14 +134,19 @@ std::vector<int> dominantJointCounts(const core::Character& character) {
     return counts;
 }
 
-LegendContent legendContent(Session::DisplayMode mode, const core::Character* character, int heatmapJoint,
-                            const std::vector<int>& dominantCounts, Comparison* comparison) {
+LegendContent legendContent(Session::DisplayMode mode, const core::Character* character,
+                            int heatmapJoint, const std::vector<int>& dominantCounts,
+                            Comparison* comparison) {
     if (!character) return {};
     switch (mode) {
-        case Mode::WeightHeatmap: return heatmap(*character, heatmapJoint);
-        case Mode::DominantJoint: return dominant(*character, heatmapJoint, dominantCounts);
-        case Mode::InfluenceCount: return influences(*character);
-        case Mode::WeightError: return weightError(*character);
+        case Mode::WeightHeatmap:
+            return heatmap(*character, heatmapJoint);
+        case Mode::DominantJoint:
+            return dominant(*character, heatmapJoint, dominantCounts);
+        case Mode::InfluenceCount:
+            return influences(*character);
+        case Mode::WeightError:
+            return weightError(*character);
         case Mode::Difference:
             if (comparison) return differenceLegend(*comparison);
             break;
@@ -127,7 +154,8 @@ LegendContent legendContent(Session::DisplayMode mode, const core::Character* ch
             if (comparison) return volumeLegend(*comparison);
             break;
         case Mode::Shaded:
-        case Mode::Wireframe: break;
+        case Mode::Wireframe:
+            break;
     }
     LegendContent out;
     out.note = tr("Choose a weight mode to colour the mesh by its skin weights.");

@@ -30,7 +30,8 @@ std::vector<int> dominantJointCounts(const core::Character& character);
 // `character` may be null (no legend). dominantCounts from dominantJointCounts().
 // `comparison` gives the Difference and VolumeChange legends (compare_legend.h); without
 // it those modes get a note only.
-LegendContent legendContent(Session::DisplayMode mode, const core::Character* character, int heatmapJoint,
-                            const std::vector<int>& dominantCounts, Comparison* comparison = nullptr);
+LegendContent legendContent(Session::DisplayMode mode, const core::Character* character,
+                            int heatmapJoint, const std::vector<int>& dominantCounts,
+                            Comparison* comparison = nullptr);
 
 }  // namespace ui
