@@ -31,7 +31,9 @@ struct DQuat {
     double w, x, y, z;
 };
 
-DQuat toDouble(const glm::quat& q) { return {q.w, q.x, q.y, q.z}; }
+DQuat toDouble(const glm::quat& q) {
+    return {q.w, q.x, q.y, q.z};
+}
 
 double dot(const DQuat& a, const DQuat& b) {
     return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
@@ -90,6 +92,21 @@ glm::quat slerpShortest(const glm::quat& a, const glm::quat& b, float t) {
     const double ka = std::sin((1.0 - s) * theta) / sinTheta;
     const double kb = std::sin(s * theta) / sinTheta;
     return blendNormalized(da, ka, db, kb);
+}
+
+glm::dquat slerpShortest(const glm::dquat& a, const glm::dquat& b, double t) {
+    double d = glm::dot(a, b);
+    const glm::dquat c = d < 0.0 ? -b : b;
+    d = std::abs(d);
+    if (d > 0.9999995) return glm::normalize((1.0 - t) * a + t * c);
+    const double theta = std::acos(std::min(d, 1.0));
+    const double s = std::sin(theta);
+    return glm::normalize(std::sin((1.0 - t) * theta) / s * a + std::sin(t * theta) / s * c);
+}
+
+glm::dquat nlerpShortest(const glm::dquat& a, const glm::dquat& b, double t) {
+    const glm::dquat c = glm::dot(a, b) < 0.0 ? -b : b;
+    return glm::normalize((1.0 - t) * a + t * c);
 }
 
 }  // namespace core

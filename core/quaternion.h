@@ -26,6 +26,11 @@ glm::quat slerpShortest(const glm::quat& a, const glm::quat& b, float t);
 // Normalised linear interpolation on the shortest arc (same sign rule as slerpShortest).
 glm::quat nlerpShortest(const glm::quat& a, const glm::quat& b, float t);
 
+// The same two in double, for clip channels and analysis (nlerp above |dot| 0.9999995).
+// slerpShortest(a, b, 0) and (a, b, 1) are a and +-b normalised.
+glm::dquat slerpShortest(const glm::dquat& a, const glm::dquat& b, double t);
+glm::dquat nlerpShortest(const glm::dquat& a, const glm::dquat& b, double t);
+
 // q * p * conj(q) for unit q: rotates p. The same formula the GLSL applyRotation() uses:
 // p + 2 w (v x p) + 2 v x (v x p), with q = (v, w).
 inline glm::vec3 applyRotation(const glm::quat& q, const glm::vec3& p) {

@@ -4,6 +4,8 @@
 // using it", Game Developer, 2004.
 #include "core/analysis/joint_curves.h"
 
+#include "core/quaternion.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -29,23 +31,6 @@ double angleFrom(const glm::dquat& rest, const glm::dquat& q) {
 // The shortest-arc angle between two keys, degrees in [0, 180] (the same as angleFrom).
 double arcDegrees(const glm::dquat& a, const glm::dquat& b) {
     return angleFrom(a, b);
-}
-
-glm::dquat slerpShort(const glm::dquat& a, glm::dquat b, double u) {
-    double d = glm::dot(a, b);
-    if (d < 0.0) {
-        b = -b;
-        d = -d;
-    }
-    if (d > 0.9999995) return glm::normalize((1.0 - u) * a + u * b);
-    const double theta = std::acos(std::min(d, 1.0));
-    const double s = std::sin(theta);
-    return glm::normalize(std::sin((1.0 - u) * theta) / s * a + std::sin(u * theta) / s * b);
-}
-
-glm::dquat nlerpShort(const glm::dquat& a, glm::dquat b, double u) {
-    if (glm::dot(a, b) < 0.0) b = -b;
-    return glm::normalize((1.0 - u) * a + u * b);
 }
 
 // The node's rotation keys as stored (CubicSpline: the values between the tangents).
@@ -100,8 +85,8 @@ void keyInterpolations(const std::vector<CurveKey>& keys, const glm::dquat& rest
         const CurveKey& k0 = *(it - 1);
         const double u = (s.time - k0.time) / (it->time - k0.time);
         a = k0.rotation;
-        sl = slerpShort(k0.rotation, it->rotation, u);
-        nl = nlerpShort(k0.rotation, it->rotation, u);
+        sl = slerpShortest(k0.rotation, it->rotation, u);
+        nl = nlerpShortest(k0.rotation, it->rotation, u);
     }
     s.slerpAngle = angleFrom(rest, sl);
     s.nlerpAngle = angleFrom(rest, nl);

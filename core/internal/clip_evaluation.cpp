@@ -6,6 +6,8 @@
 // interval; rotations are normalised after.
 #include "core/internal/clip_evaluation.h"
 
+#include "core/quaternion.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -22,16 +24,8 @@ glm::dvec3 mixValue(const glm::dvec3& a, const glm::dvec3& b, double u) {
 }
 
 // Slerp on the shortest arc in double; nlerp when nearly parallel.
-glm::dquat mixValue(const glm::dquat& a, glm::dquat b, double u) {
-    double d = glm::dot(a, b);
-    if (d < 0.0) {
-        b = -b;
-        d = -d;
-    }
-    if (d > 0.9999995) return glm::normalize((1.0 - u) * a + u * b);
-    const double theta = std::acos(std::min(d, 1.0));
-    const double s = std::sin(theta);
-    return glm::normalize(std::sin((1.0 - u) * theta) / s * a + std::sin(u * theta) / s * b);
+glm::dquat mixValue(const glm::dquat& a, const glm::dquat& b, double u) {
+    return slerpShortest(a, b, u);
 }
 
 glm::dvec3 finish(const glm::dvec3& v) {

@@ -1,12 +1,11 @@
 #include "ui/internal/benchmark_worker.h"
 
 #include <QCoreApplication>
-#include <QOpenGLContext>
 #include <QThread>
 #include <algorithm>
 #include <utility>
 
-#include "render/offscreen.h"
+#include "ui/internal/worker_gl_context.h"
 
 namespace ui::internal {
 
@@ -35,7 +34,7 @@ BenchmarkWorker::~BenchmarkWorker() {
 }
 
 bool BenchmarkWorker::threadedOpenGl() {
-    return QOpenGLContext::supportsThreadedOpenGL();
+    return WorkerGlContext::threadedOpenGl();
 }
 
 bool BenchmarkWorker::start(BenchmarkJob job, QString* error) {
@@ -48,18 +47,8 @@ bool BenchmarkWorker::start(BenchmarkJob job, QString* error) {
         return false;
     }
     if (job.needsGl) {
-        if (!threadedOpenGl()) {
-            if (error)
-                *error = tr("This OpenGL driver cannot run GPU backends off the GUI thread.");
-            return false;
-        }
-        auto gl = std::make_unique<render::OffscreenContext>();
-        QString why;
-        if (!gl->create(&why)) {
-            if (error) *error = why;
-            return false;
-        }
-        gl->doneCurrent();
+        auto gl = std::make_unique<WorkerGlContext>();
+        if (!gl->create(error)) return false;
         m_gl = std::move(gl);
     }
     m_cancel = false;
@@ -67,8 +56,7 @@ bool BenchmarkWorker::start(BenchmarkJob job, QString* error) {
     m_thread.reset(
         QThread::create([this, generation, job = std::move(job)] { runJob(job, generation); }));
     m_thread->setObjectName(QStringLiteral("benchmark"));
-    // A context can only be made current on the thread it belongs to.
-    if (m_gl) m_gl->context()->moveToThread(m_thread.get());
+    if (m_gl) m_gl->handTo(m_thread.get());
     m_thread->start();
     return true;
 }
@@ -118,10 +106,7 @@ void BenchmarkWorker::runJob(const BenchmarkJob& job, int generation) {
             finishedBefore += cases[index];
         }
     }
-    if (m_gl) {
-        m_gl->doneCurrent();
-        m_gl->context()->moveToThread(m_guiThread);  // destroyed there, after the join
-    }
+    if (m_gl) m_gl->giveBack(m_guiThread);
     const bool cancelled = m_cancel;
     post(generation,
          [this, generation, cancelled, error] { onThreadDone(generation, cancelled, error); });

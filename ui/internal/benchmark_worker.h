@@ -5,11 +5,9 @@
 // to the baseline is known when it is reported), and the end.
 //
 // GPU backends need a current OpenGL context on the thread that runs them. When the job
-// has any, start() creates a render::OffscreenContext on the GUI thread (a QOffscreenSurface
-// must be created there), releases it and moves the QOpenGLContext to the worker thread,
-// which makes it current for the whole job and moves it back before it ends; the GUI
-// thread then destroys it. This needs a driver with threaded OpenGL
-// (QOpenGLContext::supportsThreadedOpenGL(); Mesa has it).
+// has any, start() makes a WorkerGlContext (worker_gl_context.h) and hands it to the
+// worker, which makes it current for the whole job and gives it back before it ends. This
+// needs a driver with threaded OpenGL (Mesa has it).
 //
 // Cancel sets an atomic flag that the runner polls between frames: the cases finished so
 // far are kept. The destructor cancels and joins, so closing the window mid-run is safe.
@@ -27,11 +25,9 @@
 
 class QThread;
 
-namespace render {
-class OffscreenContext;
-}
-
 namespace ui::internal {
+
+class WorkerGlContext;
 
 // Everything a run needs, copied or shared so the GUI may change its own state meanwhile.
 struct BenchmarkJob {
@@ -71,7 +67,7 @@ private:
     void onThreadDone(int generation, bool cancelled, const QString& error);
 
     std::unique_ptr<QThread> m_thread;
-    std::unique_ptr<render::OffscreenContext> m_gl;  // owned here, current on the worker
+    std::unique_ptr<WorkerGlContext> m_gl;  // owned here, current on the worker
     QThread* m_guiThread = nullptr;
     std::atomic<bool> m_cancel{false};
     int m_generation = 0;  // numbers jobs: posts of an older one are dropped

@@ -1,11 +1,10 @@
 #include "ui/internal/compare_scan_worker.h"
 
-#include <QOpenGLContext>
 #include <QThread>
 #include <utility>
 
 #include "core/report.h"
-#include "render/offscreen.h"
+#include "ui/internal/worker_gl_context.h"
 
 namespace ui::internal {
 
@@ -55,12 +54,8 @@ bool CompareScanWorker::start(CompareScanJob job, QString* error) {
     if (!job.character || !job.clip || job.times.empty())
         return fail(tr("Nothing to scan: open a character and a clip."));
     if (isGpu(job.registry, job.backendA) || isGpu(job.registry, job.backendB)) {
-        if (!QOpenGLContext::supportsThreadedOpenGL())
-            return fail(tr("This OpenGL driver cannot run GPU backends off the GUI thread."));
-        auto gl = std::make_unique<render::OffscreenContext>();
-        QString why;
-        if (!gl->create(&why)) return fail(why);
-        gl->doneCurrent();
+        auto gl = std::make_unique<WorkerGlContext>();
+        if (!gl->create(error)) return false;
         m_gl = std::move(gl);
     }
     m_cancel = false;
@@ -68,8 +63,7 @@ bool CompareScanWorker::start(CompareScanJob job, QString* error) {
     m_thread.reset(
         QThread::create([this, generation, job = std::move(job)] { runJob(job, generation); }));
     m_thread->setObjectName(QStringLiteral("compareScan"));
-    // A context can only be made current on the thread it belongs to.
-    if (m_gl) m_gl->context()->moveToThread(m_thread.get());
+    if (m_gl) m_gl->handTo(m_thread.get());
     m_thread->start();
     return true;
 }
@@ -124,10 +118,7 @@ void CompareScanWorker::runJob(const CompareScanJob& job, int generation) {
         result = scan(job, generation, error);
     else
         error = tr("Cannot make the OpenGL context current on the scan thread.");
-    if (m_gl) {
-        m_gl->doneCurrent();
-        m_gl->context()->moveToThread(m_guiThread);  // destroyed there, after the join
-    }
+    if (m_gl) m_gl->giveBack(m_guiThread);
     post(generation, [this, generation, result = std::move(result), error] {
         onThreadDone(generation, result, error);
     });

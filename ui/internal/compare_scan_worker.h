@@ -4,11 +4,9 @@
 //
 // The worker creates its own two backends from the registry and prepares them there (the
 // Session's deformation probe is the GUI thread's and is never shared). GPU backends need a
-// current OpenGL context on that thread: as the benchmark worker does, start() creates a
-// render::OffscreenContext on the GUI thread (its QOffscreenSurface must be made there),
-// releases it and moves the QOpenGLContext to the worker thread, which makes it current for
-// the whole scan, destroys the backends with it current, and moves it back before it ends;
-// the GUI thread then destroys it.
+// current OpenGL context on that thread: start() makes a WorkerGlContext
+// (worker_gl_context.h) and hands it to the worker, which makes it current for the whole
+// scan, destroys the backends with it current, and gives it back before it ends.
 //
 // Cancel sets an atomic flag that the scan polls before each time: the times done so far
 // are kept (ScanResult::cancelled). The destructor cancels and joins.
@@ -28,11 +26,9 @@
 
 class QThread;
 
-namespace render {
-class OffscreenContext;
-}
-
 namespace ui::internal {
+
+class WorkerGlContext;
 
 // Everything a scan needs, copied or shared so the GUI may change its state meanwhile.
 struct CompareScanJob {
@@ -76,7 +72,7 @@ private:
     void onThreadDone(int generation, const core::ScanResult& result, const QString& error);
 
     std::unique_ptr<QThread> m_thread;
-    std::unique_ptr<render::OffscreenContext> m_gl;  // owned here, current on the worker
+    std::unique_ptr<WorkerGlContext> m_gl;  // owned here, current on the worker
     QThread* m_guiThread = nullptr;
     std::atomic<bool> m_cancel{false};
     int m_generation = 0;  // numbers scans: posts of an older one are dropped
