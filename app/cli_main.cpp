@@ -7,6 +7,7 @@
 
 #include "app/cli/commands.h"
 #include "core/io/atomic_file.h"
+#include "core/simd/kernel_target.h"
 
 namespace {
 
@@ -43,9 +44,12 @@ constexpr const char* kHelp =
     "                            mid-key, with each side's collapse findings\n"
     "  backends                  list the skinning backends\n"
     "  bench [--mesh M] [--anim A] [--vertices N,...] [--backends A,B,...] [--frames F]\n"
-    "        [--runs R] [--threads T,...] [--positions-only] [--json|--csv]\n"
+    "        [--runs R] [--threads T,...] [--positions-only] [--unit-normals] [--simd TARGET]\n"
+    "        [--influences K] [--json|--csv]\n"
     "                            time the backends (ms per frame, vertices/s, x baseline,\n"
-    "                            % of the memory bound); default: the shipped character\n"
+    "                            % of the memory bound); default: the shipped character;\n"
+    "                            TARGET: AVX3, AVX2, SSE4, SSSE3, SCALAR (as the CPU has);\n"
+    "                            K: 1..8 influences on every vertex (synthetic)\n"
 #if SKIN_HAVE_RENDER
     "  render --mesh M [--anim A] [--time T] [--backend NAME] [--mode MODE] [--skeleton]\n"
     "         [--select JOINT] [--size WxH] [--texture PNG] [--frame clip|pose] [--timings]\n"
@@ -65,7 +69,11 @@ constexpr const char* kHelp =
     "Seed-formula backends (rigid, lbs-seed) refuse clips that scale joints.\n"
     "convert --rate R: clips written as .animation are resampled every 1/R s.\n"
     "\n"
-    "FILE: .basemesh (its .skeleton beside it is read too), .skeleton, .animation.\n";
+    "FILE: .basemesh (its .skeleton beside it is read too), .skeleton, .animation.\n"
+    "\n"
+    "Environment: SKINSPECT_SIMD=TARGET runs the CPU kernels on that SIMD target (AVX2 on an\n"
+    "AVX-512 machine, ...) for every command; a name this CPU lacks is a warning (the best\n"
+    "target runs), for bench an error. bench --simd overrides it.\n";
 
 }  // namespace
 
@@ -78,6 +86,13 @@ int main(int argc, char** argv) {
     }
     const std::string command = argv[1];
     const std::vector<std::string> args(argv + 2, argv + argc);
+    // bench's figures depend on the target, so it refuses a bad name; elsewhere it only
+    // changes speed, so the command runs on the best target.
+    if (std::string error; !core::simd::applyKernelTargetFromEnvironment(&error)) {
+        std::fprintf(stderr, "skinspect-cli: %s%s\n", error.c_str(),
+                     command == "bench" ? "" : "; running the best target");
+        if (command == "bench") return 2;
+    }
     if (command == "info") return cli::runInfo(args);
     if (command == "check") return cli::runCheck(args);
     if (command == "skin") return cli::runSkin(args);

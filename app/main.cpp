@@ -18,6 +18,7 @@
 #include <optional>
 
 #include "core/io/atomic_file.h"
+#include "core/simd/kernel_target.h"
 #include "render/render_options.h"
 #include "ui/main_window.h"
 #include "ui/session.h"
@@ -163,6 +164,8 @@ void grabAndQuit(ui::MainWindow& window, const QString& path) {
 
 int main(int argc, char** argv) {
     core::io::ignoreFileSizeSignal();  // a save past `ulimit -f` fails with EFBIG, and is reported
+    if (std::string e; !core::simd::applyKernelTargetFromEnvironment(&e))  // SKINSPECT_SIMD
+        std::fprintf(stderr, "skinspect: %s; running the best target\n", e.c_str());
     QSurfaceFormat::setDefaultFormat(ui::ViewportWidget::surfaceFormat());
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("Skinspect"));

@@ -23,3 +23,14 @@ target_link_libraries(skinspect_core PUBLIC glm::glm PRIVATE hwy::hwy TBB::tbb)
 if(SKIN_MARCH_NATIVE)
   target_compile_options(skinspect_core PRIVATE -march=native)
 endif()
+
+# The baseline GLM loop (cpu-lbs-glm-scalar) is compiled -O3, once per Highway target, so
+# that the speed-ups are measured against the best a compiler makes of the plain loop
+# (skinning/palette_glm_loop.h). -O3 comes after the build type's -O2 on the command line.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/skinning/palette_glm_loop.cpp
+                            PROPERTIES COMPILE_OPTIONS -O3)
+# The SIMD kernels get the same -O3 as the baseline they are compared with.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/simd/skinning_kernels.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/simd/grouped_kernels.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/simd/dqs_kernels.cpp
+                            PROPERTIES COMPILE_OPTIONS -O3)

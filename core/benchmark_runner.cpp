@@ -10,6 +10,7 @@
 #include "core/benchmark_runner.h"
 
 #include <algorithm>
+#include <barrier>
 #include <charconv>
 #include <chrono>
 #include <climits>
@@ -21,20 +22,13 @@
 
 #include "core/assert.h"
 #include "core/sampling.h"
+#include "core/simd/kernel_target.h"
+#include "core/simd/skinning_kernels.h"
 
 namespace core {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// An independent copy of `skeleton` through the builders.
-Skeleton copySkeleton(const Skeleton& skeleton) {
-    if (skeleton.isFlat()) return flatSkeleton(skeleton.jointCount());
-    Report report;
-    std::optional<Skeleton> copy = buildSkeleton(skeleton.toRaw(), report);
-    SKIN_ASSERT(copy, "core::replicateCharacter(): the skeleton does not rebuild");
-    return std::move(*copy);
-}
 
 // Appends the polygons of `mesh` whose vertices are all below `kept`, indices shifted by
 // `offset` (the first vertex of this copy).
@@ -82,11 +76,12 @@ enum class FramesOutcome { Done, Failed, Cancelled };
 // `frames` calls of deformInPlace() on the pose cycle from `nextPose` on, polling for cancel
 // before each one.
 FramesOutcome deformFrames(SkinningBackend& backend, const std::vector<Pose>& poses,
-                           std::size_t& nextPose, int frames, bool normals,
+                           std::size_t& nextPose, int frames, const BenchConfig& config,
                            const BenchCallbacks& callbacks) {
     for (int f = 0; f < frames; ++f) {
         if (isCancelled(callbacks)) return FramesOutcome::Cancelled;
-        if (!backend.deformInPlace(poses[nextPose], normals)) return FramesOutcome::Failed;
+        if (!backend.deformInPlace(poses[nextPose], config.normals, config.normalLength))
+            return FramesOutcome::Failed;
         nextPose = (nextPose + 1) % poses.size();
     }
     return FramesOutcome::Done;
@@ -107,12 +102,12 @@ bool timeBackend(SkinningBackend& backend, const CaseInputs& in, BenchResult& re
     const BenchConfig& config = in.config;
     std::size_t nextPose = 0;
     FramesOutcome outcome =
-        deformFrames(backend, in.poses, nextPose, config.warmupFrames, config.normals, in.callbacks);
+        deformFrames(backend, in.poses, nextPose, config.warmupFrames, config, in.callbacks);
     std::vector<double> msPerRun;
     msPerRun.reserve(static_cast<std::size_t>(config.runs));
     for (int r = 0; r < config.runs && outcome == FramesOutcome::Done; ++r) {
         const Clock::time_point start = Clock::now();
-        outcome = deformFrames(backend, in.poses, nextPose, config.frames, config.normals, in.callbacks);
+        outcome = deformFrames(backend, in.poses, nextPose, config.frames, config, in.callbacks);
         const std::chrono::duration<double, std::milli> elapsed = Clock::now() - start;
         msPerRun.push_back(elapsed.count() / config.frames);
     }
@@ -128,8 +123,9 @@ bool timeBackend(SkinningBackend& backend, const CaseInputs& in, BenchResult& re
     if (stats.median > 0)
         result.verticesPerSecond = static_cast<double>(result.vertices) / (stats.median / 1000.0);
     const std::size_t bytes = backend.bytesPerVertex(config.normals);
-    if (bytes > 0 && in.machine.copyBytesPerSecond > 0) {
-        result.boundVerticesPerSecond = in.machine.copyBytesPerSecond / static_cast<double>(bytes);
+    result.copyBytesPerSecond = in.machine.copyBytesPerSecondFor(result.threads);
+    if (bytes > 0 && result.copyBytesPerSecond > 0) {
+        result.boundVerticesPerSecond = result.copyBytesPerSecond / static_cast<double>(bytes);
         result.ratioToBound = result.verticesPerSecond / result.boundVerticesPerSecond;
     }
     return true;
@@ -142,6 +138,7 @@ std::optional<BenchResult> runCase(const std::string& name, const CaseInputs& in
     result.vertices = static_cast<std::size_t>(in.character.mesh.vertexCount());
     result.threads = in.config.threads;
     result.normals = in.config.normals;
+    result.normalLength = in.config.normalLength;
     result.runs = in.config.runs;
     result.frames = in.config.frames;
     if (const BackendInfo* info = in.registry.find(name)) result.device = info->device;
@@ -203,7 +200,9 @@ Character replicateCharacter(const Character& character, std::size_t vertexCount
     raw.faceIndices.reserve(copies * mesh.faceIndices().size());
     for (std::size_t start = 0; start < vertexCount; start += n) {
         const std::size_t kept = std::min(n, vertexCount - start);
-        const auto keptOf = [kept](auto span, std::size_t per) { return span.subspan(0, kept * per); };
+        const auto keptOf = [kept](auto span, std::size_t per) {
+            return span.subspan(0, kept * per);
+        };
         const std::span<const glm::vec3> positions = keptOf(mesh.positions(), 1);
         const std::span<const glm::vec2> uvs = keptOf(mesh.uvs(), 1);
         const std::span<const Influence> influences = keptOf(mesh.influences(), k);
@@ -213,15 +212,8 @@ Character replicateCharacter(const Character& character, std::size_t vertexCount
         appendFaces(mesh, static_cast<std::uint32_t>(start), kept, raw);
     }
 
-    Skeleton skeleton = copySkeleton(character.skeleton);
-    Report report;
-    std::optional<SkinnedMesh> built = buildMesh(std::move(raw), skeleton.jointCount(), report, character.name);
-    SKIN_ASSERT(built, "core::replicateCharacter(): the copied mesh does not rebuild");
-    std::optional<Character> result = buildCharacter(character.name, std::move(skeleton), std::move(*built),
-                                                     character.bindPose, report);
-    SKIN_ASSERT(result, "core::replicateCharacter(): the copied character does not rebuild");
-    result->bindPoseSource = character.bindPoseSource;
-    return std::move(*result);
+    return withRebuiltMesh(character, std::move(raw),
+                           "core::replicateCharacter(): the copy does not rebuild");
 }
 
 std::vector<Pose> benchPoses(const Character& character, const Animation* clip, int count) {
@@ -247,28 +239,66 @@ BenchStats summariseRuns(std::vector<double> ms) {
     return stats;
 }
 
-double measureCopyBandwidth() {
+double BenchMachine::copyBytesPerSecondFor(int threads) const {
+    for (const CopyBandwidth& b : copyBandwidths)
+        if (b.threads == threads) return b.bytesPerSecond;
+    return threads == 1 ? copyBytesPerSecond : 0.0;
+}
+
+double measureCopyBandwidth(int threads) {
+    SKIN_ASSERT(threads >= 1, "core::measureCopyBandwidth(): threads must be >= 1");
     // 256 MiB each way: far beyond any last-level cache, so the copy runs from DRAM.
     constexpr std::size_t kBytes = std::size_t(256) << 20;
     constexpr int kCopies = 5;
     const std::unique_ptr<char[]> source(new char[kBytes]);
     const std::unique_ptr<char[]> target(new char[kBytes]);
-    // Touch both first so page faults are not timed.
-    std::memset(source.get(), 0x5a, kBytes);
-    std::memset(target.get(), 0, kBytes);
+    const std::size_t slice = kBytes / static_cast<std::size_t>(threads);
+    // Every worker touches its own slices first (page faults untimed, and on NUMA machines
+    // the pages land near the thread that copies them), then copies once per round between
+    // two barriers. Each worker times its own copy; a round lasts from the first start to the
+    // last end. (Timing from the main thread overstated the bandwidth: with more threads
+    // than cores it could be scheduled late, after the copies had begun.)
+    std::barrier sync(threads + 1);
+    std::vector<Clock::time_point> starts(static_cast<std::size_t>(threads));
+    std::vector<Clock::time_point> ends(static_cast<std::size_t>(threads));
+    std::vector<std::jthread> workers;
+    for (int t = 0; t < threads; ++t) {
+        workers.emplace_back([&, t] {
+            const std::size_t begin = static_cast<std::size_t>(t) * slice;
+            const std::size_t size = t + 1 == threads ? kBytes - begin : slice;
+            std::memset(source.get() + begin, 0x5a, size);
+            std::memset(target.get() + begin, 0, size);
+            for (int i = 0; i < kCopies; ++i) {
+                sync.arrive_and_wait();  // start
+                starts[static_cast<std::size_t>(t)] = Clock::now();
+                std::memcpy(target.get() + begin, source.get() + begin, size);
+                ends[static_cast<std::size_t>(t)] = Clock::now();
+                sync.arrive_and_wait();  // done
+            }
+        });
+    }
     double best = 0;
     volatile char sink = 0;
     for (int i = 0; i < kCopies; ++i) {
-        const Clock::time_point start = Clock::now();
-        std::memcpy(target.get(), source.get(), kBytes);
-        const std::chrono::duration<double> elapsed = Clock::now() - start;
+        sync.arrive_and_wait();
+        sync.arrive_and_wait();
+        const std::chrono::duration<double> elapsed =
+            *std::max_element(ends.begin(), ends.end()) -
+            *std::min_element(starts.begin(), starts.end());
         sink = sink + target[static_cast<std::size_t>(i) * 4099];  // keeps the copy observable
         if (elapsed.count() > 0) best = std::max(best, 2.0 * kBytes / elapsed.count());
     }
     return best;
 }
 
-BenchMachine describeMachine(bool measureBandwidth) {
+std::string readLoadAverage() {
+    std::ifstream file("/proc/loadavg");
+    std::string one, five, fifteen;
+    if (!(file >> one >> five >> fifteen)) return {};
+    return one + " " + five + " " + fifteen;
+}
+
+BenchMachine describeMachine(bool measureBandwidth, const std::vector<int>& bandwidthThreads) {
     BenchMachine machine;
     machine.cpuModel = "unknown";
     std::ifstream cpuinfo("/proc/cpuinfo");
@@ -280,33 +310,50 @@ BenchMachine describeMachine(bool measureBandwidth) {
         break;
     }
     machine.hardwareThreads = std::max(1u, std::thread::hardware_concurrency());
-    if (measureBandwidth) machine.copyBytesPerSecond = measureCopyBandwidth();
+    machine.simdTarget = simd::dispatchedTargetName();
+    machine.simdForced = !simd::forcedKernelTarget().empty();
+    machine.loadAverageStart = readLoadAverage();
+    if (!measureBandwidth) return machine;
+    std::vector<int> counts{1};
+    for (const int t : bandwidthThreads) counts.push_back(t == 0 ? machine.hardwareThreads : t);
+    std::sort(counts.begin(), counts.end());
+    counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
+    for (const int t : counts)
+        if (t >= 1) machine.copyBandwidths.push_back({t, measureCopyBandwidth(t)});
+    machine.copyBytesPerSecond = machine.copyBandwidths.front().bytesPerSecond;
     return machine;
 }
 
 std::vector<BenchResult> runBenchmark(const BenchConfig& config, const Character& character,
                                       const Animation* clip, const BackendRegistry& registry,
-                                      const BenchMachine& machine, const BenchCallbacks& callbacks) {
-    SKIN_ASSERT(config.frames >= 1 && config.runs >= 1 && config.warmupFrames >= 0 && config.poseCount >= 1,
-                "core::runBenchmark(): frames, runs and poseCount must be >= 1, warmupFrames >= 0");
+                                      const BenchMachine& machine,
+                                      const BenchCallbacks& callbacks) {
+    SKIN_ASSERT(
+        config.frames >= 1 && config.runs >= 1 && config.warmupFrames >= 0 && config.poseCount >= 1,
+        "core::runBenchmark(): frames, runs and poseCount must be >= 1, warmupFrames >= 0");
     const std::vector<std::string> order = backendOrder(config, registry);
     const std::vector<Pose> poses = benchPoses(character, clip, config.poseCount);
     const int total = static_cast<int>(order.size() * config.vertexCounts.size());
     std::vector<BenchResult> results;
     for (const std::size_t count : config.vertexCounts) {
         if (isCancelled(callbacks)) return results;
-        const bool asLoaded = count == 0 || count == static_cast<std::size_t>(character.mesh.vertexCount());
+        const bool asLoaded =
+            count == 0 || count == static_cast<std::size_t>(character.mesh.vertexCount());
         std::optional<Character> replicated;
         if (!asLoaded) replicated = replicateCharacter(character, count);
-        const CaseInputs in{config, asLoaded ? character : *replicated, poses, registry, machine, callbacks};
+        const CaseInputs in{config,   asLoaded ? character : *replicated, poses, registry, machine,
+                            callbacks};
         double baselineRate = 0;  // this size's baseline vertices per second, once measured
         for (const std::string& name : order) {
             std::optional<BenchResult> result = runCase(name, in);
             if (!result) return results;
-            if (name == kBaselineBackend && result->error.empty()) baselineRate = result->verticesPerSecond;
-            if (baselineRate > 0) result->ratioToBaseline = result->verticesPerSecond / baselineRate;
+            if (name == kBaselineBackend && result->error.empty())
+                baselineRate = result->verticesPerSecond;
+            if (baselineRate > 0)
+                result->ratioToBaseline = result->verticesPerSecond / baselineRate;
             results.push_back(std::move(*result));
-            if (callbacks.progress) callbacks.progress(static_cast<int>(results.size()), total, results.back());
+            if (callbacks.progress)
+                callbacks.progress(static_cast<int>(results.size()), total, results.back());
         }
     }
     return results;
@@ -336,20 +383,44 @@ std::vector<BenchConfig> benchPasses(const BenchConfig& base, const std::vector<
     return passes;
 }
 
-std::string benchResultsToCsv(const BenchMachine& machine, const std::vector<BenchResult>& results) {
+std::string benchResultsToCsv(const BenchMachine& machine,
+                              const std::vector<BenchResult>& results) {
     std::string csv =
         "backend,device,simd_target,vertices,threads,normals,runs,frames,ms_per_frame_median,"
         "ms_per_frame_min,ms_per_frame_max,vertices_per_second,ratio_to_baseline,"
         "bound_vertices_per_second,ratio_to_bound,error,cpu_model,hardware_threads,"
-        "copy_bytes_per_second\n";
+        "copy_bytes_per_second,normal_length,copy_bandwidths,simd_in_force,load_average_start,"
+        "load_average_end\n";
+    std::string bandwidths;  // "1=3.85e+10;2=5.1e+10"
+    for (const CopyBandwidth& b : machine.copyBandwidths)
+        bandwidths += (bandwidths.empty() ? "" : ";") + std::to_string(b.threads) + "=" +
+                      numberText(b.bytesPerSecond);
+    const std::string simd = machine.simdTarget + (machine.simdForced ? " (forced)" : "");
     for (const BenchResult& r : results) {
-        const std::string fields[] = {
-            csvField(r.backend), toString(r.device), csvField(r.simdTarget), std::to_string(r.vertices),
-            std::to_string(r.threads), r.normals ? "1" : "0", std::to_string(r.runs), std::to_string(r.frames),
-            numberText(r.msPerFrame), numberText(r.msPerFrameMin), numberText(r.msPerFrameMax),
-            numberText(r.verticesPerSecond), numberText(r.ratioToBaseline), numberText(r.boundVerticesPerSecond),
-            numberText(r.ratioToBound), csvField(r.error), csvField(machine.cpuModel),
-            std::to_string(machine.hardwareThreads), numberText(machine.copyBytesPerSecond)};
+        const std::string fields[] = {csvField(r.backend),
+                                      toString(r.device),
+                                      csvField(r.simdTarget),
+                                      std::to_string(r.vertices),
+                                      std::to_string(r.threads),
+                                      r.normals ? "1" : "0",
+                                      std::to_string(r.runs),
+                                      std::to_string(r.frames),
+                                      numberText(r.msPerFrame),
+                                      numberText(r.msPerFrameMin),
+                                      numberText(r.msPerFrameMax),
+                                      numberText(r.verticesPerSecond),
+                                      numberText(r.ratioToBaseline),
+                                      numberText(r.boundVerticesPerSecond),
+                                      numberText(r.ratioToBound),
+                                      csvField(r.error),
+                                      csvField(machine.cpuModel),
+                                      std::to_string(machine.hardwareThreads),
+                                      numberText(r.copyBytesPerSecond),
+                                      toString(r.normalLength),
+                                      bandwidths,
+                                      csvField(simd),
+                                      machine.loadAverageStart,
+                                      machine.loadAverageEnd};
         for (std::size_t i = 0; i < std::size(fields); ++i) csv += (i ? "," : "") + fields[i];
         csv += '\n';
     }

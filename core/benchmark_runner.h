@@ -10,7 +10,8 @@
 // Reported: the median over runs of ms per frame, its spread (fastest and slowest run),
 // vertices per second from the median, the ratio to the in-run baseline backend
 // (kBaselineBackend, measured in the same run at the same size and thread count) and the
-// ratio to the memory-bandwidth bound (backend bytesPerVertex() / measured copy bandwidth).
+// ratio to the memory-bandwidth bound (copy bandwidth measured with the case's thread count
+// / backend bytesPerVertex()).
 //
 // GPU backends need a current OpenGL context on the calling thread (the caller's job).
 
@@ -30,40 +31,60 @@ namespace core {
 inline constexpr const char* kBaselineBackend = "cpu-lbs-glm-scalar";
 
 struct BenchConfig {
-    std::vector<std::string> backends;        // registry names, in the order to run
-    std::vector<std::size_t> vertexCounts;    // 0 = the character as loaded
-    int threads = 1;                          // SkinningBackend::setThreadCount()
-    bool normals = true;                      // deform normals too
+    std::vector<std::string> backends;      // registry names, in the order to run
+    std::vector<std::size_t> vertexCounts;  // 0 = the character as loaded
+    int threads = 1;                        // SkinningBackend::setThreadCount()
+    bool normals = true;                    // deform normals too
+    // Length of the normals: Unnormalised is what a renderer draws (deformInPlace()'s
+    // default), Unit what export and picking need.
+    NormalLength normalLength = NormalLength::Unnormalised;
     int warmupFrames = 10;
-    int frames = 50;                          // frames per timed run
-    int runs = 7;                             // timed runs; the median is reported
-    int poseCount = 32;                       // size of the pose cycle
-    bool includeBaseline = true;              // run kBaselineBackend first when not listed
+    int frames = 50;              // frames per timed run
+    int runs = 7;                 // timed runs; the median is reported
+    int poseCount = 32;           // size of the pose cycle
+    bool includeBaseline = true;  // run kBaselineBackend first when not listed
 };
 
 struct BenchResult {
     std::string backend;
     SkinningDevice device = SkinningDevice::Cpu;
-    std::string simdTarget;                   // SkinningBackend::simdTarget()
+    std::string simdTarget;  // SkinningBackend::simdTarget()
     std::size_t vertices = 0;
-    int threads = 1;                          // SkinningBackend::threadCount() as run
+    int threads = 1;  // SkinningBackend::threadCount() as run
     bool normals = true;
+    NormalLength normalLength = NormalLength::Unnormalised;
     int runs = 0;
     int frames = 0;
-    double msPerFrame = 0;                    // median over runs
-    double msPerFrameMin = 0;                 // fastest run
-    double msPerFrameMax = 0;                 // slowest run
-    double verticesPerSecond = 0;             // vertices / median seconds per frame
-    double ratioToBaseline = 0;               // verticesPerSecond / baseline's; 0 if none
-    double boundVerticesPerSecond = 0;        // copy bandwidth / bytesPerVertex; 0 if n/a
-    double ratioToBound = 0;                  // verticesPerSecond / bound; 0 if n/a
-    std::string error;                        // non-empty: this case failed (others ran)
+    double msPerFrame = 0;              // median over runs
+    double msPerFrameMin = 0;           // fastest run
+    double msPerFrameMax = 0;           // slowest run
+    double verticesPerSecond = 0;       // vertices / median seconds per frame
+    double ratioToBaseline = 0;         // verticesPerSecond / baseline's; 0 if none
+    double copyBytesPerSecond = 0;      // the bound's bandwidth (machine, `threads`)
+    double boundVerticesPerSecond = 0;  // copy bandwidth / bytesPerVertex; 0 if n/a
+    double ratioToBound = 0;            // verticesPerSecond / bound; 0 if n/a
+    std::string error;                  // non-empty: this case failed (others ran)
+};
+
+// Memory copy bandwidth measured with `threads` threads copying at once.
+struct CopyBandwidth {
+    int threads = 1;
+    double bytesPerSecond = 0;  // bytes read + written per second, all threads
 };
 
 struct BenchMachine {
-    std::string cpuModel;                     // /proc/cpuinfo "model name", or "unknown"
+    std::string cpuModel;  // /proc/cpuinfo "model name", or "unknown"
     int hardwareThreads = 1;
-    double copyBytesPerSecond = 0;            // bytes read + written per second by memcpy
+    double copyBytesPerSecond = 0;  // 1 thread: bytes read + written per second by memcpy
+    std::vector<CopyBandwidth> copyBandwidths;  // per thread count measured, ascending
+    std::string simdTarget;                     // the kernels' SIMD target when described
+    bool simdForced = false;                    // forced (simd/kernel_target.h), not the best
+    std::string loadAverageStart;               // readLoadAverage() when described
+    std::string loadAverageEnd;                 // readLoadAverage() after the run (the caller's)
+
+    // The bandwidth measured with `threads` threads: its copyBandwidths entry, else
+    // copyBytesPerSecond for 1 thread, else 0 (no bound for that count).
+    double copyBytesPerSecondFor(int threads) const;
 };
 
 // Progress: (cases done, cases total, result of the case just done), after every case,
@@ -97,11 +118,19 @@ struct BenchStats {
 };
 BenchStats summariseRuns(std::vector<double> msPerFrameOfEachRun);
 
-// Measures memcpy bandwidth over a buffer well beyond the caches (best of a few copies).
-double measureCopyBandwidth();
-// CPU model and hardware threads, and measureCopyBandwidth() unless `measureBandwidth` is
-// false (copyBytesPerSecond left 0: the caller knows it, or needs no bound).
-BenchMachine describeMachine(bool measureBandwidth = true);
+// Measures memcpy bandwidth over a buffer well beyond the caches with `threads` (>= 1)
+// threads, each copying its own slice, all at once (best of a few copies): bytes read +
+// written per second by all of them together.
+double measureCopyBandwidth(int threads = 1);
+// The first three fields of /proc/loadavg (load over 1, 5 and 15 minutes), "" where
+// unreadable: timing figures are read against it.
+std::string readLoadAverage();
+// CPU model, hardware threads, the SIMD target in force, readLoadAverage(), and
+// measureCopyBandwidth() for each of `bandwidthThreads` (0 = hardwareThreads; 1 is always
+// measured, duplicates once) unless `measureBandwidth` is false (bandwidths left 0: the
+// caller knows them, or needs no bound).
+BenchMachine describeMachine(bool measureBandwidth = true,
+                             const std::vector<int>& bandwidthThreads = {1, 2});
 
 // Runs every case of `config` on `character` with backends from `registry`: for each vertex
 // count (outer loop, the character replicated once per count), each backend in order, with
@@ -122,7 +151,9 @@ std::vector<BenchResult> runBenchmark(const BenchConfig& config, const Character
 std::vector<BenchConfig> benchPasses(const BenchConfig& base, const std::vector<int>& threadCounts,
                                      const BackendRegistry& registry);
 
-// CSV with a header row, one row per result (the CLI's --csv and the dock's export).
+// CSV with a header row, one row per result (the CLI's --csv and the dock's export). Each
+// row's copy_bytes_per_second is its bound's bandwidth; copy_bandwidths lists every one
+// measured ("1=3.85e+10;2=5.1e+10", threads=bytes per second).
 std::string benchResultsToCsv(const BenchMachine& machine, const std::vector<BenchResult>& results);
 
 }  // namespace core

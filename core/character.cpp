@@ -3,6 +3,7 @@
 #include <system_error>
 
 #include "core/animation.h"
+#include "core/assert.h"
 #include "core/bind_pose_fit.h"
 #include "core/internal/utf8.h"
 #include "core/io/basemesh_io.h"
@@ -89,6 +90,24 @@ bool checkAnimationFits(const Character& character, const Animation& animation,
             " (no .skeleton beside the mesh: its joint count comes from the largest joint index)";
     report.error(file, 0, message);
     return false;
+}
+
+Character withRebuiltMesh(const Character& character, RawMesh mesh, const char* what) {
+    Report report;
+    std::optional<Skeleton> skeleton;
+    if (character.skeleton.isFlat())
+        skeleton = flatSkeleton(character.skeleton.jointCount());
+    else
+        skeleton = buildSkeleton(character.skeleton.toRaw(), report);
+    SKIN_ASSERT(skeleton, what);
+    const int joints = skeleton->jointCount();
+    std::optional<SkinnedMesh> built = buildMesh(std::move(mesh), joints, report, character.name);
+    SKIN_ASSERT(built, what);
+    std::optional<Character> result = buildCharacter(character.name, std::move(*skeleton),
+                                                     std::move(*built), character.bindPose, report);
+    SKIN_ASSERT(result, what);
+    result->bindPoseSource = character.bindPoseSource;
+    return std::move(*result);
 }
 
 }  // namespace core

@@ -32,6 +32,13 @@ struct Character {
 std::optional<Character> buildCharacter(std::string name, Skeleton skeleton, SkinnedMesh mesh,
                                         std::optional<Pose> bindPose, Report& report);
 
+// `character` with its mesh replaced by `mesh`, through buildMesh() and buildCharacter() (so
+// validated); an independent copy of the skeleton, the bind pose, name and bind-pose source
+// kept. For meshes derived from the character's own (benchmark copies, synthetic
+// influences): one that does not build is a programmer error (asserted), `what` naming the
+// caller in the message.
+Character withRebuiltMesh(const Character& character, RawMesh mesh, const char* what);
+
 // Loads `meshPath` (.basemesh) with the skeleton beside it (same directory and stem,
 // extension .skeleton) when there is one; without it the joints are flat and named by
 // index. nullopt with errors in `report` on any problem in either file.

@@ -11,6 +11,10 @@ const char* toString(SkinningDevice device) {
     return device == SkinningDevice::Cpu ? "cpu" : "gpu";
 }
 
+const char* toString(NormalLength length) {
+    return length == NormalLength::Unit ? "unit" : "unnormalised";
+}
+
 void BackendRegistry::add(BackendInfo info, Factory factory) {
     SKIN_ASSERT(!info.name.empty() && factory, "core::BackendRegistry::add(): empty backend");
     SKIN_ASSERT(info.module, "core::BackendRegistry::add(): backend without a method module");
@@ -39,9 +43,9 @@ std::unique_ptr<SkinningBackend> BackendRegistry::create(std::string_view name) 
 
 void registerCpuBackends(BackendRegistry& registry) {
     registry.add(kRigidBackendInfo, makeCpuRigidBackend);
-    registry.add(kSeedBackendInfo, makeCpuLbsSeedBackend);
+    registry.add(kSeedBackendInfo, [] { return makeCpuLbsSeedBackend(); });
     registry.add(kSeedScalarBackendInfo, makeCpuLbsSeedScalarBackend);
-    registry.add(kPaletteBackendInfo, makeCpuLbsPaletteBackend);
+    registry.add(kPaletteBackendInfo, [] { return makeCpuLbsPaletteBackend(); });
     registry.add(kGlmScalarBackendInfo, makeCpuLbsGlmScalarBackend);
     registry.add(kDqsBackendInfo, makeCpuDqsBackend);
 }

@@ -32,9 +32,17 @@ enum class SkinningDevice { Cpu, Gpu };
 
 const char* toString(SkinningDevice device);
 
+// What length deformed normals must have (SkinningBackend::skin(), deformInPlace()).
+enum class NormalLength {
+    Unit,          // renormalised: export, picking, tests
+    Unnormalised,  // the blend's own length (never renormalised): drawing, whose shader normalises
+};
+
+const char* toString(NormalLength length);
+
 struct BackendInfo {
-    std::string name;         // stable identifier used on command lines, e.g. "cpu-lbs-seed"
-    std::string label;        // for menus, e.g. "CPU linear blend (seed formula)"
+    std::string name;   // stable identifier used on command lines, e.g. "cpu-lbs-seed"
+    std::string label;  // for menus, e.g. "CPU linear blend (seed formula)"
     const MethodModule* module = nullptr;  // the method it computes (never null once registered)
     SkinningDevice device = SkinningDevice::Cpu;
     std::string description;  // one sentence for tooltips and `skinspect-cli backends`
@@ -52,19 +60,29 @@ public:
     virtual bool prepare(const Character& character, Report& report) = 0;
 
     // Deforms the prepared character for `pose` (the character's joint count).
-    // positions: vertexCount entries. normals: vertexCount entries (unit length), or empty
-    // to skip them. Returns false, writing nothing, when not prepared or a size is wrong.
-    // Allocates nothing.
+    // positions: vertexCount entries. normals: vertexCount entries, or empty to skip them;
+    // NormalLength::Unit gives unit normals (what export, picking and tests read),
+    // NormalLength::Unnormalised the blend's own length (what a renderer whose shader
+    // normalises needs; backends that cannot save the work give unit normals there too).
+    // Returns false, writing nothing, when not prepared or a size is wrong. Allocates nothing.
     virtual bool skin(const Pose& pose, std::span<glm::vec3> positions,
-                      std::span<glm::vec3> normals) = 0;
+                      std::span<glm::vec3> normals, NormalLength length) = 0;
+    // skin() with unit normals.
+    bool skin(const Pose& pose, std::span<glm::vec3> positions, std::span<glm::vec3> normals) {
+        return skin(pose, positions, normals, NormalLength::Unit);
+    }
 
     // Deforms the prepared character for `pose` into the backend's own storage, without
     // copying the result out: what a renderer draws from and what benchmarks time. GPU
     // backends run their skinning pass into their output buffer and wait for the GPU to
     // finish (glFinish); CPU backends skin into internal buffers sized at prepare().
-    // withNormals=false deforms positions only where the backend can. False when not
-    // prepared or the pose has the wrong joint count. Allocates nothing.
-    virtual bool deformInPlace(const Pose& pose, bool withNormals) = 0;
+    // withNormals=false deforms positions only where the backend can; `length` as skin().
+    // False when not prepared or the pose has the wrong joint count. Allocates nothing.
+    virtual bool deformInPlace(const Pose& pose, bool withNormals, NormalLength length) = 0;
+    // deformInPlace() as a renderer draws: normals not renormalised.
+    bool deformInPlace(const Pose& pose, bool withNormals) {
+        return deformInPlace(pose, withNormals, NormalLength::Unnormalised);
+    }
 
     // Worker threads skin() / deformInPlace() may use: 1 = the calling thread only,
     // 0 = every hardware thread. Single-threaded backends ignore it (threadCount() == 1).

@@ -26,7 +26,7 @@ bool GpuSkinningBackend::prepareForDrawing(const core::Character& character, QSt
 }
 
 bool GpuSkinningBackend::skin(const core::Pose& pose, std::span<glm::vec3> positions,
-                              std::span<glm::vec3> normals) {
+                              std::span<glm::vec3> normals, core::NormalLength) {
     const size_t n = static_cast<size_t>(m_vertexCount);
     if (!m_readbackReady || positions.size() != n || (!normals.empty() && normals.size() != n))
         return false;
@@ -47,7 +47,8 @@ bool GpuSkinningBackend::skin(const core::Pose& pose, std::span<glm::vec3> posit
     return ok;
 }
 
-bool GpuSkinningBackend::deformInPlace(const core::Pose& pose, bool withNormals) {
+bool GpuSkinningBackend::deformInPlace(const core::Pose& pose, bool withNormals,
+                                       core::NormalLength) {
     if (!m_readbackReady || !contextUsable() || !m_deformer.update(pose)) return false;
     if (m_row.stage == GpuStage::Compute) {
         if (!m_deformer.dispatch(m_output, withNormals, GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT))

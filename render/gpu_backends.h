@@ -39,9 +39,13 @@ public:
     std::string simdTarget() const override { return ""; }
 
     bool prepare(const core::Character& character, core::Report& report) override;
-    bool skin(const core::Pose& pose, std::span<glm::vec3> positions,
-              std::span<glm::vec3> normals) override;
-    bool deformInPlace(const core::Pose& pose, bool withNormals) override;
+    using core::SkinningBackend::deformInPlace;
+    using core::SkinningBackend::skin;
+    // GPU normals come out of the shader unit length whatever `length` asks.
+    bool skin(const core::Pose& pose, std::span<glm::vec3> positions, std::span<glm::vec3> normals,
+              core::NormalLength length) override;
+    bool deformInPlace(const core::Pose& pose, bool withNormals,
+                       core::NormalLength length) override;
 
     // Prepares only the deformer (no read-back objects): what a renderer that draws this
     // backend from its own mesh buffers needs. False with *error as prepare().

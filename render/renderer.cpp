@@ -183,7 +183,7 @@ bool Renderer::skinFrame(const core::Pose& pose) {
     QElapsedTimer t;
     t.start();
     if (!m_gpuBackend) {
-        if (!m_backend->skin(pose, m_positions, m_normals)) {
+        if (!m_backend->skin(pose, m_positions, m_normals, core::NormalLength::Unnormalised)) {
             m_error = QStringLiteral("backend %1 failed to skin")
                           .arg(QString::fromStdString(backendName()));
             return false;

@@ -31,7 +31,7 @@ uniform mat4 u_viewProj;
 uniform int u_joint;  // MODE_WEIGHTS: the joint whose weights are shown
 
 out vec3 tf_position;  // world position (also captured by transform feedback)
-out vec3 tf_normal;    // world normal, unit length (captured too)
+out vec3 tf_normal;    // world normal (captured too); unit from the GPU paths, any length from a CPU backend (the fragment shader normalises)
 out vec2 v_uv;
 out float v_weight;    // MODE_WEIGHTS
 out vec3 v_color;      // MODE_DOMINANT / MODE_INFLUENCES: per-vertex colour

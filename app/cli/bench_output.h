@@ -25,6 +25,7 @@ struct BenchReport {
     const core::Animation* clip = nullptr;       // the pose cycle's clip; null: bind pose
     core::BenchConfig config;                    // as run; its threads field is unused
     std::vector<int> threadCounts;               // one pass of config per entry
+    int influences = 0;                          // --influences K (synthetic); 0: as loaded
     bool baselineAvailable = false;              // core::kBaselineBackend is registered
     std::string glDescription;                   // context the GPU backends ran in, or empty
     std::vector<SkippedBackend> skipped;

@@ -1,9 +1,11 @@
 // skinspect-cli bench [--mesh M] [--anim FILE] [--clip NAME|INDEX] [--vertices N,...]
 //                     [--backends A,B,...] [--frames F] [--runs R] [--warmup W]
-//                     [--threads T,...] [--bandwidth GBPS] [--positions-only] [--json | --csv]
+//                     [--threads T,...] [--bandwidth GBPS] [--positions-only] [--unit-normals]
+//                     [--simd TARGET] [--influences K] [--json | --csv]
 // Times the skinning backends with core::runBenchmark() (the figures the app's Benchmark
 // dock shows) on the character replicated to each vertex count, and prints the machine
-// (CPU, hardware threads, memcpy bandwidth) and one row per (backend, size, threads).
+// (CPU, hardware threads, SIMD target, memcpy bandwidth per thread count, load average at
+// the start and the end) and one row per (backend, size, threads).
 // Progress goes to stderr, one line per case. Exit 0, 1 when a case failed, 2 on bad
 // arguments or files.
 
@@ -20,6 +22,8 @@
 #include "app/cli/options.h"
 #include "app/cli/scene_loading.h"
 #include "core/benchmark_runner.h"
+#include "core/influence_spread.h"
+#include "core/simd/kernel_target.h"
 #include "core/skinning_backend.h"
 #if SKIN_HAVE_RENDER
 #include "app/cli/gl_session.h"
@@ -33,11 +37,17 @@ namespace {
 constexpr const char* kUsage =
     "usage: skinspect-cli bench [--mesh M] [--anim FILE] [--clip NAME|INDEX] [--vertices N,...]\n"
     "       [--backends A,B,...] [--frames F] [--runs R] [--warmup W] [--threads T,...]\n"
-    "       [--bandwidth GBPS] [--positions-only] [--allow-partial] [--json | --csv]\n"
+    "       [--bandwidth GBPS] [--positions-only] [--unit-normals] [--simd TARGET]\n"
+    "       [--influences K] [--allow-partial] [--json | --csv]\n"
     "  N: a count with an optional k or M suffix (10k, 1.5M), or 'mesh' for the character as\n"
     "     loaded (default: mesh,10k,100k,1M,4M). T: threads, 0 = every hardware thread.\n"
-    "  GBPS: memory copy bandwidth (GB/s, read + written) for the bound, instead of measuring "
-    "it.\n";
+    "  GBPS: memory copy bandwidth (GB/s, read + written) for the bound, for every thread\n"
+    "     count, instead of measuring it.\n"
+    "  --unit-normals: renormalised normals (default: unnormalised, as a renderer draws).\n"
+    "  TARGET: the SIMD target the kernels run (AVX3, AVX2, SSE4, SSSE3, SCALAR, as this CPU\n"
+    "     supports; default: SKINSPECT_SIMD, else the best).\n"
+    "  K: 1..8, every vertex gets exactly K non-zero influences (synthetic: its largest ones,\n"
+    "     then the nearest joints with small weights).\n";
 
 int fail(const std::string& message) {
     std::fprintf(stderr, "skinspect-cli bench: %s\n", message.c_str());
@@ -116,6 +126,7 @@ struct BenchRequest {
     core::BenchConfig config;  // everything but threads (one run per entry below)
     std::vector<int> threadCounts{1};
     double copyBytesPerSecond = 0;  // --bandwidth; 0: measure it
+    int influences = 0;             // --influences; 0: as loaded
     bool backendsGiven = false;     // --backends: GPU ones must run, not be skipped
     BenchFormat format = BenchFormat::Table;
 };
@@ -127,6 +138,8 @@ std::string parseRequest(const Options& o, BenchRequest& request) {
                      : o.has("csv") ? BenchFormat::Csv
                                     : BenchFormat::Table;
     c.normals = !o.has("positions-only");
+    c.normalLength =
+        o.has("unit-normals") ? core::NormalLength::Unit : core::NormalLength::Unnormalised;
     c.vertexCounts = {0, 10'000, 100'000, 1'000'000, 4'000'000};
     if (const auto text = o.value("vertices")) {
         c.vertexCounts.clear();
@@ -159,6 +172,13 @@ std::string parseRequest(const Options& o, BenchRequest& request) {
     if (error.empty()) error = intOption(o, "frames", 1, c.frames);
     if (error.empty()) error = intOption(o, "runs", 1, c.runs);
     if (error.empty()) error = intOption(o, "warmup", 0, c.warmupFrames);
+    if (error.empty()) error = intOption(o, "influences", 1, request.influences);
+    if (error.empty() && request.influences > core::kMaxSyntheticInfluences)
+        error = "--influences: expected 1.." + std::to_string(core::kMaxSyntheticInfluences) +
+                ", got '" + *o.value("influences") + "'";
+    if (const auto simd = o.value("simd");
+        error.empty() && simd && !core::simd::forceKernelTarget(*simd, &error))
+        error = "--simd: " + error;
     return error;
 }
 
@@ -201,6 +221,33 @@ std::string loadInputs(const Options& options, std::optional<LoadedCharacter>& l
     return {};
 }
 
+// --influences K: the loaded character with exactly K non-zero influences per vertex.
+std::string spreadInfluences(int influences, LoadedCharacter& loaded) {
+    if (influences == 0) return {};
+    const int joints = loaded.character.skeleton.jointCount();
+    if (influences > joints)
+        return "--influences " + std::to_string(influences) + ": the character has only " +
+               std::to_string(joints) + " joints";
+    loaded.character = core::withInfluenceCount(loaded.character, influences);
+    return {};
+}
+
+// The machine, with the copy bandwidth for every thread count the passes use (as given by
+// --bandwidth, or measured).
+core::BenchMachine measureMachine(const BenchRequest& request) {
+    const bool measure = request.copyBytesPerSecond == 0;
+    if (measure) std::fprintf(stderr, "bench: measuring memory copy bandwidth...\n");
+    core::BenchMachine machine = core::describeMachine(measure, request.threadCounts);
+    if (measure) return machine;
+    std::vector<int> counts{1};
+    for (const int t : request.threadCounts) counts.push_back(t == 0 ? machine.hardwareThreads : t);
+    std::sort(counts.begin(), counts.end());
+    counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
+    for (const int t : counts) machine.copyBandwidths.push_back({t, request.copyBytesPerSecond});
+    machine.copyBytesPerSecond = request.copyBytesPerSecond;
+    return machine;
+}
+
 // Runs the benchmark once per thread count into report.results, one progress line per
 // case on stderr.
 void runAllCases(core::BenchConfig config, const std::vector<int>& threadCounts,
@@ -235,10 +282,11 @@ void runAllCases(core::BenchConfig config, const std::vector<int>& threadCounts,
 }  // namespace
 
 int runBench(const std::vector<std::string>& args) {
-    const Options o = parseOptions(args,
-                                   {"mesh", "anim", "clip", "vertices", "backends", "frames",
-                                    "runs", "warmup", "threads", "bandwidth"},
-                                   {"positions-only", "json", "csv", "allow-partial"});
+    const Options o =
+        parseOptions(args,
+                     {"mesh", "anim", "clip", "vertices", "backends", "frames", "runs", "warmup",
+                      "threads", "bandwidth", "simd", "influences"},
+                     {"positions-only", "unit-normals", "json", "csv", "allow-partial"});
     if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
     if (!o.positional.empty())
         return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
@@ -250,6 +298,8 @@ int runBench(const std::vector<std::string>& args) {
     const core::Animation* clip = nullptr;
     if (const std::string error = loadInputs(o, loaded, clipStorage, clip); !error.empty())
         return fail(error);
+    if (const std::string error = spreadInfluences(request.influences, *loaded); !error.empty())
+        return fail(error);
 
     const core::BackendRegistry& registry = backendRegistry();
     if (const std::string error = chooseBackends(registry, request); !error.empty())
@@ -259,6 +309,7 @@ int runBench(const std::vector<std::string>& args) {
     report.character = &loaded->character;
     report.clip = clip;
     report.threadCounts = request.threadCounts;
+    report.influences = request.influences;
     report.baselineAvailable = registry.find(core::kBaselineBackend) != nullptr;
 #if SKIN_HAVE_RENDER
     // GPU backends skin in a context current on this thread; it outlives every backend.
@@ -281,12 +332,9 @@ int runBench(const std::vector<std::string>& args) {
 #endif
     report.config = request.config;
 
-    if (request.copyBytesPerSecond == 0)
-        std::fprintf(stderr, "bench: measuring memory copy bandwidth...\n");
-    report.machine = core::describeMachine(request.copyBytesPerSecond == 0);
-    if (request.copyBytesPerSecond > 0)
-        report.machine.copyBytesPerSecond = request.copyBytesPerSecond;
+    report.machine = measureMachine(request);
     runAllCases(request.config, request.threadCounts, *loaded, clip, registry, report);
+    report.machine.loadAverageEnd = core::readLoadAverage();
     printBenchReport(report, request.format);
     for (const core::BenchResult& r : report.results)
         if (!r.error.empty()) return 1;

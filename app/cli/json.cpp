@@ -10,11 +10,21 @@ std::string jsonEscape(const std::string& text) {
     std::string out = "\"";
     for (unsigned char c : text) {
         switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\n': out += "\\n"; break;
-            case '\r': out += "\\r"; break;
-            case '\t': out += "\\t"; break;
+            case '"':
+                out += "\\\"";
+                break;
+            case '\\':
+                out += "\\\\";
+                break;
+            case '\n':
+                out += "\\n";
+                break;
+            case '\r':
+                out += "\\r";
+                break;
+            case '\t':
+                out += "\\t";
+                break;
             default:
                 if (c < 0x20) {
                     char buf[8];
@@ -75,7 +85,10 @@ JsonWriter& JsonWriter::value(const char* key, double number) {
         return *this;
     }
     char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, number);
+    // Whole numbers (counts, sizes) as integers: the shortest double form would write 1e+06.
+    const bool whole = std::floor(number) == number && std::fabs(number) < 9.0e15;
+    const auto r = whole ? std::to_chars(buf, buf + sizeof buf, static_cast<long long>(number))
+                         : std::to_chars(buf, buf + sizeof buf, number);
     m_out.append(buf, r.ptr);
     return *this;
 }

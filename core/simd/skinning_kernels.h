@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "core/skinning/palette_mesh.h"
 #include "core/skinned_mesh.h"
+#include "core/skinning/palette_mesh.h"
 
 namespace core::simd {
 
@@ -23,15 +23,16 @@ namespace core::simd {
 // PaletteMesh's; outputs hold 3 floats per vertex.
 struct PaletteKernelArgs {
     PaletteLayout layout = PaletteLayout::Packed4;
-    const PaletteVertex* packed = nullptr;   // Packed4
-    const float* positions = nullptr;        // Wide: 3 per vertex + 1 padding float
-    const std::uint16_t* joints = nullptr;   // Wide: slotCount per vertex
-    const float* weights = nullptr;          // Wide: slotCount per vertex
-    int slotCount = kPackedSlots;            // Wide: 1..kMaxInfluences
-    const float* matrices = nullptr;         // jointCount skinning matrices
-    const float* bindNormals = nullptr;      // 3 per vertex + kNormalPadding; nullptr: none
+    const PaletteVertex* packed = nullptr;  // Packed4
+    const float* positions = nullptr;       // Wide: 3 per vertex + 1 padding float
+    const std::uint16_t* joints = nullptr;  // Wide: slotCount per vertex
+    const float* weights = nullptr;         // Wide: slotCount per vertex
+    int slotCount = kPackedSlots;           // Wide: 1..kMaxInfluences
+    const float* matrices = nullptr;        // jointCount skinning matrices
+    const float* bindNormals = nullptr;     // 3 per vertex + kNormalPadding; nullptr: none
     float* outPositions = nullptr;
-    float* outNormals = nullptr;             // written when bindNormals is set
+    float* outNormals = nullptr;  // written when bindNormals is set
+    bool renormalise = true;      // false: normals keep the blend's length
 };
 
 // Deforms vertices [begin, end): y = (sum_k w_k S_jk) b, and with normals
@@ -40,13 +41,14 @@ void skinPaletteRange(const PaletteKernelArgs& args, std::size_t begin, std::siz
 
 // Inputs and outputs of the seed-formula kernel (the seed's own data, skinned_mesh.h).
 struct SeedKernelArgs {
-    const Influence* influences = nullptr;   // slotCount per vertex
+    const Influence* influences = nullptr;  // slotCount per vertex
     int slotCount = kSeedInfluences;
-    const float* jointMatrices = nullptr;    // per joint [R(q_j) | p_j]
-    const float* normalMatrices = nullptr;   // per joint [R(q_j conj(q_bind,j)) | 0]
-    const float* bindNormals = nullptr;      // 3 per vertex + kNormalPadding; nullptr: none
+    const float* jointMatrices = nullptr;   // per joint [R(q_j) | p_j]
+    const float* normalMatrices = nullptr;  // per joint [R(q_j conj(q_bind,j)) | 0]
+    const float* bindNormals = nullptr;     // 3 per vertex + kNormalPadding; nullptr: none
     float* outPositions = nullptr;
     float* outNormals = nullptr;
+    bool renormalise = true;  // false: normals keep the blend's length
 };
 
 // Deforms vertices [begin, end) with the seed formula y = sum_k w_k (p_jk + q_jk x_k),

@@ -296,7 +296,9 @@ public:
     }
 
 private:
-    bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals) override {
+    // Dual quaternion normals are rotated, not blended: they come out unit whatever `length`.
+    bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals,
+                NormalLength) override {
         m_fallbacks.store(0, std::memory_order_relaxed);
         simd::DqsKernelArgs args = formArgs<simd::DqsKernelArgs>(positions, normals);
         args.dualQuaternions = m_jointData.data();

@@ -10,6 +10,7 @@
 
 #include "core/assert.h"
 #include "core/simd/aligned_vector.h"
+#include "core/simd/grouped_kernels.h"
 #include "core/simd/skinning_kernels.h"
 #include "core/simd/vertex_parallel.h"
 #include "core/skinning/palette_backend_base.h"
@@ -83,45 +84,84 @@ const BackendInfo kPaletteBackendInfo{"cpu-lbs-palette",
                                       "CPU linear blend (matrix palette, SIMD, threads)",
                                       &kLbsPaletteMethod, SkinningDevice::Cpu,
                                       "Bind positions and one 3x4 skinning matrix per joint, "
-                                      "blended per vertex by SIMD kernels picked for this CPU "
-                                      "at run time (AVX-512 / AVX2 / SSE4 / scalar), over worker "
-                                      "threads; needs local positions that agree with the "
-                                      "bind pose."};
-const BackendInfo kGlmScalarBackendInfo{"cpu-lbs-glm-scalar",
-                                        "CPU linear blend (matrix palette, plain GLM loop)",
-                                        &kLbsPaletteMethod, SkinningDevice::Cpu,
-                                        "The same palette data skinned by a straightforward "
-                                        "single-threaded loop blending glm::mat4 per vertex: the "
-                                        "baseline the benchmarks compare against."};
+                                      "blended per vertex over its non-zero influences only "
+                                      "(one loop per influence count) by SIMD kernels picked "
+                                      "for this CPU at run time (AVX-512 / AVX2 / SSE4 / "
+                                      "scalar), over worker threads; needs local positions "
+                                      "that agree with the bind pose."};
+const BackendInfo kGlmScalarBackendInfo{
+    "cpu-lbs-glm-scalar", "CPU linear blend (matrix palette, plain GLM loop, compiled per ISA)",
+    &kLbsPaletteMethod, SkinningDevice::Cpu,
+    "The same palette data skinned by a straightforward single-threaded loop blending "
+    "glm::mat4 per vertex, compiled -O3 for each instruction set and run with the best one "
+    "this CPU has (no intrinsics): the baseline the benchmarks compare against."};
 
 namespace {
 
+// With influence paths (the default) the form is regrouped at prepare() by non-zero
+// influence count (simd/influence_groups.h) where that pays (influencePathsPay()); otherwise
+// every vertex runs the padded loop.
 class CpuLbsPaletteBackend final : public PaletteFormBackend {
 public:
+    explicit CpuLbsPaletteBackend(bool influencePaths) : m_influencePaths(influencePaths) {}
     const BackendInfo& info() const override { return kPaletteBackendInfo; }
     void setThreadCount(int threads) override { m_parallel.setThreadCount(threads); }
     int threadCount() const override { return m_parallel.threadCount(); }
     std::string simdTarget() const override { return simd::dispatchedTargetName(); }
 
+    bool prepare(const Character& character, Report& report) override {
+        if (!PaletteFormBackend::prepare(character, report)) return false;
+        m_grouped = false;
+        if (m_influencePaths) {
+            m_groups = simd::groupPaletteMesh(m_mesh);
+            m_grouped = simd::influencePathsPay(m_groups.partition, m_mesh.slotCount);
+            if (!m_grouped) m_groups = {};
+        }
+        return true;
+    }
+
+    std::size_t bytesPerVertex(bool withNormals) const override {
+        return m_grouped ? m_groups.bytesPerVertex(withNormals)
+                         : m_mesh.bytesPerVertex(withNormals);
+    }
+
 private:
-    bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals) override {
+    bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals,
+                NormalLength length) override {
+        if (m_grouped) {
+            simd::GroupedPaletteArgs args;
+            args.form = &m_groups;
+            args.matrices = m_jointData.data();
+            args.normals = !normals.empty();
+            args.renormalise = length == NormalLength::Unit;
+            args.outPositions = &positions.data()->x;
+            args.outNormals = normals.empty() ? nullptr : &normals.data()->x;
+            runSplit<simd::GroupedPaletteArgs, simd::skinGroupedPaletteRange>(m_parallel, args,
+                                                                              positions.size());
+            return true;
+        }
         simd::PaletteKernelArgs args = formArgs<simd::PaletteKernelArgs>(positions, normals);
         args.matrices = m_jointData.data();
+        args.renormalise = length == NormalLength::Unit;
         runSplit<simd::PaletteKernelArgs, simd::skinPaletteRange>(m_parallel, args,
                                                                   positions.size());
         return true;
     }
 
+    bool m_influencePaths = true;
+    bool m_grouped = false;  // influence paths asked for and paying on this character
+    simd::GroupedPaletteForm m_groups;
     simd::VertexParallel m_parallel;
 };
 
 class CpuLbsGlmScalarBackend final : public PaletteFormBackend {
 public:
     const BackendInfo& info() const override { return kGlmScalarBackendInfo; }
-    std::string simdTarget() const override { return "scalar"; }
+    std::string simdTarget() const override { return glmLoopTargetName(); }
 
 private:
-    bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals) override {
+    bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals,
+                NormalLength length) override {
         GlmPaletteJob job;
         job.mesh = &m_mesh;
         // The joint data are column-major 4x4 matrices: read them as glm::mat4 as they are.
@@ -129,14 +169,15 @@ private:
                        static_cast<size_t>(m_mesh.jointCount)};
         job.outPositions = positions;
         job.outNormals = normals;
+        job.renormalise = length == NormalLength::Unit;
         return job.run();
     }
 };
 
 }  // namespace
 
-std::unique_ptr<SkinningBackend> makeCpuLbsPaletteBackend() {
-    return std::make_unique<CpuLbsPaletteBackend>();
+std::unique_ptr<SkinningBackend> makeCpuLbsPaletteBackend(bool influencePaths) {
+    return std::make_unique<CpuLbsPaletteBackend>(influencePaths);
 }
 std::unique_ptr<SkinningBackend> makeCpuLbsGlmScalarBackend() {
     return std::make_unique<CpuLbsGlmScalarBackend>();

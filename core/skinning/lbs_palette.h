@@ -1,13 +1,15 @@
 #pragma once
 // Linear blend skinning on a matrix palette (kLbsPaletteMethod) and its CPU backends:
-//   cpu-lbs-palette     SIMD kernels (run-time dispatched, simd/skinning_kernels.h) split
-//                       over threads (setThreadCount, simd/vertex_parallel.h);
-//   cpu-lbs-glm-scalar  the plain scalar GLM loop on the same data (palette_glm_loop.h),
-//                       single-threaded: the baseline of the benchmarks.
+//   cpu-lbs-palette     SIMD kernels (run-time dispatched), one loop per non-zero influence
+//                       count (simd/grouped_kernels.h, simd/influence_groups.h), split over
+//                       threads (setThreadCount, simd/vertex_parallel.h);
+//   cpu-lbs-glm-scalar  the plain GLM loop on the same data (palette_glm_loop.h), compiled
+//                       -O3 per instruction set, single-threaded: the benchmarks' baseline.
 //
 // The method: per joint the skinning matrix S_j = pose_j * inverse(bind_j) (a rigid 3x4
 // transform), per vertex y = (sum_k w_k S_jk) b on the bind position b, and normals
-// n = normalize(R(sum_k w_k S_jk) n_bind). It equals the seed formula when every influence's
+// n = normalize(R(sum_k w_k S_jk) n_bind) (not normalised for NormalLength::Unnormalised).
+// It equals the seed formula when every influence's
 // local position is the bind position in its joint's bind frame, which accepts() checks
 // (palette_mesh.h, acceptsBindPositionForm()).
 //
@@ -32,7 +34,11 @@ bool computePaletteJointData(const Pose& bindPose, const Pose& pose, std::span<f
 extern const BackendInfo kPaletteBackendInfo;
 extern const BackendInfo kGlmScalarBackendInfo;
 
-std::unique_ptr<SkinningBackend> makeCpuLbsPaletteBackend();
+// influencePaths=false keeps every vertex padded to the mesh's slot count, in mesh order
+// (one loop for all vertices): the benchmarks' "4-slot" comparison. The registry's
+// cpu-lbs-palette runs the influence-count paths (simd/influence_groups.h) on characters
+// where they pay (simd::influencePathsPay(): vertices average at least one zero slot).
+std::unique_ptr<SkinningBackend> makeCpuLbsPaletteBackend(bool influencePaths = true);
 std::unique_ptr<SkinningBackend> makeCpuLbsGlmScalarBackend();
 
 }  // namespace core

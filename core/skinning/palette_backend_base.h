@@ -18,6 +18,9 @@ namespace core {
 
 class PaletteFormBackend : public SkinningBackend {
 public:
+    using SkinningBackend::deformInPlace;
+    using SkinningBackend::skin;
+
     bool prepare(const Character& character, Report& report) override {
         m_prepared = false;
         if (!info().module->accepts(character, report)) return false;
@@ -33,18 +36,19 @@ public:
         return true;
     }
 
-    bool skin(const Pose& pose, std::span<glm::vec3> positions,
-              std::span<glm::vec3> normals) override {
+    bool skin(const Pose& pose, std::span<glm::vec3> positions, std::span<glm::vec3> normals,
+              NormalLength length) override {
         const size_t n = static_cast<size_t>(m_mesh.vertexCount);
         if (!m_prepared || positions.size() != n || (!normals.empty() && normals.size() != n))
             return false;
         return info().module->computeJointData(m_bindPose, pose, m_jointData) &&
-               deform(positions, normals);
+               deform(positions, normals, length);
     }
 
-    bool deformInPlace(const Pose& pose, bool withNormals) override {
+    bool deformInPlace(const Pose& pose, bool withNormals, NormalLength length) override {
         return skin(pose, m_ownPositions,
-                    withNormals ? std::span<glm::vec3>(m_ownNormals) : std::span<glm::vec3>());
+                    withNormals ? std::span<glm::vec3>(m_ownNormals) : std::span<glm::vec3>(),
+                    length);
     }
 
     std::size_t bytesPerVertex(bool withNormals) const override {
@@ -83,8 +87,9 @@ protected:
     }
 
     // Deforms into checked spans (normals empty: positions only) from m_jointData, which
-    // holds this frame's joint data.
-    virtual bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals) = 0;
+    // holds this frame's joint data; normals of `length` (see SkinningBackend::skin()).
+    virtual bool deform(std::span<glm::vec3> positions, std::span<glm::vec3> normals,
+                        NormalLength length) = 0;
 
     bool m_prepared = false;
     PaletteMesh m_mesh;

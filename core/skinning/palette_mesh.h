@@ -20,8 +20,9 @@
 //   Wide     more influences or joints: bind positions, then `slotCount` uint16 joints and
 //            `slotCount` float weights per vertex.
 // Both keep the bind normals as a separate packed xyz stream (read only with normals).
-// Vertices keep the mesh's order (outputs index like the mesh), so no grouping by count:
-// vertices with fewer influences carry zero-weight slots on joint 0. Each vertex's non-zero
+// Vertices keep the mesh's order and vertices with fewer influences carry zero-weight slots
+// on joint 0 (dual quaternion skinning and the padded linear blend loops read this form;
+// cpu-lbs-palette regroups it by influence count, simd/influence_groups.h). Each vertex's non-zero
 // slots come largest weight first (ties in the mesh's order): slot 0 is the dominant joint,
 // which dual quaternion skinning resolves antipodality against.
 
@@ -44,8 +45,9 @@ namespace core {
 // Largest per-influence bind residual accepted, relative to the model's extent (see
 // paletteBindTolerance). Far below the 1e-5 x size that fast paths must agree to.
 inline constexpr double kPaletteBindTolerance = 1e-6;
-// Floats per skinning matrix (a glm::mat4, column-major): columns c0 c1 c2 (rotation part) and t, each padded to 4:
-// [c0.x c0.y c0.z 0 | c1.x c1.y c1.z 0 | c2.x c2.y c2.z 0 | t.x t.y t.z 1], 64 bytes.
+// Floats per skinning matrix (a glm::mat4, column-major): columns c0 c1 c2 (rotation part) and t,
+// each padded to 4: [c0.x c0.y c0.z 0 | c1.x c1.y c1.z 0 | c2.x c2.y c2.z 0 | t.x t.y t.z 1], 64
+// bytes.
 inline constexpr int kMatrixFloats = 16;
 inline constexpr int kPackedSlots = 4;
 inline constexpr int kMaxPackedJoints = 256;
@@ -54,9 +56,9 @@ inline constexpr int kMaxPackedJoints = 256;
 inline constexpr std::size_t kNormalPadding = 4;
 
 struct PaletteVertex {
-    float position[3];               // bind position
+    float position[3];                  // bind position
     std::uint8_t joints[kPackedSlots];  // joint indices (zero-weight slots: 0)
-    float weights[kPackedSlots];     // sum to 1
+    float weights[kPackedSlots];        // sum to 1
 };
 static_assert(sizeof(PaletteVertex) == 32, "two palette vertices per cache line");
 
@@ -67,11 +69,11 @@ struct PaletteMesh {
     int vertexCount = 0;
     int jointCount = 0;
     int slotCount = kPackedSlots;  // influence slots per vertex (Wide: the most non-zero ones)
-    simd::AlignedVector<PaletteVertex> packed;   // Packed4: vertexCount
-    simd::AlignedVector<float> positions;        // Wide: 3 per vertex, then 1 padding float
-    simd::AlignedVector<std::uint16_t> joints;   // Wide: slotCount per vertex
-    simd::AlignedVector<float> weights;          // Wide: slotCount per vertex
-    simd::AlignedVector<float> normals;          // bind normals, 3 per vertex + kNormalPadding
+    simd::AlignedVector<PaletteVertex> packed;     // Packed4: vertexCount
+    simd::AlignedVector<float> positions;          // Wide: 3 per vertex, then 1 padding float
+    simd::AlignedVector<std::uint16_t> joints;     // Wide: slotCount per vertex
+    simd::AlignedVector<float> weights;            // Wide: slotCount per vertex
+    simd::AlignedVector<float> normals;            // bind normals, 3 per vertex + kNormalPadding
     std::vector<glm::vec3> bindJointPositions;     // jointCount
     std::vector<glm::quat> bindJointOrientations;  // jointCount
     double bindResidual = 0.0;  // perInfluenceBindResidual() of the source character

@@ -9,7 +9,9 @@
 #include "core/assert.h"
 #include "core/quaternion.h"
 #include "core/simd/aligned_vector.h"
+#include "core/simd/grouped_kernels.h"
 #include "core/simd/skinning_kernels.h"
+#include "core/simd/vertex_parallel.h"
 #include "core/skinning/reference_skinning.h"
 #include "core/skinning/skinning_job.h"
 #include "core/skinning/skinning_math.h"
@@ -115,8 +117,9 @@ const BackendInfo kRigidBackendInfo{
 const BackendInfo kSeedBackendInfo{
     "cpu-lbs-seed", "CPU linear blend (seed formula, SIMD)", &kLbsSeedMethod, SkinningDevice::Cpu,
     "y = sum w_k (p_jk + q_jk x_k) on the seed's own data, each joint turned into "
-    "a 3x4 matrix per frame and every influence transformed by SIMD code picked "
-    "for this CPU at run time; single-threaded."};
+    "a 3x4 matrix per frame and every non-zero influence transformed by SIMD code "
+    "picked for this CPU at run time (one loop per influence count), over worker "
+    "threads."};
 const BackendInfo kSeedScalarBackendInfo{
     "cpu-lbs-seed-scalar", "CPU linear blend (seed formula, scalar)", &kLbsSeedMethod,
     SkinningDevice::Cpu,
@@ -129,6 +132,9 @@ namespace {
 // (copied: the backend keeps no reference to it), and the per-frame joint records.
 class SeedFormBackend : public SkinningBackend {
 public:
+    using SkinningBackend::deformInPlace;
+    using SkinningBackend::skin;
+
     bool prepare(const Character& character, Report& report) override {
         m_prepared = false;
         if (!info().module->accepts(character, report)) return false;
@@ -147,9 +153,10 @@ public:
         return true;
     }
 
-    bool deformInPlace(const Pose& pose, bool withNormals) override {
+    bool deformInPlace(const Pose& pose, bool withNormals, NormalLength length) override {
         return skin(pose, m_ownPositions,
-                    withNormals ? std::span<glm::vec3>(m_ownNormals) : std::span<glm::vec3>());
+                    withNormals ? std::span<glm::vec3>(m_ownNormals) : std::span<glm::vec3>(),
+                    length);
     }
 
     // Seed form per vertex and slot: joint index + weight + local xyz read, plus (with
@@ -195,8 +202,8 @@ protected:
 class CpuRigidBackend final : public SeedFormBackend {
 public:
     const BackendInfo& info() const override { return kRigidBackendInfo; }
-    bool skin(const Pose& pose, std::span<glm::vec3> positions,
-              std::span<glm::vec3> normals) override {
+    bool skin(const Pose& pose, std::span<glm::vec3> positions, std::span<glm::vec3> normals,
+              NormalLength) override {  // rotated normals: unit whatever the length
         if (!beginFrame(pose, positions, normals)) return false;
         RigidJob job = makeJob<RigidJob>(positions, normals);
         job.dominantSlots = m_dominant;
@@ -207,23 +214,43 @@ public:
 class CpuLbsSeedScalarBackend final : public SeedFormBackend {
 public:
     const BackendInfo& info() const override { return kSeedScalarBackendInfo; }
-    bool skin(const Pose& pose, std::span<glm::vec3> positions,
-              std::span<glm::vec3> normals) override {
+    bool skin(const Pose& pose, std::span<glm::vec3> positions, std::span<glm::vec3> normals,
+              NormalLength length) override {
         if (!beginFrame(pose, positions, normals)) return false;
-        return makeJob<SeedLbsJob>(positions, normals).run();
+        SeedLbsJob job = makeJob<SeedLbsJob>(positions, normals);
+        job.renormalise = length == NormalLength::Unit;
+        return job.run();
     }
 };
 
 // The seed formula through the SIMD kernel: per frame each joint's record (p, q, d) is
 // expanded into the matrices [R(q) | p] and [R(d) | 0], so every influence is one
 // matrix-vector transform of its local position; the vertex data stay the seed's.
+// With influence paths (the default) the influences are regrouped at prepare() by non-zero
+// count (simd/influence_groups.h) where that pays (influencePathsPay()); otherwise every
+// vertex runs the padded loop.
 class CpuLbsSeedSimdBackend final : public SeedFormBackend {
 public:
+    explicit CpuLbsSeedSimdBackend(bool influencePaths) : m_influencePaths(influencePaths) {}
     const BackendInfo& info() const override { return kSeedBackendInfo; }
     std::string simdTarget() const override { return simd::dispatchedTargetName(); }
+    void setThreadCount(int threads) override { m_parallel.setThreadCount(threads); }
+    int threadCount() const override { return m_parallel.threadCount(); }
+
+    std::size_t bytesPerVertex(bool withNormals) const override {
+        return m_grouped ? m_groups.bytesPerVertex(withNormals)
+                         : SeedFormBackend::bytesPerVertex(withNormals);
+    }
 
     bool prepare(const Character& character, Report& report) override {
         if (!SeedFormBackend::prepare(character, report)) return false;
+        m_grouped = false;
+        if (m_influencePaths) {
+            m_groups =
+                simd::groupSeedInfluences(m_influences, m_influencesPerVertex, m_bindNormals);
+            m_grouped = simd::influencePathsPay(m_groups.partition, m_influencesPerVertex);
+            if (!m_grouped) m_groups = {};
+        }
         const size_t joints = static_cast<size_t>(m_bindPose.jointCount());
         m_jointMatrices.assign(joints * kMatrixFloats, 0.0f);
         m_normalMatrices.assign(joints * kMatrixFloats, 0.0f);
@@ -234,10 +261,22 @@ public:
         return true;
     }
 
-    bool skin(const Pose& pose, std::span<glm::vec3> positions,
-              std::span<glm::vec3> normals) override {
+    bool skin(const Pose& pose, std::span<glm::vec3> positions, std::span<glm::vec3> normals,
+              NormalLength length) override {
         if (!beginFrame(pose, positions, normals)) return false;
         expandJointRecords(!normals.empty());
+        if (m_grouped) {
+            simd::GroupedSeedArgs args;
+            args.form = &m_groups;
+            args.jointMatrices = m_jointMatrices.data();
+            args.normalMatrices = m_normalMatrices.data();
+            args.normals = !normals.empty();
+            args.renormalise = length == NormalLength::Unit;
+            args.outPositions = &positions.data()->x;
+            args.outNormals = normals.empty() ? nullptr : &normals.data()->x;
+            runOver<simd::GroupedSeedArgs, simd::skinGroupedSeedRange>(args, positions.size());
+            return true;
+        }
         simd::SeedKernelArgs args;
         args.influences = m_influences.data();
         args.slotCount = m_influencesPerVertex;
@@ -247,12 +286,23 @@ public:
             args.normalMatrices = m_normalMatrices.data();
             args.bindNormals = m_paddedNormals.data();
             args.outNormals = &normals.data()->x;
+            args.renormalise = length == NormalLength::Unit;
         }
-        simd::skinSeedRange(args, 0, positions.size());
+        runOver<simd::SeedKernelArgs, simd::skinSeedRange>(args, positions.size());
         return true;
     }
 
 private:
+    template <class Args, void (*Kernel)(const Args&, std::size_t, std::size_t)>
+    void runOver(const Args& args, std::size_t vertices) {
+        m_parallel.run(
+            vertices,
+            [](const void* context, std::size_t begin, std::size_t end) {
+                Kernel(*static_cast<const Args*>(context), begin, end);
+            },
+            &args);
+    }
+
     void expandJointRecords(bool withNormals) {
         const size_t joints = static_cast<size_t>(m_bindPose.jointCount());
         for (size_t j = 0; j < joints; ++j) {
@@ -270,6 +320,10 @@ private:
     simd::AlignedVector<float> m_jointMatrices;   // per frame, sized at prepare()
     simd::AlignedVector<float> m_normalMatrices;  // per frame, sized at prepare()
     simd::AlignedVector<float> m_paddedNormals;   // bind normals, 3 per vertex + kNormalPadding
+    bool m_influencePaths = true;
+    bool m_grouped = false;  // influence paths asked for and paying on this character
+    simd::GroupedSeedForm m_groups;
+    simd::VertexParallel m_parallel;
 };
 
 }  // namespace
@@ -277,8 +331,8 @@ private:
 std::unique_ptr<SkinningBackend> makeCpuRigidBackend() {
     return std::make_unique<CpuRigidBackend>();
 }
-std::unique_ptr<SkinningBackend> makeCpuLbsSeedBackend() {
-    return std::make_unique<CpuLbsSeedSimdBackend>();
+std::unique_ptr<SkinningBackend> makeCpuLbsSeedBackend(bool influencePaths) {
+    return std::make_unique<CpuLbsSeedSimdBackend>(influencePaths);
 }
 std::unique_ptr<SkinningBackend> makeCpuLbsSeedScalarBackend() {
     return std::make_unique<CpuLbsSeedScalarBackend>();

@@ -51,7 +51,8 @@ extern const BackendInfo kSeedBackendInfo;
 extern const BackendInfo kSeedScalarBackendInfo;
 
 std::unique_ptr<SkinningBackend> makeCpuRigidBackend();
-std::unique_ptr<SkinningBackend> makeCpuLbsSeedBackend();
+// influencePaths=false: the padded slots in mesh order, as makeCpuLbsPaletteBackend().
+std::unique_ptr<SkinningBackend> makeCpuLbsSeedBackend(bool influencePaths = true);
 std::unique_ptr<SkinningBackend> makeCpuLbsSeedScalarBackend();
 
 }  // namespace core

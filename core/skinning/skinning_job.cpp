@@ -55,7 +55,7 @@ bool SeedLbsJob::run() const {
                                    bindNormals[v]);
         }
         outPositions[v] = y;
-        if (withNormals) outNormals[v] = normalizeOr(n, bindNormals[v]);
+        if (withNormals) outNormals[v] = renormalise ? normalizeOr(n, bindNormals[v]) : n;
     }
     return true;
 }

@@ -28,6 +28,7 @@ struct SeedLbsJob {
     std::span<const glm::vec3> bindNormals;  // vertexCount (with normals)
     std::span<glm::vec3> outPositions;       // vertexCount
     std::span<glm::vec3> outNormals;         // vertexCount, or empty to skip normals
+    bool renormalise = true;                 // false: normals keep the blend's length
 
     // True when the sizes agree (joint index ranges are the caller's contract).
     bool validate() const;

@@ -6,87 +6,19 @@
 
 #include <memory>
 
+#include "bench_fakes.h"
 #include "core/benchmark_runner.h"
 #include "core/io/animation_io.h"
+#include "core/simd/kernel_target.h"
+#include "core/simd/skinning_kernels.h"
 #include "core/skinning/reference_skinning.h"
 #include "core/skinning/seed_form.h"
 #include "core/skinning_backend.h"
-#include "test_fixtures.h"
 #include "csv_fields.h"
+#include "test_fixtures.h"
 
 using namespace core;
-
-namespace {
-
-// What the fake backends saw, shared by every instance of one registry.
-struct FakeLog {
-    int deformCalls = 0;
-    int prepared = 0;
-    bool lastWithNormals = true;
-    int threadsAsked = -1;
-};
-
-// A backend that deforms nothing; it counts calls and can be told to fail.
-class FakeBackend final : public SkinningBackend {
-public:
-    enum class Fail { Never, Prepare, Deform };
-    FakeBackend(BackendInfo info, FakeLog& log, Fail fail) : m_info(std::move(info)), m_log(log), m_fail(fail) {}
-    const BackendInfo& info() const override { return m_info; }
-    bool prepare(const Character& character, Report& report) override {
-        if (m_fail == Fail::Prepare) {
-            report.error(character.name, 0, "fake refuses");
-            return false;
-        }
-        ++m_log.prepared;
-        m_joints = character.skeleton.jointCount();
-        return true;
-    }
-    bool skin(const Pose&, std::span<glm::vec3>, std::span<glm::vec3>) override { return false; }
-    bool deformInPlace(const Pose& pose, bool withNormals) override {
-        if (m_fail == Fail::Deform || pose.jointCount() != m_joints) return false;
-        ++m_log.deformCalls;
-        m_log.lastWithNormals = withNormals;
-        return true;
-    }
-    void setThreadCount(int threads) override {
-        m_log.threadsAsked = threads;
-        m_threads = threads;
-    }
-    int threadCount() const override { return m_threads; }
-    std::size_t bytesPerVertex(bool withNormals) const override { return withNormals ? 100 : 40; }
-    std::string simdTarget() const override { return "FAKE"; }
-
-private:
-    BackendInfo m_info;
-    FakeLog& m_log;
-    Fail m_fail;
-    int m_joints = 0;
-    int m_threads = 1;
-};
-
-void addFake(BackendRegistry& registry, const std::string& name, FakeLog& log,
-             FakeBackend::Fail fail = FakeBackend::Fail::Never) {
-    BackendInfo info{name, name, &kLbsSeedMethod, SkinningDevice::Cpu, "fake"};
-    registry.add(info, [info, &log, fail] { return std::make_unique<FakeBackend>(info, log, fail); });
-}
-
-BenchMachine fakeMachine() {
-    return BenchMachine{"Test CPU, 2 cores \"fast\"", 2, 1.0e10};
-}
-
-BenchConfig smallConfig(std::vector<std::string> backends) {
-    BenchConfig config;
-    config.backends = std::move(backends);
-    config.vertexCounts = {0};
-    config.warmupFrames = 4;
-    config.frames = 3;
-    config.runs = 2;
-    config.poseCount = 5;
-    return config;
-}
-
-
-}  // namespace
+using namespace bench_fakes;
 
 class TestBenchmarkRunner : public QObject {
     Q_OBJECT
@@ -99,12 +31,18 @@ private slots:
     void posesWithoutClipAreTheBindPose();
     void runsBaselineFirstAndComputesRatios();
     void positionsOnlyAndThreadsReachTheBackend();
+    void normalLengthReachesTheBackend();
+    void bandwidthForAThreadCount();
+    void boundUsesTheResultsThreadCount();
     void missingBaselineLeavesRatiosZero();
     void failingCasesAreRecordedOthersRun();
     void cancelStopsBetweenFrames();
     void realCpuBackendsRun();
     void csvHasHeaderAndOneRowPerResult();
     void describeMachineFillsEveryField();
+    void describeMachineMeasuresEachThreadCountOnce();
+    void describeMachineNamesTheSimdTarget();
+    void loadAverageIsThreeNumbers();
     void laterThreadPassesRunOnlyThreadedBackends();
 };
 
@@ -147,8 +85,10 @@ void TestBenchmarkRunner::replicateKeepsCountsAndFaces() {
     const int whole = expected / n, rest = expected % n;
     int partialFaces = 0, partialTriangles = 0;
     for (int f = 0; f < arm.mesh.faceCount(); ++f) {
-        const auto begin = arm.mesh.faceIndices().begin() + arm.mesh.faceOffsets()[static_cast<size_t>(f)];
-        const auto end = arm.mesh.faceIndices().begin() + arm.mesh.faceOffsets()[static_cast<size_t>(f) + 1];
+        const auto begin =
+            arm.mesh.faceIndices().begin() + arm.mesh.faceOffsets()[static_cast<size_t>(f)];
+        const auto end =
+            arm.mesh.faceIndices().begin() + arm.mesh.faceOffsets()[static_cast<size_t>(f) + 1];
         if (rest > 0 && std::all_of(begin, end, [&](std::uint32_t i) { return int(i) < rest; })) {
             ++partialFaces;
             partialTriangles += static_cast<int>(end - begin) - 2;
@@ -159,7 +99,8 @@ void TestBenchmarkRunner::replicateKeepsCountsAndFaces() {
     for (std::uint32_t index : copy.mesh.faceIndices()) QVERIFY(int(index) < expected);
     // Each vertex is a copy of vertex i mod n; skeleton and bind pose unchanged.
     for (int v = 0; v < expected; ++v) {
-        QCOMPARE(copy.mesh.positions()[static_cast<size_t>(v)], arm.mesh.positions()[static_cast<size_t>(v % n)]);
+        QCOMPARE(copy.mesh.positions()[static_cast<size_t>(v)],
+                 arm.mesh.positions()[static_cast<size_t>(v % n)]);
         QVERIFY(std::ranges::equal(copy.mesh.influences(v), arm.mesh.influences(v % n)));
     }
     QCOMPARE(copy.skeleton.jointCount(), arm.skeleton.jointCount());
@@ -191,7 +132,8 @@ void TestBenchmarkRunner::replicatedCopiesDeformLikeTheOriginal() {
     // another lane or in its tail loop, with other rounding).
     BackendRegistry registry;
     registerCpuBackends(registry);
-    std::unique_ptr<SkinningBackend> a = registry.create("cpu-lbs-seed"), b = registry.create("cpu-lbs-seed");
+    std::unique_ptr<SkinningBackend> a = registry.create("cpu-lbs-seed"),
+                                     b = registry.create("cpu-lbs-seed");
     Report report;
     QVERIFY(a->prepare(arm, report));
     QVERIFY(b->prepare(copy, report));
@@ -205,8 +147,8 @@ void TestBenchmarkRunner::replicatedCopiesDeformLikeTheOriginal() {
 void TestBenchmarkRunner::posesAreEvenlySpacedOverTheClip() {
     const Character arm = fixtures::loadArm();
     Report report;
-    std::optional<Animation> clip = io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation",
-                                                          arm.skeleton.jointCount(), report);
+    std::optional<Animation> clip = io::readAnimationFile(
+        std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation", arm.skeleton.jointCount(), report);
     QVERIFY2(clip, report.text().c_str());
     QCOMPARE(clip->frameCount(), 10);
     // 5 poses over a 10-key loop: keys 0, 2, 4, 6, 8.
@@ -216,9 +158,10 @@ void TestBenchmarkRunner::posesAreEvenlySpacedOverTheClip() {
         const Pose& key = clip->key(2 * i);
         for (int j = 0; j < arm.skeleton.jointCount(); ++j) {
             const size_t jj = static_cast<size_t>(j);
-            QVERIFY(glm::length(poses[static_cast<size_t>(i)].positions[jj] - key.positions[jj]) < 1e-5f);
-            QVERIFY(std::abs(glm::dot(poses[static_cast<size_t>(i)].orientations[jj], key.orientations[jj])) >
-                    1.0f - 1e-5f);
+            QVERIFY(glm::length(poses[static_cast<size_t>(i)].positions[jj] - key.positions[jj]) <
+                    1e-5f);
+            QVERIFY(std::abs(glm::dot(poses[static_cast<size_t>(i)].orientations[jj],
+                                      key.orientations[jj])) > 1.0f - 1e-5f);
         }
     }
 }
@@ -240,10 +183,13 @@ void TestBenchmarkRunner::runsBaselineFirstAndComputesRatios() {
     const BenchMachine machine = fakeMachine();
     std::vector<std::pair<int, int>> progress;
     BenchCallbacks callbacks;
-    callbacks.progress = [&](int done, int total, const BenchResult&) { progress.push_back({done, total}); };
+    callbacks.progress = [&](int done, int total, const BenchResult&) {
+        progress.push_back({done, total});
+    };
 
     const Character arm = fixtures::loadArm();
-    const std::vector<BenchResult> results = runBenchmark(config, arm, nullptr, registry, machine, callbacks);
+    const std::vector<BenchResult> results =
+        runBenchmark(config, arm, nullptr, registry, machine, callbacks);
     QCOMPARE(results.size(), size_t(4));
     const char* names[] = {kBaselineBackend, "fake-fast", kBaselineBackend, "fake-fast"};
     const size_t sizes[] = {106, 106, 250, 250};
@@ -277,14 +223,68 @@ void TestBenchmarkRunner::positionsOnlyAndThreadsReachTheBackend() {
     BenchConfig config = smallConfig({"fake"});
     config.normals = false;
     config.threads = 3;
-    const BenchMachine machine = fakeMachine();
-    const std::vector<BenchResult> results = runBenchmark(config, fixtures::loadArm(), nullptr, registry, machine);
+    BenchMachine machine = fakeMachine();
+    machine.copyBandwidths = {{1, 1.0e10}, {3, 1.2e10}};
+    const std::vector<BenchResult> results =
+        runBenchmark(config, fixtures::loadArm(), nullptr, registry, machine);
     QCOMPARE(results.size(), size_t(1));
     QCOMPARE(log.threadsAsked, 3);
     QCOMPARE(results[0].threads, 3);
     QVERIFY(!log.lastWithNormals);
     QVERIFY(!results[0].normals);
-    QCOMPARE(results[0].boundVerticesPerSecond, 1.0e10 / 40.0);
+    QCOMPARE(results[0].boundVerticesPerSecond,
+             1.2e10 / 40.0);  // 3 threads' bandwidth, positions' bytes
+}
+
+void TestBenchmarkRunner::normalLengthReachesTheBackend() {
+    FakeLog log;
+    BackendRegistry registry;
+    addFake(registry, "fake", log);
+    BenchConfig config = smallConfig({"fake"});
+    QCOMPARE(config.normalLength, NormalLength::Unnormalised);  // what a renderer draws
+    std::vector<BenchResult> results =
+        runBenchmark(config, fixtures::loadArm(), nullptr, registry, fakeMachine());
+    QCOMPARE(log.lastLength, NormalLength::Unnormalised);
+    QCOMPARE(results[0].normalLength, NormalLength::Unnormalised);
+    config.normalLength = NormalLength::Unit;
+    results = runBenchmark(config, fixtures::loadArm(), nullptr, registry, fakeMachine());
+    QCOMPARE(log.lastLength, NormalLength::Unit);
+    QCOMPARE(results[0].normalLength, NormalLength::Unit);
+}
+
+void TestBenchmarkRunner::bandwidthForAThreadCount() {
+    BenchMachine machine = fakeMachine();
+    QCOMPARE(machine.copyBytesPerSecondFor(1), 1.0e10);  // copyBytesPerSecond alone
+    QCOMPARE(machine.copyBytesPerSecondFor(2), 0.0);
+    machine.copyBandwidths = {{1, 2.0e10}, {2, 3.0e10}, {4, 5.0e10}};
+    QCOMPARE(machine.copyBytesPerSecondFor(1), 2.0e10);  // the measured entry wins
+    QCOMPARE(machine.copyBytesPerSecondFor(2), 3.0e10);
+    QCOMPARE(machine.copyBytesPerSecondFor(4), 5.0e10);
+    QCOMPARE(machine.copyBytesPerSecondFor(3), 0.0);  // not measured: no bound
+}
+
+void TestBenchmarkRunner::boundUsesTheResultsThreadCount() {
+    FakeLog log;
+    BackendRegistry registry;
+    addFake(registry, "fake", log);
+    BenchMachine machine = fakeMachine();
+    machine.copyBandwidths = {{1, 1.0e10}, {2, 1.6e10}};
+    BenchConfig config = smallConfig({"fake"});
+    for (const int threads : {1, 2, 3}) {
+        config.threads = threads;
+        const std::vector<BenchResult> results =
+            runBenchmark(config, fixtures::loadArm(), nullptr, registry, machine);
+        QCOMPARE(results.size(), size_t(1));
+        const BenchResult& r = results[0];
+        QCOMPARE(r.threads, threads);
+        const double bandwidth = threads == 1 ? 1.0e10 : threads == 2 ? 1.6e10 : 0.0;
+        QCOMPARE(r.copyBytesPerSecond, bandwidth);
+        QCOMPARE(r.boundVerticesPerSecond, bandwidth / 100.0);  // the fake's 100 bytes with normals
+        if (bandwidth > 0)
+            QVERIFY(qFuzzyCompare(r.ratioToBound, r.verticesPerSecond / r.boundVerticesPerSecond));
+        else
+            QCOMPARE(r.ratioToBound, 0.0);
+    }
 }
 
 void TestBenchmarkRunner::missingBaselineLeavesRatiosZero() {
@@ -313,13 +313,15 @@ void TestBenchmarkRunner::failingCasesAreRecordedOthersRun() {
         ++progressCalls;
         QCOMPARE(total, 4);
     };
-    const BenchConfig config = smallConfig({"no-such-backend", "fake-no-prepare", "fake-no-deform", "fake"});
+    const BenchConfig config =
+        smallConfig({"no-such-backend", "fake-no-prepare", "fake-no-deform", "fake"});
     const std::vector<BenchResult> results =
         runBenchmark(config, fixtures::loadArm(), nullptr, registry, fakeMachine(), callbacks);
     QCOMPARE(results.size(), size_t(4));
     QCOMPARE(progressCalls, 4);
     QCOMPARE(results[0].error, std::string("unknown backend 'no-such-backend'"));
-    QVERIFY2(results[1].error.find("prepare() failed") != std::string::npos, results[1].error.c_str());
+    QVERIFY2(results[1].error.find("prepare() failed") != std::string::npos,
+             results[1].error.c_str());
     QVERIFY2(results[1].error.find("fake refuses") != std::string::npos, results[1].error.c_str());
     QCOMPARE(results[2].error, std::string("deformInPlace() failed"));
     QVERIFY(results[3].error.empty());
@@ -372,19 +374,32 @@ void TestBenchmarkRunner::csvHasHeaderAndOneRowPerResult() {
     ok.vertices = 1000;
     ok.msPerFrame = 0.5;
     ok.verticesPerSecond = 2.0e6;
+    ok.threads = 2;
+    ok.copyBytesPerSecond = 1.5e10;
     BenchResult failed;
     failed.backend = "gpu-x";
     failed.device = SkinningDevice::Gpu;
     failed.error = "prepare() failed: no context, sorry";
-    const QString csv = QString::fromStdString(benchResultsToCsv(fakeMachine(), {ok, failed}));
+    failed.normalLength = NormalLength::Unit;
+    BenchMachine machine = fakeMachine();
+    machine.copyBandwidths = {{1, 1.0e10}, {2, 1.5e10}};
+    machine.simdTarget = "AVX2";
+    machine.simdForced = true;
+    machine.loadAverageStart = "0.50 0.40 0.30";
+    machine.loadAverageEnd = "1.00 0.60 0.35";
+    const QString csv = QString::fromStdString(benchResultsToCsv(machine, {ok, failed}));
     QVERIFY(csv.endsWith('\n'));
     const QStringList lines = csv.trimmed().split('\n');
     QCOMPARE(lines.size(), 3);
     const QStringList header = csvFields(lines[0]);
     QCOMPARE(header.first(), QString("backend"));
-    for (const char* column : {"simd_target", "vertices", "threads", "ms_per_frame_median", "ms_per_frame_min",
-                               "ms_per_frame_max", "vertices_per_second", "ratio_to_baseline", "ratio_to_bound",
-                               "error", "cpu_model", "copy_bytes_per_second"})
+    for (const char* column :
+         {"simd_target", "vertices", "threads", "ms_per_frame_median", "ms_per_frame_min",
+          "ms_per_frame_max", "vertices_per_second", "ratio_to_baseline", "ratio_to_bound", "error",
+          "cpu_model", "copy_bytes_per_second"})
+        QVERIFY2(header.contains(column), column);
+    for (const char* column : {"normal_length", "copy_bandwidths", "simd_in_force",
+                               "load_average_start", "load_average_end"})
         QVERIFY2(header.contains(column), column);
     const QStringList row1 = csvFields(lines[1]), row2 = csvFields(lines[2]);
     QCOMPARE(row1.size(), header.size());
@@ -393,6 +408,13 @@ void TestBenchmarkRunner::csvHasHeaderAndOneRowPerResult() {
     QCOMPARE(row1[header.indexOf("ms_per_frame_median")].toDouble(), 0.5);
     QCOMPARE(row1[header.indexOf("vertices_per_second")].toDouble(), 2.0e6);
     QCOMPARE(row1[header.indexOf("cpu_model")], QString("Test CPU, 2 cores \"fast\""));
+    QCOMPARE(row1[header.indexOf("normal_length")], QString("unnormalised"));
+    QCOMPARE(row2[header.indexOf("normal_length")], QString("unit"));
+    QCOMPARE(row1[header.indexOf("copy_bytes_per_second")].toDouble(), 1.5e10);  // the row's own
+    QCOMPARE(row1[header.indexOf("copy_bandwidths")], QString("1=1e+10;2=1.5e+10"));
+    QCOMPARE(row1[header.indexOf("simd_in_force")], QString("AVX2 (forced)"));
+    QCOMPARE(row1[header.indexOf("load_average_start")], QString("0.50 0.40 0.30"));
+    QCOMPARE(row1[header.indexOf("load_average_end")], QString("1.00 0.60 0.35"));
     QCOMPARE(row2[header.indexOf("device")], QString("gpu"));
     QCOMPARE(row2[header.indexOf("error")], QString("prepare() failed: no context, sorry"));
 }
@@ -402,13 +424,61 @@ void TestBenchmarkRunner::describeMachineFillsEveryField() {
     QVERIFY(!machine.cpuModel.empty());
     QVERIFY(machine.hardwareThreads >= 1);
     QVERIFY(machine.copyBytesPerSecond > 0);
+    QVERIFY(!machine.simdTarget.empty());
+    QVERIFY(!machine.loadAverageStart.empty());
+    QVERIFY(machine.loadAverageEnd.empty());  // the caller's, after its run
+    // By default 1 and 2 threads, the 1-thread figure also as copyBytesPerSecond.
+    QCOMPARE(machine.copyBandwidths.size(), size_t(2));
+    QCOMPARE(machine.copyBandwidths[0].threads, 1);
+    QCOMPARE(machine.copyBandwidths[1].threads, 2);
+    QCOMPARE(machine.copyBandwidths[0].bytesPerSecond, machine.copyBytesPerSecond);
+    QVERIFY(machine.copyBandwidths[1].bytesPerSecond > 0);
+}
+
+void TestBenchmarkRunner::describeMachineMeasuresEachThreadCountOnce() {
+    const BenchMachine none = describeMachine(false);
+    QVERIFY(none.copyBandwidths.empty());
+    QCOMPARE(none.copyBytesPerSecond, 0.0);
+    // 0 is every hardware thread; 1 is always there; each count once, ascending.
+    const BenchMachine machine = describeMachine(true, {3, 0, 3});
+    std::vector<int> expected{1, 3, none.hardwareThreads};
+    std::sort(expected.begin(), expected.end());
+    expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+    std::vector<int> measured;
+    for (const CopyBandwidth& b : machine.copyBandwidths) {
+        measured.push_back(b.threads);
+        QVERIFY(b.bytesPerSecond > 0);
+    }
+    QCOMPARE(measured, expected);
+    QVERIFY(measureCopyBandwidth(2) > 0);
+}
+
+void TestBenchmarkRunner::describeMachineNamesTheSimdTarget() {
+    const std::vector<std::string> names = simd::supportedKernelTargetNames();
+    BenchMachine machine = describeMachine(false);
+    QCOMPARE(machine.simdTarget, names.front());
+    QVERIFY(!machine.simdForced);
+    QVERIFY(simd::forceKernelTarget(names.back(), nullptr));
+    machine = describeMachine(false);
+    simd::resetKernelTarget();
+    QCOMPARE(machine.simdTarget, names.back());
+    QVERIFY(machine.simdForced);
+}
+
+void TestBenchmarkRunner::loadAverageIsThreeNumbers() {
+    // /proc/loadavg: "0.52 0.58 0.59 1/123 4567"; the first three fields only.
+    const QString load = QString::fromStdString(readLoadAverage());
+    QVERIFY2(QRegularExpression("^\\d+\\.\\d+ \\d+\\.\\d+ \\d+\\.\\d+$").match(load).hasMatch(),
+             qPrintable(load));
 }
 
 void TestBenchmarkRunner::laterThreadPassesRunOnlyThreadedBackends() {
     BackendRegistry registry;
     registerCpuBackends(registry);
     BenchConfig base;
-    base.backends = {"cpu-lbs-seed", "cpu-lbs-palette", "cpu-lbs-glm-scalar"};
+    // The SIMD kernels split over threads; the scalar loops and rigid skinning do not.
+    base.backends = {"cpu-lbs-seed-scalar", "cpu-lbs-palette", "cpu-lbs-glm-scalar",
+                     "cpu-lbs-seed"};
     base.frames = 3;
 
     const std::vector<BenchConfig> passes = benchPasses(base, {1, 2, 0}, registry);
@@ -417,12 +487,12 @@ void TestBenchmarkRunner::laterThreadPassesRunOnlyThreadedBackends() {
     QCOMPARE(passes[0].backends, base.backends);
     QCOMPARE(passes[0].frames, 3);
     for (size_t i = 1; i < passes.size(); ++i)
-        QCOMPARE(passes[i].backends, std::vector<std::string>{"cpu-lbs-palette"});
+        QCOMPARE(passes[i].backends, (std::vector<std::string>{"cpu-lbs-palette", "cpu-lbs-seed"}));
     QCOMPARE(passes[1].threads, 2);
     QCOMPARE(passes[2].threads, 0);
 
     // Nothing multi-threaded: only the first pass remains.
-    base.backends = {"cpu-lbs-seed", "cpu-rigid"};
+    base.backends = {"cpu-lbs-seed-scalar", "cpu-rigid"};
     const std::vector<BenchConfig> single = benchPasses(base, {2, 1}, registry);
     QCOMPARE(single.size(), size_t(1));
     QCOMPARE(single[0].threads, 2);

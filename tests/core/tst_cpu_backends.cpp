@@ -4,10 +4,10 @@
 #include <QtTest>
 
 #include "core/benchmark_runner.h"
-#include "core/skinning/seed_form.h"
 #include "core/io/animation_io.h"
-#include "core/skinning/reference_skinning.h"
 #include "core/sampling.h"
+#include "core/skinning/reference_skinning.h"
+#include "core/skinning/seed_form.h"
 #include "core/skinning_backend.h"
 #include "test_fixtures.h"
 
@@ -27,6 +27,12 @@ core::Character randomCharacter(std::mt19937& rng, int vertices, int joints) {
                                                 fixtures::randomMesh(rng, vertices, joints, 4),
                                                 fixtures::randomPose(rng, joints), report);
     return std::move(*c);
+}
+
+std::unique_ptr<SkinningBackend> cpuBackend(const char* name) {
+    BackendRegistry registry;
+    registerCpuBackends(registry);
+    return registry.create(name);
 }
 
 // max |backend - reference| for positions and max angle-ish error for normals.
@@ -64,14 +70,16 @@ void TestCpuBackends::registryListsCpuBackends() {
     BackendRegistry registry;
     registerCpuBackends(registry);
     const std::vector<BackendInfo> list = registry.list();
-    const char* const expected[] = {"cpu-rigid", "cpu-lbs-seed", "cpu-lbs-seed-scalar",
+    const char* const expected[] = {"cpu-rigid",       "cpu-lbs-seed",       "cpu-lbs-seed-scalar",
                                     "cpu-lbs-palette", "cpu-lbs-glm-scalar", "cpu-dqs"};
     QCOMPARE(list.size(), std::size(expected));
     for (size_t i = 0; i < list.size(); ++i) {
         QCOMPARE(QString::fromStdString(list[i].name), QString(expected[i]));
         QVERIFY(list[i].device == SkinningDevice::Cpu);
         QVERIFY(!list[i].label.empty() && !list[i].description.empty());
-        QVERIFY(list[i].method() == (i == 0 ? SkinningMethod::Rigid : i == 5 ? SkinningMethod::DualQuaternion : SkinningMethod::LinearBlend));
+        QVERIFY(list[i].method() == (i == 0   ? SkinningMethod::Rigid
+                                     : i == 5 ? SkinningMethod::DualQuaternion
+                                              : SkinningMethod::LinearBlend));
     }
     QCOMPARE(QString(kBaselineBackend), QString(expected[4]));
     QVERIFY(registry.find("cpu-lbs-seed") != nullptr);
@@ -114,17 +122,18 @@ void TestCpuBackends::skinRefusesBadCalls() {
 void TestCpuBackends::seedMatchesReferenceOnArm() {
     const Character arm = fixtures::loadArm();
     Report report;
-    std::optional<Animation> bend = io::readAnimationFile(
-        std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation", 3, report);
+    std::optional<Animation> bend =
+        io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation", 3, report);
     QVERIFY2(bend, report.text().c_str());
-    for (auto make : {makeCpuLbsSeedBackend, makeCpuLbsSeedScalarBackend}) {
-        std::unique_ptr<SkinningBackend> b = make();
+    for (const char* name : {"cpu-lbs-seed", "cpu-lbs-seed-scalar"}) {
+        std::unique_ptr<SkinningBackend> b = cpuBackend(name);
         QVERIFY(b->prepare(arm, report));
         Pose pose;
         for (double t : {0.0, 0.11, 0.2, 0.37}) {
             sample(*bend, t, {}, pose);
             const auto [dp, dn] = compareWithReference(*b, arm, pose);
-            QVERIFY2(dp <= 1e-5 * arm.mesh.size(), qPrintable(QString("position error %1").arg(dp)));
+            QVERIFY2(dp <= 1e-5 * arm.mesh.size(),
+                     qPrintable(QString("position error %1").arg(dp)));
             QVERIFY2(dn <= 1e-5, qPrintable(QString("normal error %1").arg(dn)));
         }
     }
@@ -135,8 +144,8 @@ void TestCpuBackends::seedMatchesReferenceOnRandomData() {
     for (int trial = 0; trial < 5; ++trial) {
         const Character c = randomCharacter(rng, 500, 12);
         const Pose pose = fixtures::randomPose(rng, 12);
-        for (auto make : {makeCpuLbsSeedBackend, makeCpuLbsSeedScalarBackend}) {
-            std::unique_ptr<SkinningBackend> b = make();
+        for (const char* name : {"cpu-lbs-seed", "cpu-lbs-seed-scalar"}) {
+            std::unique_ptr<SkinningBackend> b = cpuBackend(name);
             Report report;
             QVERIFY(b->prepare(c, report));
             const auto [dp, dn] = compareWithReference(*b, c, pose);
@@ -155,14 +164,16 @@ void TestCpuBackends::rigidEqualsSeedWhereOneJointRules() {
     auto seed = makeCpuLbsSeedBackend();
     QVERIFY(rigid->prepare(arm, report) && seed->prepare(arm, report));
     Pose pose = arm.bindPose;
-    pose.orientations[1] = glm::angleAxis(glm::radians(60.0f), glm::vec3(0, 0, 1)) * pose.orientations[1];
+    pose.orientations[1] =
+        glm::angleAxis(glm::radians(60.0f), glm::vec3(0, 0, 1)) * pose.orientations[1];
     const size_t n = static_cast<size_t>(arm.mesh.vertexCount());
     std::vector<glm::vec3> pr(n), ps(n);
     QVERIFY(rigid->skin(pose, pr, {}) && seed->skin(pose, ps, {}));
     int single = 0, blendedDiffer = 0;
     for (size_t v = 0; v < n; ++v) {
         int nonZero = 0;
-        for (const Influence& in : arm.mesh.influences(static_cast<int>(v))) nonZero += in.weight > 0;
+        for (const Influence& in : arm.mesh.influences(static_cast<int>(v)))
+            nonZero += in.weight > 0;
         if (nonZero == 1) {
             ++single;
             QVERIFY(glm::length(pr[v] - ps[v]) < 1e-6f);

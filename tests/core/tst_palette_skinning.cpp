@@ -8,13 +8,13 @@
 
 #include <thread>
 
-#include "core/skinning/seed_form.h"
 #include "core/io/animation_io.h"
-#include "core/skinning/palette_mesh.h"
 #include "core/quaternion.h"
-#include "core/skinning/reference_skinning.h"
 #include "core/sampling.h"
 #include "core/simd/skinning_kernels.h"
+#include "core/skinning/palette_mesh.h"
+#include "core/skinning/reference_skinning.h"
+#include "core/skinning/seed_form.h"
 #include "test_fixtures.h"
 
 using namespace core;
@@ -23,8 +23,6 @@ namespace {
 
 const char* const kFastBackends[] = {"cpu-lbs-seed", "cpu-lbs-palette", "cpu-lbs-glm-scalar"};
 const char* const kClips[] = {"bind_pose", "walk", "run", "wave", "jump", "idle", "twist"};
-
-
 
 struct Errors {
     double position = 1e30;
@@ -55,7 +53,8 @@ Reference reference(const Character& c, const Pose& pose) {
     return r;
 }
 
-Errors compare(SkinningBackend& backend, const Character& c, const Pose& pose, const Reference& ref) {
+Errors compare(SkinningBackend& backend, const Character& c, const Pose& pose,
+               const Reference& ref) {
     const size_t n = static_cast<size_t>(c.mesh.vertexCount());
     std::vector<glm::vec3> positions(n), normals(n);
     if (!backend.skin(pose, positions, normals)) return {};
@@ -94,8 +93,8 @@ struct FastBackends {
 };
 
 // All of `backends` agree with `ref` (the reference for `pose`); `what` names the case.
-void checkAll(const FastBackends& backends, const Character& c, const Pose& pose, const Reference& ref,
-              const QString& what) {
+void checkAll(const FastBackends& backends, const Character& c, const Pose& pose,
+              const Reference& ref, const QString& what) {
     for (const std::unique_ptr<SkinningBackend>& b : backends.list) {
         const Errors e = compare(*b, c, pose, ref);
         const QString where = QString("%1, %2, %3 thread(s), target %4")
@@ -228,7 +227,8 @@ void TestPaletteSkinning::skinRefusesBadCalls() {
     QVERIFY(!b->skin(pose, positions, normals));
     QCOMPARE(positions[0], glm::vec3(42));  // nothing written
     QCOMPARE(normals[0], glm::vec3(42));
-    if (case_ == "not-prepared" || case_ == "pose-too-small") QVERIFY(!b->deformInPlace(pose, true));
+    if (case_ == "not-prepared" || case_ == "pose-too-small")
+        QVERIFY(!b->deformInPlace(pose, true));
 }
 
 void TestPaletteSkinning::skinWritesNothingPastItsSpan() {
@@ -284,10 +284,12 @@ void TestPaletteSkinning::packedLayoutForTheShippedCharacter() {
 void TestPaletteSkinning::wideLayoutForManyInfluencesOrJoints() {
     std::mt19937 rng(11);
     Report report;
-    std::optional<PaletteMesh> six = buildPaletteMesh(fixtures::consistentCharacter(rng, 50, 12, 6), report);
+    std::optional<PaletteMesh> six =
+        buildPaletteMesh(fixtures::consistentCharacter(rng, 50, 12, 6), report);
     QVERIFY(six && six->layout == PaletteLayout::Wide && six->slotCount == 6);
     QCOMPARE(six->bytesPerVertex(false), size_t(12 + 6 * (2 + 4) + 12));
-    std::optional<PaletteMesh> many = buildPaletteMesh(fixtures::consistentCharacter(rng, 50, 300, 4), report);
+    std::optional<PaletteMesh> many =
+        buildPaletteMesh(fixtures::consistentCharacter(rng, 50, 300, 4), report);
     QVERIFY(many && many->layout == PaletteLayout::Wide && many->slotCount == 4);
 }
 
@@ -303,7 +305,9 @@ void TestPaletteSkinning::threadCountResolves() {
     std::unique_ptr<SkinningBackend> glm = create("cpu-lbs-glm-scalar");
     glm->setThreadCount(2);
     QCOMPARE(glm->threadCount(), 1);  // single-threaded by design
-    QCOMPARE(QString::fromStdString(glm->simdTarget()), QString("scalar"));
+    // Compiled per target like the SIMD kernels, it runs the same one (tst_glm_baseline).
+    QCOMPARE(QString::fromStdString(glm->simdTarget()),
+             QString::fromStdString(simd::dispatchedTargetName()));
 }
 
 void TestPaletteSkinning::shippedAnimationsUnderEveryTarget() {
@@ -333,7 +337,8 @@ void TestPaletteSkinning::shippedAnimationsUnderEveryTarget() {
     }
     for (const simd::KernelTarget& target : targets) {
         simd::ScopedKernelTarget forced(target.bits);
-        QCOMPARE(QString::fromStdString(backends.list[1]->simdTarget()), QString::fromStdString(target.name));
+        QCOMPARE(QString::fromStdString(backends.list[1]->simdTarget()),
+                 QString::fromStdString(target.name));
         for (const Case& c : cases) {
             checkAll(backends, *m_body, c.pose, c.ref, c.what);
             if (QTest::currentTestFailed()) return;
@@ -372,8 +377,8 @@ void TestPaletteSkinning::moreThan256Joints() {
 void TestPaletteSkinning::armFixture() {
     const Character arm = fixtures::loadArm();
     Report report;
-    std::optional<Animation> bend = io::readAnimationFile(
-        std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation", 3, report);
+    std::optional<Animation> bend =
+        io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation", 3, report);
     QVERIFY2(bend, report.text().c_str());
     Pose pose;
     for (double t : {0.0, 0.11, 0.2, 0.37}) {

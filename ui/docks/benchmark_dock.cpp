@@ -181,6 +181,13 @@ QWidget* BenchmarkDock::createRunGroup() {
     m_positionsOnly->setToolTip(
         tr("Skip the normals where the backend can (GPU shaders always deform both)"));
     form->addRow(QString(), m_positionsOnly);
+    m_unitNormals = new QCheckBox(tr("Unit normals"));
+    m_unitNormals->setObjectName(QStringLiteral("benchmarkUnitNormals"));
+    m_unitNormals->setChecked(defaults.normalLength == core::NormalLength::Unit);
+    m_unitNormals->setToolTip(
+        tr("Renormalise the normals (what export needs); unchecked, they keep the blend's "
+           "length, as a renderer draws them"));
+    form->addRow(QString(), m_unitNormals);
     layout->addLayout(form);
 
     m_run = new QPushButton(tr("Run"));
@@ -317,7 +324,8 @@ void BenchmarkDock::updateEnabled() {
     const bool running = isRunning();
     m_hint->setVisible(!has);
     m_controls->setEnabled(has && !running);
-    for (QWidget* w : std::initializer_list<QWidget*>{m_frames, m_runs, m_positionsOnly})
+    for (QWidget* w :
+         std::initializer_list<QWidget*>{m_frames, m_runs, m_positionsOnly, m_unitNormals})
         w->setEnabled(has && !running);
     for (QCheckBox* check : m_threads) check->setEnabled(has && !running);
     const bool anyThreads = std::any_of(m_threads.begin(), m_threads.end(),

@@ -116,6 +116,7 @@ private:
     QSpinBox* m_frames = nullptr;
     QSpinBox* m_runs = nullptr;
     QCheckBox* m_positionsOnly = nullptr;
+    QCheckBox* m_unitNormals = nullptr;
     QPushButton* m_run = nullptr;
     QPushButton* m_cancel = nullptr;
     QPushButton* m_export = nullptr;

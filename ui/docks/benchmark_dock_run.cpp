@@ -86,6 +86,8 @@ std::vector<core::BenchConfig> BenchmarkDock::makeConfigs() const {
     base.vertexCounts =
         checkedSizes(m_sizes, static_cast<std::size_t>(character->mesh.vertexCount()));
     base.normals = !m_positionsOnly->isChecked();
+    base.normalLength =
+        m_unitNormals->isChecked() ? core::NormalLength::Unit : core::NormalLength::Unnormalised;
     base.frames = m_frames->value();
     base.runs = m_runs->value();
     if (base.backends.empty() || base.vertexCounts.empty()) return {};
