@@ -4,7 +4,7 @@
 // for every Highway target and dispatched like skinning_kernels.h (ScopedKernelTarget forces
 // these too). Each call deforms the blocks owned by the mesh vertex range [begin, end)
 // (blocksOfRange()), so callers split a mesh over threads with VertexParallel exactly as for
-// the padded kernels. Outputs are written through the partition's order, 3 floats per
+// the padded kernels. Outputs are written to each vertex's own mesh index, 3 floats per
 // vertex and nothing else: no store spills into a neighbour. Nothing is allocated.
 
 #include <cstddef>

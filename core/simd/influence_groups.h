@@ -9,7 +9,8 @@
 // Layout. The mesh is cut into blocks of `blockVertices` consecutive vertices; inside each
 // block the vertices are sorted by count (1, 2, 3, ...; mesh order within a count), and each
 // count present is one run. Kernels read the grouped streams in that order and write each
-// vertex's result through `order` straight to its own mesh index. Blocks keep those writes
+// vertex's result straight to its own mesh index (`order`; the palette form also carries it
+// in each point's fourth float, one stream fewer to read). Blocks keep those writes
 // local: a block's outputs (12 KB of positions for 1024 vertices) stay in the first-level
 // cache while its runs fill them, and the kernels prefetch the next block's output lines,
 // which the hardware prefetchers cannot guess from the scattered stores. (Deforming each
@@ -67,7 +68,7 @@ InfluencePartition partitionByInfluenceCount(std::span<const std::uint8_t> count
 // Whether the influence-count paths pay for a mesh padded to `paddedSlots` slots per vertex:
 // when its vertices average at most paddedSlots - 1 non-zero influences. (Measured: on the
 // shipped body, 1.98 of 4, they are faster; on a mesh whose every vertex uses all 4 slots the
-// padded loop is, since the grouped streams carry a 4-byte order entry and 8-byte slots.)
+// padded loop is, since the grouped streams carry a 4-byte mesh index and 8-byte slots.)
 bool influencePathsPay(const InfluencePartition& partition, int paddedSlots);
 
 // [first, end) of the blocks whose first vertex lies in the mesh vertex range [begin, end).
