@@ -101,7 +101,7 @@ struct OutputPrefetch {
         if (normals < normalsEnd) fetch(normals);
     }
     static HWY_INLINE void fetch(const char*& line) {
-#if HWY_TARGET <= HWY_AVX2
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
         // PREFETCHW (every AVX2 CPU has it): the line arrives ready to be written, where a
         // read prefetch would still need an ownership request at the first store.
         asm volatile("prefetchw %0" : : "m"(*line));
@@ -115,7 +115,7 @@ struct OutputPrefetch {
 // The four [x y z _] blocks of v (16 lanes) written to the outputs of vertices dst(i + 0..3).
 template <class Dst>
 HWY_INLINE void storeFour(V v, float* HWY_RESTRICT out, const Dst& dst, std::size_t i) {
-#if HWY_TARGET <= HWY_AVX3
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
     if constexpr (kLanes == 16) {
         storeVec3Exact(hn::Vec<D4>{_mm512_castps512_ps128(v.raw)}, out + 3 * std::size_t(dst(i)));
         storeVec3Exact(hn::Vec<D4>{_mm512_extractf32x4_ps(v.raw, 1)},

@@ -210,13 +210,15 @@ HWY_INLINE void storeVec3(hn::Vec<D4> r, float* HWY_RESTRICT out, bool last) {
 }
 
 // Writes lanes 0..2 of r to out[0..2] and nothing else (out[3] may belong to a vertex
-// written earlier): a masked store on AVX-512, 8 + 4 bytes below it.
+// written earlier): 8 + 4 bytes on x86 (an AVX-512 masked store measured no faster).
 HWY_INLINE void storeVec3Exact(hn::Vec<D4> r, float* HWY_RESTRICT out) {
-#if 0
-    _mm_mask_storeu_ps(out, 0x7, r.raw);
-#else
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_SSSE3
     _mm_storel_pi(reinterpret_cast<__m64*>(out), r.raw);
     _mm_store_ss(out + 2, _mm_movehl_ps(r.raw, r.raw));
+#else  // EMU128 (clang builds) and other architectures
+    alignas(16) float lanes[4];
+    hn::Store(r, D4(), lanes);
+    std::memcpy(out, lanes, 3 * sizeof(float));
 #endif
 }
 
