@@ -184,7 +184,6 @@ template <template <std::size_t, bool, bool> class RunKernel, bool kNormals, boo
 void forOwnedBlocks(const Args& a, std::size_t begin, std::size_t end) {
     const InfluencePartition& p = a.form->partition;
     const auto [firstBlock, endBlock] = blocksOfRange(p, begin, end);
-    const std::uint32_t* order = p.order.data();
     OutputPrefetch prefetch;
     for (std::size_t b = firstBlock; b < endBlock; ++b) {
         if (b + 1 < endBlock) {
@@ -198,19 +197,19 @@ void forOwnedBlocks(const Args& a, std::size_t begin, std::size_t end) {
             const InfluenceRun& run = p.runs[r];
             switch (run.influences) {
                 case 1:
-                    RunKernel<1, kNormals, kUnit>::run(a, run, order + run.first, prefetch);
+                    RunKernel<1, kNormals, kUnit>::run(a, run, prefetch);
                     break;
                 case 2:
-                    RunKernel<2, kNormals, kUnit>::run(a, run, order + run.first, prefetch);
+                    RunKernel<2, kNormals, kUnit>::run(a, run, prefetch);
                     break;
                 case 3:
-                    RunKernel<3, kNormals, kUnit>::run(a, run, order + run.first, prefetch);
+                    RunKernel<3, kNormals, kUnit>::run(a, run, prefetch);
                     break;
                 case 4:
-                    RunKernel<4, kNormals, kUnit>::run(a, run, order + run.first, prefetch);
+                    RunKernel<4, kNormals, kUnit>::run(a, run, prefetch);
                     break;
                 default:
-                    RunKernel<0, kNormals, kUnit>::run(a, run, order + run.first, prefetch);
+                    RunKernel<0, kNormals, kUnit>::run(a, run, prefetch);
                     break;
             }
         }
@@ -219,7 +218,7 @@ void forOwnedBlocks(const Args& a, std::size_t begin, std::size_t end) {
 
 template <std::size_t K, bool kNormals, bool kUnit>
 struct PaletteRun {
-    static void run(const GroupedPaletteArgs& a, const InfluenceRun& run, const std::uint32_t* dst,
+    static void run(const GroupedPaletteArgs& a, const InfluenceRun& run,
                     OutputPrefetch& prefetch) {
         const DF d;
         const GroupedPaletteForm& f = *a.form;
@@ -228,7 +227,7 @@ struct PaletteRun {
         const float* HWY_RESTRICT points = f.points.data() + 4 * std::size_t(run.first);
         const float* HWY_RESTRICT normals = f.normals.data() + 3 * std::size_t(run.first);
         const float* HWY_RESTRICT mats = a.matrices;
-        (void)dst;  // the mesh index travels in the point's fourth float
+        // The mesh index travels in the point's fourth float.
         const auto meshIndex = [points](std::size_t i) HWY_ATTR {
             std::uint32_t index;
             std::memcpy(&index, points + 4 * i + 3, sizeof index);
@@ -250,8 +249,7 @@ struct PaletteRun {
 
 template <std::size_t K, bool kNormals, bool kUnit>
 struct SeedRun {
-    static void run(const GroupedSeedArgs& a, const InfluenceRun& run, const std::uint32_t* dst,
-                    OutputPrefetch& prefetch) {
+    static void run(const GroupedSeedArgs& a, const InfluenceRun& run, OutputPrefetch& prefetch) {
         const DF d;
         const GroupedSeedForm& f = *a.form;
         const std::size_t k = K ? K : run.influences;
@@ -259,8 +257,9 @@ struct SeedRun {
         const float* HWY_RESTRICT normals = f.normals.data() + 3 * std::size_t(run.first);
         const float* HWY_RESTRICT mats = a.jointMatrices;
         const float* HWY_RESTRICT normalMats = a.normalMatrices;
+        const std::uint32_t* HWY_RESTRICT order = f.partition.order.data() + run.first;
         forEachInRun<kNormals, kUnit>(
-            prefetch, run.count, [dst](std::size_t i) HWY_ATTR { return dst[i]; }, normals,
+            prefetch, run.count, [order](std::size_t i) HWY_ATTR { return order[i]; }, normals,
             a.outPositions, a.outNormals,
             [&](std::size_t i, V& pp, V& np) HWY_ATTR {
                 const Influence* s = slots + k * i;
