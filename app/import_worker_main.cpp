@@ -3,10 +3,10 @@
 // import/internal/worker_protocol.h). Not meant to be run by hand.
 //
 // Limits: RLIMIT_AS (address space beyond what is mapped at start: a file that makes
-// Assimp allocate without bound fails fast instead of swapping the machine), RLIMIT_CPU (SIGXCPU after the time limit), no
-// core dumps (a crash of a multi-GiB process would otherwise write them). A failed
-// operator new exits at once with kWorkerExitOutOfMemory rather than throwing into
-// Assimp, which catches std::exception and might go on in a bad state.
+// Assimp allocate without bound fails fast instead of swapping the machine), RLIMIT_CPU (SIGXCPU
+// after the time limit), no core dumps (a crash of a multi-GiB process would otherwise write them).
+// A failed operator new exits at once with kWorkerExitOutOfMemory rather than throwing into Assimp,
+// which catches std::exception and might go on in a bad state.
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -63,7 +63,8 @@ void applyLimits(const import::internal::WorkerRequest& request) {
 int main(int argc, char** argv) {
     import::internal::WorkerRequest request;
     std::string error;
-    if (!import::internal::parseWorkerArguments(std::vector<std::string>(argv + 1, argv + argc), request, error)) {
+    if (!import::internal::parseWorkerArguments(std::vector<std::string>(argv + 1, argv + argc),
+                                                request, error)) {
         std::fprintf(stderr, "skinspect-import-worker: %s\n", error.c_str());
         return import::kWorkerExitUsage;
     }
@@ -75,7 +76,8 @@ int main(int argc, char** argv) {
         return true;
     };
     core::Report report;
-    std::optional<import::ImportedScene> scene = import::importScene(request.input, request.options, report);
+    std::optional<import::ImportedScene> scene =
+        import::importScene(request.input, request.options, report);
     if (!import::writeSceneArchive(request.output, scene ? &*scene : nullptr, report)) {
         std::fprintf(stderr, "skinspect-import-worker: %s\n", report.firstError().c_str());
         return import::kWorkerExitUsage;

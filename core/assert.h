@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <cstdlib>
 
-#define SKIN_ASSERT(cond, message)                                                       \
-    do {                                                                                 \
-        if (!(cond)) {                                                                   \
-            std::fprintf(stderr, "%s:%d: assertion '%s' failed: %s\n", __FILE__, __LINE__, \
-                         #cond, message);                                                \
-            std::abort();                                                                \
-        }                                                                                \
+#define SKIN_ASSERT(cond, message)                                                                \
+    do {                                                                                          \
+        if (!(cond)) {                                                                            \
+            std::fprintf(stderr, "%s:%d: assertion '%s' failed: %s\n", __FILE__, __LINE__, #cond, \
+                         message);                                                                \
+            std::abort();                                                                         \
+        }                                                                                         \
     } while (false)

@@ -41,8 +41,8 @@ void jacobiEigen(Mat4& m, Mat4& v) {
             for (int q = p + 1; q < 4; ++q) {
                 if (std::abs(m[p][q]) < 1e-300) continue;
                 const double theta = (m[q][q] - m[p][p]) / (2.0 * m[p][q]);
-                const double t = (theta >= 0 ? 1.0 : -1.0) /
-                                 (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+                const double t =
+                    (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
                 const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
                 for (int k = 0; k < 4; ++k) {  // m = J^T m J
                     const double mkp = m[k][p], mkq = m[k][q];
@@ -67,8 +67,8 @@ void jacobiEigen(Mat4& m, Mat4& v) {
 // Horn's N matrix from S (S[i][j] = sum a_i b_j with i, j in x, y, z).
 Mat4 hornMatrix(const glm::dmat3& c) {
     auto S = [&](int i, int j) { return c[j][i]; };  // glm is column-major: c[col][row]
-    const double xx = S(0, 0), xy = S(0, 1), xz = S(0, 2), yx = S(1, 0), yy = S(1, 1),
-                 yz = S(1, 2), zx = S(2, 0), zy = S(2, 1), zz = S(2, 2);
+    const double xx = S(0, 0), xy = S(0, 1), xz = S(0, 2), yx = S(1, 0), yy = S(1, 1), yz = S(1, 2),
+                 zx = S(2, 0), zy = S(2, 1), zz = S(2, 2);
     return Mat4{{{xx + yy + zz, yz - zy, zx - xz, xy - yx},
                  {yz - zy, xx - yy - zz, xy + yx, zx + xz},
                  {zx - xz, xy + yx, -xx + yy - zz, yz + zy},
@@ -105,7 +105,9 @@ BindPoseFit fitBindPose(const SkinnedMesh& mesh, const Skeleton& skeleton, Repor
     auto forEachPair = [&](auto&& fn) {
         for (int v = 0; v < mesh.vertexCount(); ++v)
             for (const Influence& in : mesh.influences(v))
-                if (in.weight > 0.0f) fn(acc[in.joint], glm::dvec3(in.local), glm::dvec3(mesh.positions()[v]), in.joint);
+                if (in.weight > 0.0f)
+                    fn(acc[in.joint], glm::dvec3(in.local), glm::dvec3(mesh.positions()[v]),
+                       in.joint);
     };
     forEachPair([](JointAccumulator& a, glm::dvec3 local, glm::dvec3 bind, unsigned) {
         a.sumLocal += local;
@@ -145,13 +147,15 @@ BindPoseFit fitBindPose(const SkinnedMesh& mesh, const Skeleton& skeleton, Repor
         fit.pose.orientations[j] = normalizeSafe(glm::quat(rotations[j]));
     }
     if (fit.unusedJoints > 0)
-        report.warning(file, 0, std::to_string(fit.unusedJoints) +
-                                    " joints influence no vertex: their bind transform is "
-                                    "unknown (placed at their parent, unrotated)");
+        report.warning(file, 0,
+                       std::to_string(fit.unusedJoints) +
+                           " joints influence no vertex: their bind transform is "
+                           "unknown (placed at their parent, unrotated)");
     if (fit.underdeterminedJoints > 0)
-        report.warning(file, 0, std::to_string(fit.underdeterminedJoints) +
-                                    " joints influence only collinear vertices: their bind "
-                                    "rotation about that line is a guess (normals may be off)");
+        report.warning(file, 0,
+                       std::to_string(fit.underdeterminedJoints) +
+                           " joints influence only collinear vertices: their bind "
+                           "rotation about that line is a guess (normals may be off)");
     return fit;
 }
 

@@ -16,10 +16,10 @@ struct InfluenceStats {
     // nonZeroHistogram[k] = vertices with exactly k non-zero influences
     // (influencesPerVertex + 1 entries).
     std::vector<int> nonZeroHistogram;
-    float minWeightSum = 0.0f;     // over vertices (1 for a validated mesh, up to rounding)
+    float minWeightSum = 0.0f;  // over vertices (1 for a validated mesh, up to rounding)
     float maxWeightSum = 0.0f;
     float minNonZeroWeight = 0.0f;
-    int unweightedVertices = 0;    // vertices whose weights are all zero (0 once validated)
+    int unweightedVertices = 0;  // vertices whose weights are all zero (0 once validated)
 };
 
 // Per joint (jointCount entries; jointCount >= mesh.jointCountUsed()).

@@ -21,24 +21,24 @@
 
 namespace core {
 
-inline constexpr int kSeedInfluences = 4;   // influences per vertex in the seed format
-inline constexpr int kMaxInfluences = 16;   // largest influencesPerVertex accepted
+inline constexpr int kSeedInfluences = 4;            // influences per vertex in the seed format
+inline constexpr int kMaxInfluences = 16;            // largest influencesPerVertex accepted
 inline constexpr float kWeightSumTolerance = 1e-4f;  // |sum - 1| above this is renormalised
 
 struct Influence {
-    std::uint32_t joint = 0;        // index into the skeleton
-    float weight = 0.0f;            // >= 0; a vertex's weights sum to 1
-    glm::vec3 local{0.0f};          // vertex position in the joint's bind frame, metres
+    std::uint32_t joint = 0;  // index into the skeleton
+    float weight = 0.0f;      // >= 0; a vertex's weights sum to 1
+    glm::vec3 local{0.0f};    // vertex position in the joint's bind frame, metres
     friend bool operator==(const Influence&, const Influence&) = default;
 };
 
 struct RawMesh {
-    std::vector<glm::vec3> positions;          // bind (rest) positions, one per vertex
-    std::vector<glm::vec2> uvs;                // one per vertex
+    std::vector<glm::vec3> positions;  // bind (rest) positions, one per vertex
+    std::vector<glm::vec2> uvs;        // one per vertex
     int influencesPerVertex = kSeedInfluences;
-    std::vector<Influence> influences;         // positions.size() * influencesPerVertex
-    std::vector<std::uint32_t> faceSizes;      // vertex count of each polygon (>= 3)
-    std::vector<std::uint32_t> faceIndices;    // all polygons' vertex indices, concatenated
+    std::vector<Influence> influences;       // positions.size() * influencesPerVertex
+    std::vector<std::uint32_t> faceSizes;    // vertex count of each polygon (>= 3)
+    std::vector<std::uint32_t> faceIndices;  // all polygons' vertex indices, concatenated
 };
 
 class SkinnedMesh {

@@ -53,7 +53,8 @@ struct TempDir {
     std::filesystem::path path;
     TempDir() {
         std::error_code ec;
-        std::string pattern = (std::filesystem::temp_directory_path(ec) / "skinspect-import-XXXXXX").string();
+        std::string pattern =
+            (std::filesystem::temp_directory_path(ec) / "skinspect-import-XXXXXX").string();
         if (ec) pattern = "/tmp/skinspect-import-XXXXXX";
         if (mkdtemp(pattern.data())) path = pattern;
     }
@@ -110,7 +111,8 @@ public:
         for (size_t end; (end = m_line.find('\n')) != std::string::npos; m_line.erase(0, end + 1)) {
             const std::string line = m_line.substr(0, end);
             if (line.rfind(internal::kProgressPrefix, 0) != 0 || !options.progress) continue;
-            const float f = std::strtof(line.c_str() + std::strlen(internal::kProgressPrefix), nullptr);
+            const float f =
+                std::strtof(line.c_str() + std::strlen(internal::kProgressPrefix), nullptr);
             keepGoing = options.progress(std::clamp(f, 0.0f, 1.0f)) && keepGoing;
         }
         return keepGoing;
@@ -130,8 +132,10 @@ void supervise(Child& child, int progressFd, const ImportOptions& options, doubl
     ProgressReader progress(progressFd);
     for (;;) {
         pollfd p{progressFd, POLLIN, 0};
-        if (!progress.eof()) poll(&p, 1, 20);
-        else usleep(20'000);
+        if (!progress.eof())
+            poll(&p, 1, 20);
+        else
+            usleep(20'000);
         if (!progress.pump(options) || (options.cancel && options.cancel->load()))
             child.stop = Stop::Cancelled;
         else if (std::chrono::duration<double>(Clock::now() - start).count() > timeLimit)
@@ -156,21 +160,26 @@ std::string childFailure(const Child& child, const WorkerOptions& w, std::uint64
     std::string text;
     const std::string detail = lastLine(stderrFile);
     // A sanitizer build's allocator reports an exhausted limit itself, and exits.
-    const bool sanitizerOutOfMemory = stderrHas(stderrFile, "SUMMARY: AddressSanitizer: out-of-memory") ||
-                                      stderrHas(stderrFile, "SUMMARY: AddressSanitizer: allocation-size-too-big");
-    if ((WIFEXITED(child.status) && WEXITSTATUS(child.status) == kWorkerExitOutOfMemory) || sanitizerOutOfMemory)
+    const bool sanitizerOutOfMemory =
+        stderrHas(stderrFile, "SUMMARY: AddressSanitizer: out-of-memory") ||
+        stderrHas(stderrFile, "SUMMARY: AddressSanitizer: allocation-size-too-big");
+    if ((WIFEXITED(child.status) && WEXITSTATUS(child.status) == kWorkerExitOutOfMemory) ||
+        sanitizerOutOfMemory)
         return "the importer ran out of memory (limit " + gib(memoryLimit) + ")" + reading;
     if (WIFSIGNALED(child.status)) {
         const int sig = WTERMSIG(child.status);
         if (sig == SIGXCPU)
-            text = "the importer ran out of CPU time (limit " + seconds(w.timeLimit) + ")" + reading;
+            text =
+                "the importer ran out of CPU time (limit " + seconds(w.timeLimit) + ")" + reading;
         else if (sig == SIGKILL)
             text = "the importer was killed" + reading + " (the system may have run out of memory)";
         else
-            text = "the importer crashed (signal " + std::to_string(sig) + ", " + strsignal(sig) + ")" + reading;
+            text = "the importer crashed (signal " + std::to_string(sig) + ", " + strsignal(sig) +
+                   ")" + reading;
     } else {
         text = "the importer failed (exit status " +
-               std::to_string(WIFEXITED(child.status) ? WEXITSTATUS(child.status) : -1) + ")" + reading;
+               std::to_string(WIFEXITED(child.status) ? WEXITSTATUS(child.status) : -1) + ")" +
+               reading;
     }
     return detail.empty() ? text : text + ": " + detail;
 }
@@ -189,22 +198,26 @@ pid_t spawnWorker(const std::filesystem::path& worker, const std::vector<std::st
     posix_spawn_file_actions_addclose(&actions, pipeRead);
     posix_spawn_file_actions_adddup2(&actions, pipeWrite, STDOUT_FILENO);
     posix_spawn_file_actions_addclose(&actions, pipeWrite);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderrFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderrFile.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0600);
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
     pid_t pid = -1;
-    const int rc = posix_spawn(&pid, argvStrings[0].c_str(), &actions, nullptr, argv.data(), environ);
+    const int rc =
+        posix_spawn(&pid, argvStrings[0].c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     return rc == 0 ? pid : -1;
 }
 
-std::optional<ImportedScene> runWorker(const std::filesystem::path& worker, const std::filesystem::path& path,
+std::optional<ImportedScene> runWorker(const std::filesystem::path& worker,
+                                       const std::filesystem::path& path,
                                        const ImportOptions& options, core::Report& report,
                                        const WorkerOptions& w) {
     const std::string file = path.filename().string();
     TempDir dir;
     int fds[2];
     if (dir.path.empty() || pipe2(fds, O_CLOEXEC) != 0) {
-        report.error(file, 0, std::string("cannot start the import worker: ") + std::strerror(errno));
+        report.error(file, 0,
+                     std::string("cannot start the import worker: ") + std::strerror(errno));
         return std::nullopt;
     }
     fcntl(fds[0], F_SETFL, O_NONBLOCK);
@@ -230,8 +243,9 @@ std::optional<ImportedScene> runWorker(const std::filesystem::path& worker, cons
         return std::nullopt;
     }
     if (child.stop == Stop::TimedOut) {
-        report.error(file, 0, "the importer took longer than " + seconds(w.timeLimit) + " reading " + file +
-                                  ": stopped");
+        report.error(file, 0,
+                     "the importer took longer than " + seconds(w.timeLimit) + " reading " + file +
+                         ": stopped");
         return std::nullopt;
     }
     if (!WIFEXITED(child.status) || WEXITSTATUS(child.status) != 0) {
@@ -249,7 +263,8 @@ std::uint64_t defaultMemoryLimit() {
     std::uint64_t limit = 8 * kGiB;
 #if SKIN_IMPORT_POSIX
     const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
-    if (pages > 0 && pageSize > 0) limit = std::min(limit, std::uint64_t(pages) * std::uint64_t(pageSize) / 2);
+    if (pages > 0 && pageSize > 0)
+        limit = std::min(limit, std::uint64_t(pages) * std::uint64_t(pageSize) / 2);
 #endif
     return limit;
 }
@@ -271,12 +286,14 @@ std::filesystem::path findImportWorker() {
 std::optional<ImportedScene> importSceneIsolated(const std::filesystem::path& path,
                                                  const ImportOptions& options, core::Report& report,
                                                  const WorkerOptions& worker) {
-    const std::filesystem::path executable = worker.worker.empty() ? findImportWorker() : worker.worker;
+    const std::filesystem::path executable =
+        worker.worker.empty() ? findImportWorker() : worker.worker;
     std::error_code ec;
 #if SKIN_IMPORT_POSIX
     if (!executable.empty() && std::filesystem::is_regular_file(executable, ec)) {
         if (!std::filesystem::is_regular_file(path, ec)) {  // the same error as in-process
-            report.error(path.filename().string(), 0, "cannot open '" + path.string() + "': not a readable file");
+            report.error(path.filename().string(), 0,
+                         "cannot open '" + path.string() + "': not a readable file");
             return std::nullopt;
         }
         return runWorker(executable, path, options, report, worker);

@@ -45,8 +45,7 @@ std::filesystem::path findImportWorker();
 // error starting with the file name. `options.cancel` and `options.progress` work as for
 // importScene(), checked every 20 ms; cancelling kills the child ("import cancelled").
 std::optional<ImportedScene> importSceneIsolated(const std::filesystem::path& path,
-                                                 const ImportOptions& options,
-                                                 core::Report& report,
+                                                 const ImportOptions& options, core::Report& report,
                                                  const WorkerOptions& worker = {});
 
 // Exit status of the worker when operator new fails under its memory limit.

@@ -10,7 +10,8 @@ namespace render {
 glm::vec3 OrbitCamera::forward() const {
     const float yaw = glm::radians(yawDeg), pitch = glm::radians(pitchDeg);
     // The eye is at target - forward * distance: yaw 0, pitch 0 puts it on +Z.
-    return -glm::vec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
+    return -glm::vec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch),
+                      std::cos(yaw) * std::cos(pitch));
 }
 
 glm::vec3 OrbitCamera::right() const {
@@ -18,11 +19,17 @@ glm::vec3 OrbitCamera::right() const {
     return {std::cos(yaw), 0.0f, -std::sin(yaw)};
 }
 
-glm::vec3 OrbitCamera::up() const { return glm::cross(right(), forward()); }
+glm::vec3 OrbitCamera::up() const {
+    return glm::cross(right(), forward());
+}
 
-glm::vec3 OrbitCamera::eye() const { return target - forward() * distance; }
+glm::vec3 OrbitCamera::eye() const {
+    return target - forward() * distance;
+}
 
-glm::mat4 OrbitCamera::view() const { return glm::lookAt(eye(), target, up()); }
+glm::mat4 OrbitCamera::view() const {
+    return glm::lookAt(eye(), target, up());
+}
 
 glm::mat4 OrbitCamera::projection(float aspect) const {
     // The near plane as far out as possible keeps depth precision for the overlays; the
@@ -32,7 +39,8 @@ glm::mat4 OrbitCamera::projection(float aspect) const {
     return glm::perspective(glm::radians(fovYDeg), std::max(aspect, 1e-3f), nearPlane, farPlane);
 }
 
-void OrbitCamera::frameAll(const glm::vec3& boxMin, const glm::vec3& boxMax, float aspect, float margin) {
+void OrbitCamera::frameAll(const glm::vec3& boxMin, const glm::vec3& boxMax, float aspect,
+                           float margin) {
     target = 0.5f * (boxMin + boxMax);
     const float radius = std::max(0.5f * glm::length(boxMax - boxMin), 1e-4f);
     const float tanY = std::tan(glm::radians(fovYDeg) * 0.5f) / margin;

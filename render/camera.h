@@ -15,10 +15,10 @@ namespace render {
 class OrbitCamera {
 public:
     glm::vec3 target{0.0f};
-    float distance = 3.0f;    // eye to target, > 0
+    float distance = 3.0f;  // eye to target, > 0
     float yawDeg = 0.0f;
-    float pitchDeg = 0.0f;    // clamped to (-89, 89) by orbit()
-    float fovYDeg = 35.0f;    // vertical field of view
+    float pitchDeg = 0.0f;  // clamped to (-89, 89) by orbit()
+    float fovYDeg = 35.0f;  // vertical field of view
 
     glm::vec3 eye() const;
     glm::vec3 forward() const;  // unit, eye -> target
@@ -32,7 +32,8 @@ public:
 
     // Places target and distance so the box [boxMin, boxMax] fills the view at `aspect`
     // with `margin` (1.1 = 10 % free border). Keeps yaw and pitch.
-    void frameAll(const glm::vec3& boxMin, const glm::vec3& boxMax, float aspect, float margin = 1.1f);
+    void frameAll(const glm::vec3& boxMin, const glm::vec3& boxMax, float aspect,
+                  float margin = 1.1f);
     // Mouse-style controls: degrees of yaw/pitch, pixels of pan (at the target's depth for a
     // viewport `viewportHeight` pixels tall), zoom factor (> 1 moves closer).
     void orbit(float dYawDeg, float dPitchDeg);

@@ -33,8 +33,9 @@ BindVertex packVertex(const core::SkinnedMesh& mesh, int v) {
     }
     std::vector<core::Influence> inputs(mesh.influences(v).begin(), mesh.influences(v).end());
     if (static_cast<int>(inputs.size()) > kGpuInfluences)  // as MeshBuffers: the largest weights
-        std::stable_sort(inputs.begin(), inputs.end(),
-                         [](const core::Influence& a, const core::Influence& c) { return a.weight > c.weight; });
+        std::stable_sort(
+            inputs.begin(), inputs.end(),
+            [](const core::Influence& a, const core::Influence& c) { return a.weight > c.weight; });
     for (size_t k = 0; k < std::min<size_t>(inputs.size(), kGpuInfluences); ++k) {
         b.joints[k] = inputs[k].joint;
         b.weights[k] = inputs[k].weight;
@@ -44,7 +45,8 @@ BindVertex packVertex(const core::SkinnedMesh& mesh, int v) {
 
 }  // namespace
 
-bool ComputeSkinner::create(const core::SkinnedMesh& mesh, const QStringList& methodDefines, QString* error) {
+bool ComputeSkinner::create(const core::SkinnedMesh& mesh, const QStringList& methodDefines,
+                            QString* error) {
     release();
     if (!internal::gl43()) {
         if (error)
@@ -81,7 +83,9 @@ void ComputeSkinner::release() {
 
 bool ComputeSkinner::dispatch(const Buffer& output, bool withNormals, GLbitfield barriers) const {
     auto* f = internal::gl43();
-    if (!f || !isCreated() || output.size() < static_cast<size_t>(m_vertexCount) * 6 * sizeof(float)) return false;
+    if (!f || !isCreated() ||
+        output.size() < static_cast<size_t>(m_vertexCount) * 6 * sizeof(float))
+        return false;
     m_program.bind();
     f->glUniform1ui(m_vertexCountLocation, static_cast<GLuint>(m_vertexCount));
     f->glUniform1i(m_withNormalsLocation, withNormals ? 1 : 0);

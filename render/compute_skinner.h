@@ -10,8 +10,8 @@
 // Needs a current OpenGL 4.3 context (compute shaders, shader storage buffers). Move-only
 // through its members; the default-constructed one is empty and needs no context.
 
-#include <QString>
 #include <QtGui/qopengl.h>
+#include <QString>
 
 #include "core/skinned_mesh.h"
 #include "render/gl_buffer.h"

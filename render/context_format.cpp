@@ -10,7 +10,8 @@ namespace {
 
 bool probeCompute() {
     if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance())) return false;
-    const QSurfaceFormat request = withCoreVersion(QSurfaceFormat(), kComputeGlMajor, kComputeGlMinor);
+    const QSurfaceFormat request =
+        withCoreVersion(QSurfaceFormat(), kComputeGlMajor, kComputeGlMinor);
     QOffscreenSurface surface;
     surface.setFormat(request);
     surface.create();
@@ -43,7 +44,8 @@ bool computeContextAvailable() {
 
 QSurfaceFormat preferredFormat(const QSurfaceFormat& base) {
     const bool canProbe = qobject_cast<QGuiApplication*>(QCoreApplication::instance()) != nullptr;
-    if (!canProbe || computeContextAvailable()) return withCoreVersion(base, kComputeGlMajor, kComputeGlMinor);
+    if (!canProbe || computeContextAvailable())
+        return withCoreVersion(base, kComputeGlMajor, kComputeGlMinor);
     return withCoreVersion(base, kMinimumGlMajor, kMinimumGlMinor);
 }
 

@@ -10,7 +10,8 @@ namespace render {
 bool FeedbackReadback::create(int vertexCount) {
     if (!m_buffer.create(GL_TRANSFORM_FEEDBACK_BUFFER)) return false;
     m_vertexCount = vertexCount;
-    m_buffer.allocate(nullptr, static_cast<size_t>(vertexCount) * 6 * sizeof(float), GL_STREAM_READ);
+    m_buffer.allocate(nullptr, static_cast<size_t>(vertexCount) * 6 * sizeof(float),
+                      GL_STREAM_READ);
     return true;
 }
 
@@ -49,7 +50,8 @@ bool FeedbackReadback::capture(const MeshBuffers& mesh, std::span<glm::vec3> pos
     runPass(mesh);
     // Mapping waits for the capture to finish; interleaved (position, normal) per vertex.
     const auto* data = static_cast<const float*>(
-        f->glMapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, static_cast<GLsizeiptr>(n * 6 * sizeof(float)), GL_MAP_READ_BIT));
+        f->glMapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0,
+                            static_cast<GLsizeiptr>(n * 6 * sizeof(float)), GL_MAP_READ_BIT));
     if (!data) return false;
     for (size_t v = 0; v < n; ++v) {
         std::memcpy(&positions[v], data + 6 * v, 3 * sizeof(float));

@@ -23,7 +23,8 @@ public:
 
     // Runs the bound program over `mesh` and reads back (waits for the GPU).
     // positions: vertexCount entries; normals: vertexCount entries or empty.
-    bool capture(const MeshBuffers& mesh, std::span<glm::vec3> positions, std::span<glm::vec3> normals);
+    bool capture(const MeshBuffers& mesh, std::span<glm::vec3> positions,
+                 std::span<glm::vec3> normals);
     // Runs the bound program over `mesh` into the feedback buffer and waits for the GPU
     // (glFinish), without reading back: the device-side cost alone.
     bool run(const MeshBuffers& mesh);

@@ -10,7 +10,8 @@ namespace render {
 using internal::gl;
 
 Buffer::~Buffer() {
-    if (m_id && !gl()) qWarning("render::Buffer: destroyed without a current context, leaking %u", m_id);
+    if (m_id && !gl())
+        qWarning("render::Buffer: destroyed without a current context, leaking %u", m_id);
     release();
 }
 
@@ -47,7 +48,9 @@ void Buffer::release() {
     m_size = 0;
 }
 
-void Buffer::bind() const { gl()->glBindBuffer(m_target, m_id); }
+void Buffer::bind() const {
+    gl()->glBindBuffer(m_target, m_id);
+}
 
 void Buffer::allocate(const void* data, std::size_t bytes, GLenum usage) {
     auto* f = gl();
@@ -62,14 +65,16 @@ void Buffer::write(std::size_t offset, const void* data, std::size_t bytes) {
     Q_ASSERT(offset + bytes <= m_size);
     auto* f = gl();
     f->glBindBuffer(m_target, m_id);
-    f->glBufferSubData(m_target, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
+    f->glBufferSubData(m_target, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes),
+                       data);
 }
 
 void Buffer::read(std::size_t offset, void* data, std::size_t bytes) const {
     Q_ASSERT(offset + bytes <= m_size);
     auto* f = gl();
     f->glBindBuffer(m_target, m_id);
-    f->glGetBufferSubData(m_target, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
+    f->glGetBufferSubData(m_target, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes),
+                          data);
 }
 
 void Buffer::orphan() {

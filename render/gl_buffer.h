@@ -22,7 +22,8 @@ public:
     Buffer& operator=(Buffer&& other) noexcept;
 
     // A new buffer name for `target` (GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER,
-    // GL_UNIFORM_BUFFER, GL_TRANSFORM_FEEDBACK_BUFFER; GL_SHADER_STORAGE_BUFFER in 4.3). False without a current context.
+    // GL_UNIFORM_BUFFER, GL_TRANSFORM_FEEDBACK_BUFFER; GL_SHADER_STORAGE_BUFFER in 4.3). False
+    // without a current context.
     bool create(GLenum target);
     // Deletes the buffer (context current) and returns to the empty state.
     void release();

@@ -6,7 +6,9 @@
 
 namespace render {
 
-GpuTimer::~GpuTimer() { release(); }
+GpuTimer::~GpuTimer() {
+    release();
+}
 
 GpuTimer::GpuTimer(GpuTimer&& other) noexcept
     : m_ids(std::exchange(other.m_ids, {})),

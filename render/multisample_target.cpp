@@ -9,14 +9,16 @@ namespace render {
 
 MultisampleTarget::~MultisampleTarget() {
     if (m_fbo && !internal::hasCurrentContext())
-        qWarning("render::MultisampleTarget: destroyed without a current context, leaking %u", m_fbo);
+        qWarning("render::MultisampleTarget: destroyed without a current context, leaking %u",
+                 m_fbo);
     release();
 }
 
 bool MultisampleTarget::ensure(int width, int height, int samples) {
     auto* f = internal::gl();
     if (!f) return false;
-    if (m_fbo && width == m_width && height == m_height && samples == m_requested) return true;  // every frame
+    if (m_fbo && width == m_width && height == m_height && samples == m_requested)
+        return true;  // every frame
     release();
     GLint maxSamples = 0;
     f->glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
@@ -31,11 +33,13 @@ bool MultisampleTarget::ensure(int width, int height, int samples) {
     f->glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
     f->glGenRenderbuffers(1, &m_depth);
     f->glBindRenderbuffer(GL_RENDERBUFFER, m_depth);
-    f->glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
+    f->glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width,
+                                        height);
     f->glGenFramebuffers(1, &m_fbo);
     f->glBindFramebuffer(GL_FRAMEBUFFER, m_fbo);
     f->glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m_color);
-    f->glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, m_depth);
+    f->glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                 m_depth);
     const bool complete = f->glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
     f->glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previousFramebuffer));
     f->glBindRenderbuffer(GL_RENDERBUFFER, static_cast<GLuint>(previousRenderbuffer));
@@ -71,7 +75,8 @@ void MultisampleTarget::resolve() {
     auto* f = internal::gl();
     f->glBindFramebuffer(GL_READ_FRAMEBUFFER, m_fbo);
     f->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(m_previous));
-    f->glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    f->glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT,
+                         GL_NEAREST);
     f->glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(m_previous));
 }
 

@@ -1,8 +1,8 @@
 #include "render/shader_program.h"
 
 #include <QFile>
-#include <QRegularExpression>
 #include <QOpenGLShaderProgram>
+#include <QRegularExpression>
 #include <glm/gtc/type_ptr.hpp>
 #include <vector>
 
@@ -19,7 +19,8 @@ QString variantLabel(const ShaderSource& source, const QStringList& defines) {
 // Adds one stage; on failure fills *error with the file, variant and compiler log.
 bool addStage(QOpenGLShaderProgram& program, QOpenGLShader::ShaderType type,
               const ShaderSource& source, const QStringList& defines, int version, QString* error) {
-    if (program.addShaderFromSourceCode(type, composeShaderText(source, defines, version))) return true;
+    if (program.addShaderFromSourceCode(type, composeShaderText(source, defines, version)))
+        return true;
     if (error) {
         // Mesa writes "0:12(3): error ...", NVIDIA "0(12) : error ...": name the file instead
         // of source string 0 so the message points at shaders/<file>:<line>.
@@ -70,12 +71,18 @@ bool ShaderProgram::build(const ProgramDesc& desc, QString* error) {
     auto program = std::make_unique<QOpenGLShaderProgram>();
     const int version = desc.version;
     if (desc.compute) {
-        if (!addStage(*program, QOpenGLShader::Compute, *desc.compute, desc.defines, version, error)) return false;
-    } else {
-        if (!addStage(*program, QOpenGLShader::Vertex, desc.vertex, desc.defines, version, error)) return false;
-        if (desc.geometry && !addStage(*program, QOpenGLShader::Geometry, *desc.geometry, desc.defines, version, error))
+        if (!addStage(*program, QOpenGLShader::Compute, *desc.compute, desc.defines, version,
+                      error))
             return false;
-        if (!addStage(*program, QOpenGLShader::Fragment, desc.fragment, desc.defines, version, error)) return false;
+    } else {
+        if (!addStage(*program, QOpenGLShader::Vertex, desc.vertex, desc.defines, version, error))
+            return false;
+        if (desc.geometry && !addStage(*program, QOpenGLShader::Geometry, *desc.geometry,
+                                       desc.defines, version, error))
+            return false;
+        if (!addStage(*program, QOpenGLShader::Fragment, desc.fragment, desc.defines, version,
+                      error))
+            return false;
     }
     if (!desc.feedbackVaryings.isEmpty()) {
         // Must be declared before linking; the program object exists once a stage is added.
@@ -87,8 +94,9 @@ bool ShaderProgram::build(const ProgramDesc& desc, QString* error) {
     }
     if (!program->link()) {
         if (error)
-            *error = (desc.compute ? variantLabel(*desc.compute, desc.defines)
-                                   : variantLabel(desc.vertex, desc.defines) + " + " + desc.fragment.name) +
+            *error = (desc.compute
+                          ? variantLabel(*desc.compute, desc.defines)
+                          : variantLabel(desc.vertex, desc.defines) + " + " + desc.fragment.name) +
                      QStringLiteral(": link failed:\n") + program->log().trimmed();
         return false;
     }
@@ -96,9 +104,13 @@ bool ShaderProgram::build(const ProgramDesc& desc, QString* error) {
     return true;
 }
 
-void ShaderProgram::release() { m_program.reset(); }
+void ShaderProgram::release() {
+    m_program.reset();
+}
 
-unsigned ShaderProgram::programId() const { return m_program ? m_program->programId() : 0; }
+unsigned ShaderProgram::programId() const {
+    return m_program ? m_program->programId() : 0;
+}
 
 void ShaderProgram::bind() const {
     if (m_program) m_program->bind();

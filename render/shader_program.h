@@ -4,9 +4,9 @@
 //
 // Sources carry no #version line: build() prepends "#version 330 core" (ProgramDesc::version;
 // 430 for compute shaders), one "#define" line per entry of ProgramDesc::defines and
-// "#line 1", so compiler messages keep the file's own line numbers. Failure returns false with an error naming the file, the variant and the
-// driver's log; the previously linked program (if any) is kept, so a hot reload that does
-// not compile leaves the last good shader running.
+// "#line 1", so compiler messages keep the file's own line numbers. Failure returns false with an
+// error naming the file, the variant and the driver's log; the previously linked program (if any)
+// is kept, so a hot reload that does not compile leaves the last good shader running.
 
 #include <QByteArray>
 #include <QList>
@@ -35,9 +35,9 @@ struct ProgramDesc {
     // A compute program: only this stage is compiled (vertex / fragment are ignored). Needs
     // an OpenGL 4.3 context and version >= 430.
     std::optional<ShaderSource> compute;
-    int version = 330;                    // the #version line, always "core"
-    QStringList defines;                  // "MODE_WEIGHTS", "MAX_JOINTS 64", ...
-    QList<QByteArray> feedbackVaryings;   // captured interleaved when non-empty
+    int version = 330;                   // the #version line, always "core"
+    QStringList defines;                 // "MODE_WEIGHTS", "MAX_JOINTS 64", ...
+    QList<QByteArray> feedbackVaryings;  // captured interleaved when non-empty
 };
 
 // Reads shader `file` ("skinner.vert") from the resources compiled into the binary
@@ -47,7 +47,8 @@ struct ProgramDesc {
 bool loadShaderFile(const QString& file, ShaderSource& out, QString* error);
 
 // The text actually compiled for `source` with `defines` (exposed for tests and logs).
-QByteArray composeShaderText(const ShaderSource& source, const QStringList& defines, int version = 330);
+QByteArray composeShaderText(const ShaderSource& source, const QStringList& defines,
+                             int version = 330);
 
 class ShaderProgram {
 public:

@@ -71,7 +71,8 @@ void SkeletonOverlay::fill(const core::Pose& pose, int selected, float jointSize
     m_boneVertices = static_cast<int>(i);
     for (size_t j = 0; j < m_parents.size(); ++j) {
         const bool sel = static_cast<int>(j) == selected;
-        put(i++, static_cast<int>(j), sel ? kSelected : kJoint, sel ? jointSizePx * 1.6f : jointSizePx);
+        put(i++, static_cast<int>(j), sel ? kSelected : kJoint,
+            sel ? jointSizePx * 1.6f : jointSizePx);
     }
     m_buffer.orphan();
     m_buffer.write(0, m_vertices.data(), i * sizeof(Vertex));

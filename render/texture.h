@@ -2,8 +2,8 @@
 // render::Texture: one 2D RGBA8 texture with mipmaps, move-only RAII (empty state and
 // context rules as in gl_buffer.h).
 
-#include <QImage>
 #include <QtGui/qopengl.h>
+#include <QImage>
 
 namespace render {
 

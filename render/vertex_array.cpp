@@ -39,8 +39,12 @@ void VertexArray::release() {
     m_id = 0;
 }
 
-void VertexArray::bind() const { gl()->glBindVertexArray(m_id); }
-void VertexArray::unbind() { gl()->glBindVertexArray(0); }
+void VertexArray::bind() const {
+    gl()->glBindVertexArray(m_id);
+}
+void VertexArray::unbind() {
+    gl()->glBindVertexArray(0);
+}
 
 void VertexArray::floatAttribute(GLuint location, int components, GLenum type, int stride,
                                  std::size_t offset, bool normalized) {

@@ -32,6 +32,8 @@ inline Result runCli(const QStringList& args,
 }
 
 // tests/data/<name>
-inline QString data(const char* name) { return QString(SKIN_TEST_DATA_DIR) + "/" + name; }
+inline QString data(const char* name) {
+    return QString(SKIN_TEST_DATA_DIR) + "/" + name;
+}
 
 }  // namespace cli_runner

@@ -19,9 +19,13 @@ RecentFiles::RecentFiles(QMenu* menu, QObject* parent) : QObject(parent), m_menu
     rebuildMenu();
 }
 
-QStringList RecentFiles::files() const { return QSettings().value(kKey).toStringList(); }
+QStringList RecentFiles::files() const {
+    return QSettings().value(kKey).toStringList();
+}
 
-void RecentFiles::store(const QStringList& files) const { QSettings().setValue(kKey, files); }
+void RecentFiles::store(const QStringList& files) const {
+    QSettings().setValue(kKey, files);
+}
 
 void RecentFiles::add(const QString& path) {
     const QString absolute = QFileInfo(path).absoluteFilePath();
@@ -40,15 +44,17 @@ void RecentFiles::clear() {
 
 void RecentFiles::rebuildMenu() {
     QStringList list = files();
-    list.erase(std::remove_if(list.begin(), list.end(), [](const QString& f) { return !QFileInfo::exists(f); }),
+    list.erase(std::remove_if(list.begin(), list.end(),
+                              [](const QString& f) { return !QFileInfo::exists(f); }),
                list.end());
     m_menu->clear();
     for (int i = 0; i < list.size(); ++i) {
         const QString& path = list[i];
         const QString number = (i < 9 ? QStringLiteral("&") : QString()) + QString::number(i + 1);
-        const QString text = QStringLiteral("%1  %2  (%3)")
-                                 .arg(number)
-                                 .arg(QFileInfo(path).fileName(), QDir::toNativeSeparators(QFileInfo(path).path()));
+        const QString text =
+            QStringLiteral("%1  %2  (%3)")
+                .arg(number)
+                .arg(QFileInfo(path).fileName(), QDir::toNativeSeparators(QFileInfo(path).path()));
         QAction* action = m_menu->addAction(text);
         action->setToolTip(path);
         connect(action, &QAction::triggered, this, [this, path] { emit fileTriggered(path); });

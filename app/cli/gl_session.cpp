@@ -21,8 +21,9 @@ bool ensureGuiApplication(std::string& error) {
     // Qt's xcb/wayland plugins abort the process when they cannot connect; check first so
     // the user gets a sentence and exit code 2 instead of a core dump.
     if (!hasEnv("QT_QPA_PLATFORM") && !hasEnv("DISPLAY") && !hasEnv("WAYLAND_DISPLAY")) {
-        error = "cannot create an OpenGL 3.3 context: no display (DISPLAY is not set); "
-                "on a headless machine run under xvfb-run -a";
+        error =
+            "cannot create an OpenGL 3.3 context: no display (DISPLAY is not set); "
+            "on a headless machine run under xvfb-run -a";
         return false;
     }
     static int argc = 1;

@@ -15,7 +15,9 @@ public:
     JsonWriter& value(const char* key, const std::string& text);
     JsonWriter& value(const char* key, const char* text) { return value(key, std::string(text)); }
     JsonWriter& value(const char* key, double number);
-    JsonWriter& value(const char* key, int number) { return value(key, static_cast<double>(number)); }
+    JsonWriter& value(const char* key, int number) {
+        return value(key, static_cast<double>(number));
+    }
     JsonWriter& value(const char* key, bool flag);
     const std::string& text() const { return m_out; }
 

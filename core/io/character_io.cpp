@@ -12,8 +12,8 @@ namespace core::io {
 std::string clipFileStem(const std::string& clipName) {
     std::string stem = clipName;
     for (char& c : stem) {
-        const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                          c == '-' || c == '_' || c == '.';
+        const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                          (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
         if (!keep) c = '_';
     }
     return stem.empty() || stem == "." || stem == ".." ? "clip" : stem;
@@ -28,12 +28,14 @@ bool writeSeedCharacter(const std::filesystem::path& meshPath, const Character& 
     if (!writeBasemeshFile(meshPath, character.mesh, report)) return false;
     note(meshPath);
     const std::filesystem::path skeletonPath = skeletonPathFor(meshPath);
-    if (!writeSkeletonFile(skeletonPath, character.skeleton, &character.bindPose, report)) return false;
+    if (!writeSkeletonFile(skeletonPath, character.skeleton, &character.bindPose, report))
+        return false;
     note(skeletonPath);
     std::set<std::string> used;
     for (const Animation& clip : clips) {
-        SKIN_ASSERT(clip.jointCount() == character.skeleton.jointCount(),
-                    "core::io::writeSeedCharacter(): clip joint count differs from the character's");
+        SKIN_ASSERT(
+            clip.jointCount() == character.skeleton.jointCount(),
+            "core::io::writeSeedCharacter(): clip joint count differs from the character's");
         const std::string base = clipFileStem(clip.name());
         std::string stem = base;
         for (int n = 2; used.count(stem); ++n) stem = base + "_" + std::to_string(n);

@@ -24,7 +24,9 @@ struct CacheAlignedAllocator {
         ::operator delete(p, std::align_val_t(kCacheLine));
     }
     template <class U>
-    bool operator==(const CacheAlignedAllocator<U>&) const noexcept { return true; }
+    bool operator==(const CacheAlignedAllocator<U>&) const noexcept {
+        return true;
+    }
 };
 
 template <class T>

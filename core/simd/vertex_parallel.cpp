@@ -20,7 +20,8 @@ VertexParallel::~VertexParallel() = default;
 
 void VertexParallel::setThreadCount(int threads) {
     int resolved = threads;
-    if (threads == 0) resolved = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (threads == 0)
+        resolved = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     resolved = std::max(1, resolved);
     if (resolved == m_threads) return;
     m_threads = resolved;
@@ -44,7 +45,8 @@ void VertexParallel::run(std::size_t count, RangeFunction function, const void* 
             [&](const tbb::blocked_range<std::size_t>& r) {
                 for (std::size_t part = r.begin(); part != r.end(); ++part) {
                     const std::size_t begin = std::min(count, part * step);
-                    const std::size_t end = part + 1 == parts ? count : std::min(count, begin + step);
+                    const std::size_t end =
+                        part + 1 == parts ? count : std::min(count, begin + step);
                     if (begin < end) function(context, begin, end);
                 }
             },

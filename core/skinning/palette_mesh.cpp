@@ -39,7 +39,8 @@ void copySlots(const SkinnedMesh& mesh, int vertex, int slots, Joint* joints, fl
     int k = 0;
     for (const Influence& in : mesh.influences(vertex))
         if (in.weight > 0.0f) sorted[k++] = in;
-    std::stable_sort(sorted, sorted + k, [](const Influence& a, const Influence& b) { return a.weight > b.weight; });
+    std::stable_sort(sorted, sorted + k,
+                     [](const Influence& a, const Influence& b) { return a.weight > b.weight; });
     for (int i = 0; i < k; ++i) {
         joints[i] = static_cast<Joint>(sorted[i].joint);
         weights[i] = sorted[i].weight;
@@ -80,10 +81,10 @@ void fillWide(const SkinnedMesh& mesh, PaletteMesh& out) {
 
 std::size_t PaletteMesh::bytesPerVertex(bool withNormals) const {
     const std::size_t vec3 = 3 * sizeof(float);
-    const std::size_t in = layout == PaletteLayout::Packed4
-                               ? sizeof(PaletteVertex)
-                               : vec3 + static_cast<std::size_t>(slotCount) *
-                                            (sizeof(std::uint16_t) + sizeof(float));
+    const std::size_t in =
+        layout == PaletteLayout::Packed4
+            ? sizeof(PaletteVertex)
+            : vec3 + static_cast<std::size_t>(slotCount) * (sizeof(std::uint16_t) + sizeof(float));
     return in + vec3 + (withNormals ? 2 * vec3 : 0);
 }
 
@@ -94,7 +95,8 @@ double perInfluenceBindResidual(const SkinnedMesh& mesh, const Pose& bind) {
         for (const Influence& in : mesh.influences(v)) {
             if (in.weight <= 0.0f) continue;
             const glm::dvec3 y = glm::dvec3(bind.positions[in.joint]) +
-                                 rotateDouble(glm::normalize(toDouble(bind.orientations[in.joint])), glm::dvec3(in.local));
+                                 rotateDouble(glm::normalize(toDouble(bind.orientations[in.joint])),
+                                              glm::dvec3(in.local));
             worst = std::max(worst, glm::length(y - b));
         }
     }
@@ -114,12 +116,14 @@ bool acceptsBindPositionForm(const Character& character, const char* method, Rep
     const double tolerance = paletteBindTolerance(character.mesh);
     if (residual <= tolerance) return true;
     char numbers[160];
-    std::snprintf(numbers, sizeof numbers, "per-influence bind residual %.3g m exceeds %.3g m", residual, tolerance);
-    report.error(character.name, 0,
-                 std::string(method) + ": " + numbers +
-                     " (the influences' local positions do not agree with one bind position per "
-                     "vertex, so skinning transforms pose * inverse(bind) cannot reproduce the seed "
-                     "formula; use a seed-formula backend such as cpu-lbs-seed)");
+    std::snprintf(numbers, sizeof numbers, "per-influence bind residual %.3g m exceeds %.3g m",
+                  residual, tolerance);
+    report.error(
+        character.name, 0,
+        std::string(method) + ": " + numbers +
+            " (the influences' local positions do not agree with one bind position per "
+            "vertex, so skinning transforms pose * inverse(bind) cannot reproduce the seed "
+            "formula; use a seed-formula backend such as cpu-lbs-seed)");
     return false;
 }
 

@@ -26,7 +26,8 @@ void referenceSkinLbs(const SkinnedMesh& mesh, const Pose& pose, std::vector<glm
             if (in.weight == 0.0f) continue;
             const glm::dquat q = glm::normalize(toDouble(pose.orientations[in.joint]));
             const double w = in.weight;
-            positions[v] += w * (glm::dvec3(pose.positions[in.joint]) + rotateDouble(q, glm::dvec3(in.local)));
+            positions[v] +=
+                w * (glm::dvec3(pose.positions[in.joint]) + rotateDouble(q, glm::dvec3(in.local)));
             if (withNormals) {
                 const glm::dquat b = glm::normalize(toDouble(bindPose->orientations[in.joint]));
                 n += w * rotateDouble(q * glm::conjugate(b), bindNormal);

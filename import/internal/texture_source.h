@@ -20,7 +20,7 @@ namespace import::internal {
 // `out.texture` to what was found or why nothing is used; a missing file or further
 // different textures (one texture per character) are warnings. nullopt when there is none.
 std::optional<ImportedTexture> findTexture(const aiScene& scene, const NodeTable& nodes,
-                                           const std::filesystem::path& modelPath, ImportReport& out,
-                                           core::Report& report);
+                                           const std::filesystem::path& modelPath,
+                                           ImportReport& out, core::Report& report);
 
 }  // namespace import::internal

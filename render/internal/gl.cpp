@@ -16,7 +16,9 @@ QOpenGLFunctions_3_3_Core* gl() {
     return functions;
 }
 
-bool hasCurrentContext() { return gl() != nullptr; }
+bool hasCurrentContext() {
+    return gl() != nullptr;
+}
 
 QOpenGLFunctions_4_3_Core* gl43() {
     QOpenGLContext* context = QOpenGLContext::currentContext();
@@ -30,7 +32,9 @@ QString currentVersionText() {
     QOpenGLContext* context = QOpenGLContext::currentContext();
     if (!context) return QStringLiteral("none");
     const QSurfaceFormat format = context->format();
-    return QStringLiteral("%1.%2%3").arg(format.majorVersion()).arg(format.minorVersion())
+    return QStringLiteral("%1.%2%3")
+        .arg(format.majorVersion())
+        .arg(format.minorVersion())
         .arg(context->isOpenGLES() ? QStringLiteral(" ES") : QString());
 }
 

@@ -28,10 +28,10 @@ private slots:
 
     void sameBytes_data() {
         QTest::addColumn<QString>("file");
-        for (const char* f : {"mesh/body.basemesh", "mesh/body.skeleton", "anim/bind_pose.animation",
-                              "anim/walk.animation", "anim/run.animation", "anim/wave.animation",
-                              "anim/jump.animation", "anim/idle.animation", "anim/twist.animation",
-                              "texture/texture.png"})
+        for (const char* f : {"mesh/body.basemesh", "mesh/body.skeleton",
+                              "anim/bind_pose.animation", "anim/walk.animation",
+                              "anim/run.animation", "anim/wave.animation", "anim/jump.animation",
+                              "anim/idle.animation", "anim/twist.animation", "texture/texture.png"})
             QTest::newRow(f) << f;
     }
     void sameBytes() {

@@ -67,13 +67,20 @@ private slots:
     void joint_data() {
         QTest::addColumn<QString>("name");
         QTest::addColumn<QString>("parent");
-        const char* rows[][2] = {{"hips", "root"},           {"spine_03", "spine_02"},
-                                 {"head", "neck_02"},        {"jaw", "head"},
-                                 {"eye_l", "head"},          {"clavicle_r", "spine_03"},
-                                 {"forearm_l", "upperarm_l"}, {"forearm_twist_l", "forearm_l"},
-                                 {"hand_r", "forearm_r"},    {"thumb_03_l", "thumb_02_l"},
-                                 {"index_01_r", "hand_r"},   {"pinky_03_l", "pinky_02_l"},
-                                 {"shin_l", "thigh_l"},      {"toe_r", "foot_r"}};
+        const char* rows[][2] = {{"hips", "root"},
+                                 {"spine_03", "spine_02"},
+                                 {"head", "neck_02"},
+                                 {"jaw", "head"},
+                                 {"eye_l", "head"},
+                                 {"clavicle_r", "spine_03"},
+                                 {"forearm_l", "upperarm_l"},
+                                 {"forearm_twist_l", "forearm_l"},
+                                 {"hand_r", "forearm_r"},
+                                 {"thumb_03_l", "thumb_02_l"},
+                                 {"index_01_r", "hand_r"},
+                                 {"pinky_03_l", "pinky_02_l"},
+                                 {"shin_l", "thigh_l"},
+                                 {"toe_r", "foot_r"}};
         for (const auto& r : rows) QTest::newRow(r[0]) << r[0] << r[1];
     }
     void joint() {
@@ -93,7 +100,9 @@ private slots:
         QVERIFY2(hi.x - lo.x > 1.6f && hi.x - lo.x < 1.9f, "T-pose arm span ~ height");
         QVERIFY2(hi.z - lo.z < 0.45f, "depth of a human, not a blob");
         const core::Pose& bind = m_character->bindPose;
-        auto at = [&](const char* n) { return bind.positions[static_cast<size_t>(skeleton().findJoint(n))]; };
+        auto at = [&](const char* n) {
+            return bind.positions[static_cast<size_t>(skeleton().findJoint(n))];
+        };
         QVERIFY(at("head").y > at("neck_01").y && at("neck_01").y > at("hips").y);
         QVERIFY(at("hips").y > at("shin_l").y && at("shin_l").y > at("foot_l").y);
         QVERIFY(at("hand_l").x > at("forearm_l").x && at("hand_r").x < at("forearm_r").x);
@@ -115,7 +124,8 @@ private slots:
         for (size_t t = 0; t < tris.size(); t += 3) {
             const std::uint32_t a = tris[t], b = tris[t + 1], c = tris[t + 2];
             const glm::dvec3 pa(pos[a]), pb(pos[b]), pc(pos[c]);
-            if (a == b || b == c || a == c || 0.5 * glm::length(glm::cross(pb - pa, pc - pa)) < 1e-12)
+            if (a == b || b == c || a == c ||
+                0.5 * glm::length(glm::cross(pb - pa, pc - pa)) < 1e-12)
                 ++degenerate;
             volume += glm::dot(pa, glm::cross(pb, pc)) / 6.0;
             edges.insert(edges.end(), {{a, b}, {b, c}, {c, a}});
@@ -150,7 +160,8 @@ private slots:
         }
         QCOMPARE(pinched, 0);
         // One closed genus-0 surface (V - E + F = 2), facing outwards (positive volume).
-        const int euler = mesh().vertexCount() - static_cast<int>(edges.size() / 2) + mesh().triangleCount();
+        const int euler =
+            mesh().vertexCount() - static_cast<int>(edges.size() / 2) + mesh().triangleCount();
         QCOMPARE(euler, 2);
         QVERIFY2(volume > 0.03 && volume < 0.12, "outward orientation, a human's volume in m^3");
     }
@@ -162,7 +173,8 @@ private slots:
         const auto normals = mesh().normals();
         int folded = 0;
         for (size_t t = 0; t < tris.size(); t += 3) {
-            const glm::vec3 n = glm::cross(pos[tris[t + 1]] - pos[tris[t]], pos[tris[t + 2]] - pos[tris[t]]);
+            const glm::vec3 n =
+                glm::cross(pos[tris[t + 1]] - pos[tris[t]], pos[tris[t + 2]] - pos[tris[t]]);
             const glm::vec3 avg = normals[tris[t]] + normals[tris[t + 1]] + normals[tris[t + 2]];
             if (glm::dot(n, avg) < 0.3f * glm::length(n) * glm::length(avg)) ++folded;
         }
@@ -193,7 +205,8 @@ private slots:
                 QVERIFY2(joints.insert(in.joint).second, "a joint twice in one vertex");
                 sum += in.weight;
             }
-            QVERIFY2(std::abs(sum - 1.0) < 1e-6, qPrintable(QString("vertex %1: sum %2").arg(v).arg(sum)));
+            QVERIFY2(std::abs(sum - 1.0) < 1e-6,
+                     qPrintable(QString("vertex %1: sum %2").arg(v).arg(sum)));
         }
     }
 
@@ -216,8 +229,10 @@ private slots:
         for (size_t t = 0; t < tris.size(); t += 3)
             for (int k = 0; k < 3; ++k) {
                 std::map<std::uint32_t, double> d;
-                for (const auto& in : mesh().influences(static_cast<int>(tris[t + k]))) d[in.joint] += in.weight;
-                for (const auto& in : mesh().influences(static_cast<int>(tris[t + (k + 1) % 3]))) d[in.joint] -= in.weight;
+                for (const auto& in : mesh().influences(static_cast<int>(tris[t + k])))
+                    d[in.joint] += in.weight;
+                for (const auto& in : mesh().influences(static_cast<int>(tris[t + (k + 1) % 3])))
+                    d[in.joint] -= in.weight;
                 double l1 = 0.0;
                 for (const auto& [j, x] : d) l1 += std::abs(x);
                 worst = std::max(worst, l1);
@@ -246,7 +261,8 @@ private slots:
         int led = 0;
         for (int v = 0; v < mesh().vertexCount(); ++v) {
             const auto in = mesh().influences(v);
-            if (static_cast<int>(in[static_cast<size_t>(mesh().dominantSlot(v))].joint) != tip) continue;
+            if (static_cast<int>(in[static_cast<size_t>(mesh().dominantSlot(v))].joint) != tip)
+                continue;
             ++led;
             for (const core::Influence& i : in) {
                 if (i.weight == 0.0f) continue;
@@ -276,7 +292,8 @@ private slots:
         QFETCH(int, minFrames);
         QFETCH(bool, loops);
         core::Report report;
-        const auto clip = core::io::readAnimationFile(kData / "anim" / (name.toStdString() + ".animation"), kJoints, report);
+        const auto clip = core::io::readAnimationFile(
+            kData / "anim" / (name.toStdString() + ".animation"), kJoints, report);
         QVERIFY2(clip.has_value(), report.text().c_str());
         QVERIFY2(!report.hasWarnings(), report.text().c_str());
         QCOMPARE(clip->jointCount(), kJoints);
@@ -293,7 +310,8 @@ private slots:
                 const glm::vec3 p = k.positions[static_cast<size_t>(j)];
                 const glm::quat q = k.orientations[static_cast<size_t>(j)];
                 QVERIFY(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
-                QVERIFY(std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w));
+                QVERIFY(std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) &&
+                        std::isfinite(q.w));
                 QVERIFY(std::abs(glm::length(q) - 1.0f) < 1e-5f);
                 const int parent = sk.parent(j);
                 if (parent < 0) continue;
@@ -302,16 +320,21 @@ private slots:
                                                   bind.positions[static_cast<size_t>(parent)]);
                 QVERIFY(std::abs(len - bindLen) < 1e-4f);
                 // The joint sits where its parent's frame puts it (no flipped joints).
-                const glm::vec3 expected = k.positions[static_cast<size_t>(parent)] +
+                const glm::vec3 expected =
+                    k.positions[static_cast<size_t>(parent)] +
                     core::applyRotation(k.orientations[static_cast<size_t>(parent)],
-                                        bind.positions[static_cast<size_t>(j)] - bind.positions[static_cast<size_t>(parent)]);
+                                        bind.positions[static_cast<size_t>(j)] -
+                                            bind.positions[static_cast<size_t>(parent)]);
                 QVERIFY(glm::length(expected - p) < 1e-4f);
             }
         }
         if (n == 1) {
             for (int j = 0; j < kJoints; ++j) {
-                QVERIFY(glm::length(clip->key(0).positions[static_cast<size_t>(j)] - bind.positions[static_cast<size_t>(j)]) < 1e-6f);
-                QVERIFY(std::abs(glm::dot(clip->key(0).orientations[static_cast<size_t>(j)], bind.orientations[static_cast<size_t>(j)])) > 1.0f - 1e-6f);
+                QVERIFY(glm::length(clip->key(0).positions[static_cast<size_t>(j)] -
+                                    bind.positions[static_cast<size_t>(j)]) < 1e-6f);
+                QVERIFY(std::abs(glm::dot(clip->key(0).orientations[static_cast<size_t>(j)],
+                                          bind.orientations[static_cast<size_t>(j)])) >
+                        1.0f - 1e-6f);
             }
             return;
         }
@@ -320,8 +343,10 @@ private slots:
             maxMove = 0.0f, maxTurn = 0.0f, minDot = 1.0f;
             for (int j = 0; j < kJoints; ++j) {
                 const size_t i = static_cast<size_t>(j);
-                maxMove = std::max(maxMove, glm::length(clip->key(b).positions[i] - clip->key(a).positions[i]));
-                const float d = glm::dot(clip->key(a).orientations[i], clip->key(b).orientations[i]);
+                maxMove = std::max(
+                    maxMove, glm::length(clip->key(b).positions[i] - clip->key(a).positions[i]));
+                const float d =
+                    glm::dot(clip->key(a).orientations[i], clip->key(b).orientations[i]);
                 minDot = std::min(minDot, d);
                 maxTurn = std::max(maxTurn, 2.0f * std::acos(std::min(1.0f, std::abs(d))));
             }
@@ -330,17 +355,22 @@ private slots:
         for (int f = 0; f + 1 < n; ++f) {
             float move, turn, minDot;
             step(f, f + 1, move, turn, minDot);
-            QVERIFY2(minDot >= 0.0f, qPrintable(QString("quaternion sign jump between keys %1 and %2").arg(f).arg(f + 1)));
-            QVERIFY2(move * 25.0f < 10.0f, qPrintable(QString("a joint faster than 10 m/s at key %1").arg(f)));
-            QVERIFY2(turn < glm::radians(40.0f), qPrintable(QString("a joint turns > 40 degrees at key %1").arg(f)));
+            QVERIFY2(minDot >= 0.0f,
+                     qPrintable(
+                         QString("quaternion sign jump between keys %1 and %2").arg(f).arg(f + 1)));
+            QVERIFY2(move * 25.0f < 10.0f,
+                     qPrintable(QString("a joint faster than 10 m/s at key %1").arg(f)));
+            QVERIFY2(turn < glm::radians(40.0f),
+                     qPrintable(QString("a joint turns > 40 degrees at key %1").arg(f)));
             largestMove = std::max(largestMove, move);
             largestTurn = std::max(largestTurn, turn);
         }
         float wrapMove, wrapTurn, wrapDot;
         step(n - 1, 0, wrapMove, wrapTurn, wrapDot);
-        qInfo("%s: %d keys, largest step %.4f m / %.2f deg, loop step %.4f m / %.2f deg", qPrintable(name), n,
-              static_cast<double>(largestMove), static_cast<double>(glm::degrees(largestTurn)),
-              static_cast<double>(wrapMove), static_cast<double>(glm::degrees(wrapTurn)));
+        qInfo("%s: %d keys, largest step %.4f m / %.2f deg, loop step %.4f m / %.2f deg",
+              qPrintable(name), n, static_cast<double>(largestMove),
+              static_cast<double>(glm::degrees(largestTurn)), static_cast<double>(wrapMove),
+              static_cast<double>(glm::degrees(wrapTurn)));
         QVERIFY2(wrapDot >= 0.0f, "sign jump from the last key to key 0");
         QVERIFY2(wrapMove <= 1.5f * largestMove + 1e-4f, "the loop pops (position)");
         QVERIFY2(wrapTurn <= 1.5f * largestTurn + 1e-3f, "the loop pops (orientation)");

@@ -104,19 +104,22 @@ inline core::Skeleton chainSkeleton(int joints) {
 // A random character whose influences' local positions agree with its bind positions
 // (per-influence bind residual ~0, what the palette form needs): random bind pose, random
 // bind positions, locals derived from them.
-inline core::Character consistentCharacter(std::mt19937& rng, int vertices, int joints, int influences) {
+inline core::Character consistentCharacter(std::mt19937& rng, int vertices, int joints,
+                                           int influences) {
     const core::Pose bind = randomPose(rng, joints);
     core::RawMesh raw = randomMesh(rng, vertices, joints, influences).toRaw();
     for (size_t v = 0; v < raw.positions.size(); ++v) {
         for (int k = 0; k < influences; ++k) {
-            core::Influence& in = raw.influences[v * static_cast<size_t>(influences) + static_cast<size_t>(k)];
+            core::Influence& in =
+                raw.influences[v * static_cast<size_t>(influences) + static_cast<size_t>(k)];
             in.local = core::applyRotation(glm::conjugate(bind.orientations[in.joint]),
                                            raw.positions[v] - bind.positions[in.joint]);
         }
     }
     core::Report report;
     std::optional<core::SkinnedMesh> mesh = core::buildMesh(std::move(raw), joints, report);
-    return std::move(*core::buildCharacter("consistent", chainSkeleton(joints), std::move(*mesh), bind, report));
+    return std::move(
+        *core::buildCharacter("consistent", chainSkeleton(joints), std::move(*mesh), bind, report));
 }
 
 }  // namespace fixtures

@@ -74,7 +74,8 @@ void TestBindPoseFit::recoversArmFromFlatMesh() {
     QVERIFY2(skel && skel->bindPose, report.text().c_str());
     for (size_t j = 0; j < 3; ++j) {
         QVERIFY(glm::length(flat.bindPose.positions[j] - skel->bindPose->positions[j]) < 1e-5f);
-        QVERIFY(rotationDistance(flat.bindPose.orientations[j], skel->bindPose->orientations[j]) < 1e-5);
+        QVERIFY(rotationDistance(flat.bindPose.orientations[j], skel->bindPose->orientations[j]) <
+                1e-5);
     }
     QVERIFY(bindResidual(flat) < 1e-5f);
 }

@@ -51,8 +51,8 @@ void TestCharacter::flatWithoutSkeleton() {
 void TestCharacter::meshJointOutsideSkeletonIsAnError() {
     std::mt19937 rng(5);
     Report report;
-    std::optional<Character> c = buildCharacter("small", flatSkeleton(2),
-                                                fixtures::randomMesh(rng, 10, 6, 2), std::nullopt, report);
+    std::optional<Character> c = buildCharacter(
+        "small", flatSkeleton(2), fixtures::randomMesh(rng, 10, 6, 2), std::nullopt, report);
     QVERIFY(!c);
     QVERIFY2(report.firstError().find("skeleton has 2 joints") != std::string::npos,
              report.text().c_str());
@@ -80,7 +80,8 @@ void TestCharacter::animationJointCountMustMatch() {
              QString("wrong.animation: animation 'wrong' has 5 joints per frame, the character "
                      "'arm' has 3"));
     Report ok;
-    auto bend = io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation", 3, ok);
+    auto bend =
+        io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation", 3, ok);
     QVERIFY(bend && checkAnimationFits(arm, *bend, "arm_bend.animation", ok));
 }
 

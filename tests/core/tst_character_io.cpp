@@ -22,12 +22,18 @@ private slots:
 void TestCharacterIo::clipFileStem_data() {
     QTest::addColumn<QString>("name");
     QTest::addColumn<QString>("stem");
-    QTest::newRow("plain") << "walk" << "walk";
-    QTest::newRow("blender-action") << "Armature|ArmatureAction" << "Armature_ArmatureAction";
-    QTest::newRow("path-separators") << "a/b\\c" << "a_b_c";
-    QTest::newRow("spaces") << "Take 001" << "Take_001";
-    QTest::newRow("empty") << "" << "clip";
-    QTest::newRow("dot-dot") << ".." << "clip";
+    QTest::newRow("plain") << "walk"
+                           << "walk";
+    QTest::newRow("blender-action") << "Armature|ArmatureAction"
+                                    << "Armature_ArmatureAction";
+    QTest::newRow("path-separators") << "a/b\\c"
+                                     << "a_b_c";
+    QTest::newRow("spaces") << "Take 001"
+                            << "Take_001";
+    QTest::newRow("empty") << ""
+                           << "clip";
+    QTest::newRow("dot-dot") << ".."
+                             << "clip";
 }
 
 void TestCharacterIo::clipFileStem() {
@@ -55,7 +61,8 @@ void TestCharacterIo::writesMeshSkeletonAndClips() {
     std::vector<std::filesystem::path> written;
     QVERIFY2(io::writeSeedCharacter(mesh, arm, clips, report, &written), report.text().c_str());
     QCOMPARE(written.size(), size_t(5));
-    QCOMPARE(QString::fromStdString(written[4].filename().string()), QString("arm_bend_2.animation"));
+    QCOMPARE(QString::fromStdString(written[4].filename().string()),
+             QString("arm_bend_2.animation"));
 
     std::optional<Character> back = loadCharacter(mesh, report);
     QVERIFY2(back, report.text().c_str());

@@ -31,7 +31,8 @@ private slots:
     void holdsEveryKey() {
         const core::Character c = arm();
         core::Report report;
-        const auto bend = core::io::readAnimationFile(SKIN_TEST_DATA_DIR "/arm_bend.animation", c.skeleton.jointCount(), report);
+        const auto bend = core::io::readAnimationFile(SKIN_TEST_DATA_DIR "/arm_bend.animation",
+                                                      c.skeleton.jointCount(), report);
         QVERIFY(bend);
         const core::Bounds b = core::clipBounds(c, *bend);
         std::vector<glm::dvec3> y;
@@ -61,7 +62,8 @@ private slots:
         QVERIFY(travel);
         const core::Bounds b = core::clipBounds(c, *travel, 8);
         QVERIFY(std::abs(b.min.z - c.mesh.boundsMin().z) < 1e-4f);
-        QVERIFY(std::abs(b.max.z - (c.mesh.boundsMax().z + 10.0f)) < 1e-4f);  // the last key is sampled
+        QVERIFY(std::abs(b.max.z - (c.mesh.boundsMax().z + 10.0f)) <
+                1e-4f);  // the last key is sampled
         QVERIFY(std::abs(b.min.x - c.mesh.boundsMin().x) < 1e-4f);
     }
 };

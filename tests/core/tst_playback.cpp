@@ -36,11 +36,23 @@ using Script = std::vector<Event>;
 
 void apply(core::Playback& p, const Event& e) {
     switch (e.op) {
-    case Op::Play: p.play(e.wall); break;
-    case Op::Pause: p.pause(e.wall); break;
-    case Op::Seek: p.seek(e.value, e.wall); break;
-    case Op::Speed: p.update(e.wall); p.setSpeed(e.value); break;  // takes effect at e.wall
-    case Op::Looping: p.update(e.wall); p.setLooping(e.value != 0.0); break;
+        case Op::Play:
+            p.play(e.wall);
+            break;
+        case Op::Pause:
+            p.pause(e.wall);
+            break;
+        case Op::Seek:
+            p.seek(e.value, e.wall);
+            break;
+        case Op::Speed:
+            p.update(e.wall);
+            p.setSpeed(e.value);
+            break;  // takes effect at e.wall
+        case Op::Looping:
+            p.update(e.wall);
+            p.setLooping(e.value != 0.0);
+            break;
     }
 }
 
@@ -140,7 +152,8 @@ void TestPlayback::script_data() {
     QTest::newRow("once-stops-at-end")
         << Script{E{0.0, Op::Looping, 0.0}, E{0.5, Op::Play}} << 10.0 << kOnce << false;
     QTest::newRow("once-end-then-replay")  // stops at 3 (wall 3), play restarts from 0
-        << Script{E{0.0, Op::Looping, 0.0}, E{0.0, Op::Play}, E{5.0, Op::Play}} << 6.1 << 1.1 << true;
+        << Script{E{0.0, Op::Looping, 0.0}, E{0.0, Op::Play}, E{5.0, Op::Play}} << 6.1 << 1.1
+        << true;
     QTest::newRow("once-reverse-stops-at-0")
         << Script{E{0.0, Op::Looping, 0.0}, E{0.0, Op::Seek, 2.0}, E{0.0, Op::Speed, -0.5},
                   E{0.5, Op::Play}}
@@ -154,24 +167,24 @@ void TestPlayback::script_data() {
     QTest::newRow("pause-seek-play")  // 1; seek -0.75 -> 3.25; + 0.5
         << Script{E{0.0, Op::Play}, E{1.0, Op::Pause}, E{2.0, Op::Seek, -0.75}, E{3.0, Op::Play}}
         << 3.5 << 3.75 << true;
-    QTest::newRow("speed-zero") << Script{E{0.0, Op::Play}, E{1.5, Op::Speed, 0.0}} << 100.0
-                                << 1.5 << true;
+    QTest::newRow("speed-zero") << Script{E{0.0, Op::Play}, E{1.5, Op::Speed, 0.0}} << 100.0 << 1.5
+                                << true;
     QTest::newRow("once-speed-zero-at-end")  // speed 0 never runs into an end
         << Script{E{0.0, Op::Looping, 0.0}, E{0.0, Op::Seek, 3.0}, E{0.0, Op::Speed, 0.0},
                   E{0.0, Op::Play}}
         << 50.0 << kOnce << true;
     // 0.85 at 0.9; seek 3.9 at 1.3; pause at 2.0: 3.9 + 0.7*1.7 = 5.09 -> 1.09; play backwards
     // at 2.8: at 4.1 1.09 - 2.6 = -1.51 -> 2.49; once from there, hits 0 at 5.345.
-    QTest::newRow("mixed")
-        << Script{E{0.05, Op::Play}, E{0.9, Op::Speed, 1.7}, E{1.3, Op::Seek, 3.9},
-                  E{2.0, Op::Pause}, E{2.2, Op::Speed, -2.0}, E{2.8, Op::Play},
+    QTest::newRow("mixed") << Script{E{0.05, Op::Play},       E{0.9, Op::Speed, 1.7},
+                                     E{1.3, Op::Seek, 3.9},   E{2.0, Op::Pause},
+                                     E{2.2, Op::Speed, -2.0}, E{2.8, Op::Play},
+                                     E{4.1, Op::Looping, 0.0}}
+                           << 9.0 << 0.0 << false;
+    QTest::newRow("mixed-before-stop")
+        << Script{E{0.05, Op::Play},       E{0.9, Op::Speed, 1.7},  E{1.3, Op::Seek, 3.9},
+                  E{2.0, Op::Pause},       E{2.2, Op::Speed, -2.0}, E{2.8, Op::Play},
                   E{4.1, Op::Looping, 0.0}}
-        << 9.0 << 0.0 << false;
-    QTest::newRow("mixed-before-stop") << Script{E{0.05, Op::Play}, E{0.9, Op::Speed, 1.7},
-                                                 E{1.3, Op::Seek, 3.9}, E{2.0, Op::Pause},
-                                                 E{2.2, Op::Speed, -2.0}, E{2.8, Op::Play},
-                                                 E{4.1, Op::Looping, 0.0}}
-                                       << 5.0 << 0.69 << true;
+        << 5.0 << 0.69 << true;
 }
 
 void TestPlayback::script() {
@@ -193,7 +206,8 @@ void TestPlayback::determinism() {
     core::sample(clip, once.time(), {once.isLooping(), core::Interpolation::Slerp}, expectedPose);
     for (unsigned seed = 1; seed <= 5; ++seed) {
         const core::Playback many = run(events, end, 1000, seed);
-        QCOMPARE(std::bit_cast<std::uint64_t>(many.time()), std::bit_cast<std::uint64_t>(once.time()));
+        QCOMPARE(std::bit_cast<std::uint64_t>(many.time()),
+                 std::bit_cast<std::uint64_t>(once.time()));
         QCOMPARE(many.isPlaying(), once.isPlaying());
         QCOMPARE(many.isLooping(), once.isLooping());
         core::sample(clip, many.time(), {many.isLooping(), core::Interpolation::Slerp}, pose);

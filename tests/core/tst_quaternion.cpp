@@ -43,15 +43,17 @@ double dot4(const glm::quat& a, const glm::quat& b) {
     return double(a.w) * b.w + double(a.x) * b.x + double(a.y) * b.y + double(a.z) * b.z;
 }
 
-double length(const glm::quat& q) { return std::sqrt(dot4(q, q)); }
+double length(const glm::quat& q) {
+    return std::sqrt(dot4(q, q));
+}
 
 bool isFinite(const glm::quat& q) {
     return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
 }
 
 bool near(const glm::quat& a, const glm::quat& b, double tol) {
-    return std::abs(a.w - b.w) <= tol && std::abs(a.x - b.x) <= tol &&
-           std::abs(a.y - b.y) <= tol && std::abs(a.z - b.z) <= tol;
+    return std::abs(a.w - b.w) <= tol && std::abs(a.x - b.x) <= tol && std::abs(a.y - b.y) <= tol &&
+           std::abs(a.z - b.z) <= tol;
 }
 
 QByteArray str(const glm::quat& q) {
@@ -76,7 +78,8 @@ void addPairRows() {
     QTest::newRow("nearly-equal-1e-7-general")
         << q << glm::quat(q.w, q.x + 1e-7f, q.y - 1e-7f, q.z);
     QTest::newRow("nearly-opposite-1e-7") << id << glm::quat(-1.0f, 1e-7f, 0.0f, 0.0f);
-    QTest::newRow("dot-above-1") << glm::quat(1.0000001f, 0, 0, 0) << glm::quat(1.0000001f, 0, 0, 0);
+    QTest::newRow("dot-above-1") << glm::quat(1.0000001f, 0, 0, 0)
+                                 << glm::quat(1.0000001f, 0, 0, 0);
     QTest::newRow("threshold-just-above") << id << axisAngle(2 * std::acos(0.99951), 0, 1, 0);
     QTest::newRow("threshold-just-below") << id << axisAngle(2 * std::acos(0.99949), 0, 1, 0);
     QTest::newRow("orthogonal-180deg") << id << glm::quat(0, 0, 0, 1);
@@ -120,7 +123,8 @@ void TestQuaternion::normalizeSafe_data() {
     QTest::newRow("nan") << glm::quat(kNaN, 0, 0, 0) << id;
     QTest::newRow("nan-xyz") << glm::quat(1, kNaN, kNaN, kNaN) << id;
     QTest::newRow("inf") << glm::quat(kInf, 0, 0, 0) << id;
-    QTest::newRow("huge") << glm::quat(3e38f, 3e38f, 0, 0) << glm::quat(0.70710678f, 0.70710678f, 0, 0);
+    QTest::newRow("huge") << glm::quat(3e38f, 3e38f, 0, 0)
+                          << glm::quat(0.70710678f, 0.70710678f, 0, 0);
 }
 
 void TestQuaternion::normalizeSafe() {
@@ -165,7 +169,7 @@ void TestQuaternion::slerpHandComputed_data() {
     QTest::addColumn<glm::quat>("expected");
     const glm::quat id(1, 0, 0, 0);
     const float c45 = 0.70710678f;
-    const glm::quat z90(c45, 0, 0, c45);          // 90 deg about z
+    const glm::quat z90(c45, 0, 0, c45);                  // 90 deg about z
     const glm::quat z45(0.92387953f, 0, 0, 0.38268343f);  // 45 deg about z: cos/sin 22.5 deg
     QTest::newRow("z90-half") << id << z90 << 0.5f << z45;
     QTest::newRow("z90-negated-b-half") << id << -z90 << 0.5f << z45;
@@ -173,12 +177,11 @@ void TestQuaternion::slerpHandComputed_data() {
     QTest::newRow("z90-quarter") << id << z90 << 0.25f
                                  << glm::quat(0.98078528f, 0, 0, 0.19509032f);  // 22.5 deg
     // 180 deg about x to 180 deg about y, halfway: 180 deg about (x + y) / sqrt(2).
-    QTest::newRow("x180-y180-half") << glm::quat(0, 1, 0, 0) << glm::quat(0, 0, 1, 0) << 0.5f
-                                    << glm::quat(0, c45, c45, 0);
+    QTest::newRow("x180-y180-half")
+        << glm::quat(0, 1, 0, 0) << glm::quat(0, 0, 1, 0) << 0.5f << glm::quat(0, c45, c45, 0);
     // 350 deg about z is -10 deg: shortest arc from identity goes through -5 deg.
-    QTest::newRow("wraparound-350deg")
-        << id << glm::quat(-0.99619470f, 0, 0, 0.08715574f) << 0.5f
-        << glm::quat(0.99904822f, 0, 0, -0.04361939f);
+    QTest::newRow("wraparound-350deg") << id << glm::quat(-0.99619470f, 0, 0, 0.08715574f) << 0.5f
+                                       << glm::quat(0.99904822f, 0, 0, -0.04361939f);
 }
 
 void TestQuaternion::slerpHandComputed() {
@@ -228,7 +231,8 @@ void TestQuaternion::slerpRandomPairs() {
     for (int i = 0; i < 2000; ++i) {
         const glm::quat a = randomQuat();
         // Every fourth pair is nearly parallel to exercise the nlerp branch.
-        const glm::quat b = (i % 4 == 3) ? glm::quat(a.w + 1e-4f, a.x, a.y - 1e-4f, a.z) : randomQuat();
+        const glm::quat b =
+            (i % 4 == 3) ? glm::quat(a.w + 1e-4f, a.x, a.y - 1e-4f, a.z) : randomQuat();
         const float t = u01(rng);
         const glm::quat r = core::slerpShortest(a, b, t);
         QVERIFY2(isFinite(r), str(r));
@@ -269,7 +273,8 @@ void TestQuaternion::nlerpShortestArc_data() {
     // t = 1/4 of 90 deg: normalize(0.75 id + 0.25 z90) = (0.75 + 0.25 c, 0, 0, 0.25 c) / len.
     const double w = 0.75 + 0.25 * 0.70710678118654752, z = 0.25 * 0.70710678118654752;
     const double l = std::sqrt(w * w + z * z);
-    QTest::newRow("quarter-flipped") << id << -z90 << 0.25f << glm::quat(float(w / l), 0, 0, float(z / l));
+    QTest::newRow("quarter-flipped")
+        << id << -z90 << 0.25f << glm::quat(float(w / l), 0, 0, float(z / l));
     QTest::newRow("opposite") << id << glm::quat(-1, 0, 0, 0) << 0.5f << id;
 }
 

@@ -5,12 +5,12 @@
 
 #include <QtTest>
 
+#include "core/quaternion.h"
+#include "core/simd/skinning_kernels.h"
 #include "core/skinning/lbs_palette.h"
 #include "core/skinning/palette_mesh.h"
-#include "core/skinning/seed_form.h"
-#include "core/quaternion.h"
 #include "core/skinning/reference_skinning.h"
-#include "core/simd/skinning_kernels.h"
+#include "core/skinning/seed_form.h"
 #include "test_fixtures.h"
 
 using namespace core;
@@ -18,8 +18,6 @@ using namespace core;
 namespace {
 
 constexpr float kSentinel = -12345.0f;
-
-
 
 struct Outputs {
     std::vector<float> positions, normals;
@@ -97,7 +95,8 @@ void TestSimdKernels::paletteRangesWriteOnlyTheirVertices() {
     simd::AlignedVector<float> matrices(size_t(joints) * kMatrixFloats);
     QVERIFY(computePaletteJointData(c.bindPose, pose, matrices));
     const size_t n = size_t(mesh->vertexCount);
-    const std::pair<size_t, size_t> ranges[] = {{0, n}, {0, 1}, {3, 4}, {1, 6}, {5, 22}, {7, 60}, {13, n}};
+    const std::pair<size_t, size_t> ranges[] = {{0, n},  {0, 1},  {3, 4}, {1, 6},
+                                                {5, 22}, {7, 60}, {13, n}};
     for (const simd::KernelTarget& t : simd::availableKernelTargets()) {
         simd::ScopedKernelTarget forced(t.bits);
         for (const auto& [begin, end] : ranges) {
@@ -115,9 +114,11 @@ void TestSimdKernels::paletteRangesWriteOnlyTheirVertices() {
             args.outNormals = out.normals.data();
             simd::skinPaletteRange(args, begin, end);
             const Check r = check(c, pose, out, begin, end);
-            const QString where = QString("%1 [%2, %3)").arg(QString::fromStdString(t.name)).arg(begin).arg(end);
+            const QString where =
+                QString("%1 [%2, %3)").arg(QString::fromStdString(t.name)).arg(begin).arg(end);
             QVERIFY2(r.outsideUntouched, qPrintable(where + ": wrote outside its range"));
-            QVERIFY2(r.position <= 1e-5 * c.mesh.size(), qPrintable(where + QString(": %1").arg(r.position)));
+            QVERIFY2(r.position <= 1e-5 * c.mesh.size(),
+                     qPrintable(where + QString(": %1").arg(r.position)));
             QVERIFY2(r.normal <= 1e-5, qPrintable(where + QString(": normal %1").arg(r.normal)));
         }
     }
@@ -127,11 +128,13 @@ void TestSimdKernels::seedRangesWriteOnlyTheirVertices() {
     std::mt19937 rng(33);
     const Character c = fixtures::consistentCharacter(rng, 37, 10, 3);
     const Pose pose = fixtures::randomPose(rng, 10);
-    simd::AlignedVector<float> jointMatrices(10 * kMatrixFloats), normalMatrices(10 * kMatrixFloats);
+    simd::AlignedVector<float> jointMatrices(10 * kMatrixFloats),
+        normalMatrices(10 * kMatrixFloats);
     for (size_t j = 0; j < 10; ++j) {
-        writeRigidMatrix(pose.orientations[j], pose.positions[j], &jointMatrices[j * kMatrixFloats]);
-        writeRigidMatrix(pose.orientations[j] * glm::conjugate(c.bindPose.orientations[j]), glm::vec3(0),
-                         &normalMatrices[j * kMatrixFloats]);
+        writeRigidMatrix(pose.orientations[j], pose.positions[j],
+                         &jointMatrices[j * kMatrixFloats]);
+        writeRigidMatrix(pose.orientations[j] * glm::conjugate(c.bindPose.orientations[j]),
+                         glm::vec3(0), &normalMatrices[j * kMatrixFloats]);
     }
     const size_t n = 37;
     simd::AlignedVector<float> bindNormals(3 * n + kNormalPadding, 0.0f);
@@ -139,7 +142,8 @@ void TestSimdKernels::seedRangesWriteOnlyTheirVertices() {
         for (int i = 0; i < 3; ++i) bindNormals[3 * v + size_t(i)] = c.mesh.normals()[v][i];
     for (const simd::KernelTarget& t : simd::availableKernelTargets()) {
         simd::ScopedKernelTarget forced(t.bits);
-        for (const auto& [begin, end] : {std::pair<size_t, size_t>{0, n}, {2, 3}, {4, 9}, {9, 37}}) {
+        for (const auto& [begin, end] :
+             {std::pair<size_t, size_t>{0, n}, {2, 3}, {4, 9}, {9, 37}}) {
             Outputs out(n);
             simd::SeedKernelArgs args;
             args.influences = c.mesh.influences().data();
@@ -151,9 +155,11 @@ void TestSimdKernels::seedRangesWriteOnlyTheirVertices() {
             args.outNormals = out.normals.data();
             simd::skinSeedRange(args, begin, end);
             const Check r = check(c, pose, out, begin, end);
-            const QString where = QString("%1 [%2, %3)").arg(QString::fromStdString(t.name)).arg(begin).arg(end);
+            const QString where =
+                QString("%1 [%2, %3)").arg(QString::fromStdString(t.name)).arg(begin).arg(end);
             QVERIFY2(r.outsideUntouched, qPrintable(where + ": wrote outside its range"));
-            QVERIFY2(r.position <= 1e-5 * c.mesh.size(), qPrintable(where + QString(": %1").arg(r.position)));
+            QVERIFY2(r.position <= 1e-5 * c.mesh.size(),
+                     qPrintable(where + QString(": %1").arg(r.position)));
             QVERIFY2(r.normal <= 1e-5, qPrintable(where + QString(": normal %1").arg(r.normal)));
         }
     }

@@ -57,7 +57,8 @@ void TestSimdVertexParallel::coversEveryVertexOnce_data() {
     QTest::addColumn<int>("count");
     for (int threads : {2, 3, 8})
         for (int count : {0, 1, 100, 8191, 8192, 100003})
-            QTest::newRow(qPrintable(QString("%1 threads, %2").arg(threads).arg(count))) << threads << count;
+            QTest::newRow(qPrintable(QString("%1 threads, %2").arg(threads).arg(count)))
+                << threads << count;
 }
 
 void TestSimdVertexParallel::coversEveryVertexOnce() {

@@ -20,7 +20,8 @@ const glm::quat kRotZ90 = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 0, 1)
 // One vertex on two joints (hand-computed expectations in the tests below):
 // joint 0 at (1,0,0) unrotated, joint 1 at (0,2,0) rotated 90 deg about +Z.
 // One seed joint record [p 1 | q | d] written out by hand (seed_form.h layout).
-void appendJoint(std::vector<float>& out, const glm::vec3& p, const glm::quat& q, const glm::quat& d) {
+void appendJoint(std::vector<float>& out, const glm::vec3& p, const glm::quat& q,
+                 const glm::quat& d) {
     out.insert(out.end(), {p.x, p.y, p.z, 1.0f, q.x, q.y, q.z, q.w, d.x, d.y, d.z, d.w});
 }
 
@@ -85,12 +86,23 @@ void TestSkinningJob::validate() {
     TwoJointCase c;
     SeedLbsJob job = c.seedJob();
     switch (breakage) {
-        case 1: job.influences = job.influences.first(1); break;
-        case 2: job.joints = job.joints.first(kSeedJointFloats + 5); break;
-        case 3: job.bindNormals = {}; break;
-        case 4: job.outNormals = {}; break;
-        case 5: job.influencesPerVertex = 0; break;
-        default: break;
+        case 1:
+            job.influences = job.influences.first(1);
+            break;
+        case 2:
+            job.joints = job.joints.first(kSeedJointFloats + 5);
+            break;
+        case 3:
+            job.bindNormals = {};
+            break;
+        case 4:
+            job.outNormals = {};
+            break;
+        case 5:
+            job.influencesPerVertex = 0;
+            break;
+        default:
+            break;
     }
     QCOMPARE(job.validate(), valid);
     const glm::vec3 before = c.positions[0];

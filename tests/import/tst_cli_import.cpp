@@ -44,7 +44,8 @@ private slots:
                          text.contains(" GiB) reading OutOfMemory.off"),
                      qPrintable(text));
         }
-        const Result skin = runCli({"skin", "--mesh", modelPath("invalid/OutOfMemory.off"), "--out", "x.obj"});
+        const Result skin =
+            runCli({"skin", "--mesh", modelPath("invalid/OutOfMemory.off"), "--out", "x.obj"});
         QCOMPARE(skin.exitCode, 2);
         QVERIFY2(skin.err.contains("ran out of memory"), qPrintable(skin.err));
     }
@@ -60,7 +61,8 @@ private slots:
         const QString out = dir.filePath("wuson." + extension);
         const Result r = runCli({"convert", modelPath("X/Testwuson.X"), out});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-        QVERIFY2(r.out.contains("wrote " + out + " (37 joints, 3205 vertices, 3 clips)"), qPrintable(r.out));
+        QVERIFY2(r.out.contains("wrote " + out + " (37 joints, 3205 vertices, 3 clips)"),
+                 qPrintable(r.out));
         QVERIFY(QFileInfo::exists(out));
         if (extension == "gltf") QVERIFY(QFileInfo::exists(dir.filePath("wuson.bin")));
         core::Report report;
@@ -76,8 +78,8 @@ private slots:
         QTemporaryDir dir;
         const QString out = dir.filePath("body.glb");
         const Result r = runCli({"convert", SKIN_SHIPPED_DATA_DIR "/mesh/body.basemesh",
-                                 SKIN_SHIPPED_DATA_DIR "/anim/walk.animation", SKIN_SHIPPED_DATA_DIR "/anim/run.animation",
-                                 out});
+                                 SKIN_SHIPPED_DATA_DIR "/anim/walk.animation",
+                                 SKIN_SHIPPED_DATA_DIR "/anim/run.animation", out});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         core::Report report;
         const auto back = import::importScene(out.toStdString(), {}, report);
@@ -88,11 +90,12 @@ private slots:
     }
 
     void convertErrors() {
-        const Result bvh = runCli({"convert", SKIN_SHIPPED_DATA_DIR "/mesh/body.basemesh", modelPath("BVH/01_01.bvh"),
-                                   "x.gltf"});
+        const Result bvh = runCli({"convert", SKIN_SHIPPED_DATA_DIR "/mesh/body.basemesh",
+                                   modelPath("BVH/01_01.bvh"), "x.gltf"});
         QCOMPARE(bvh.exitCode, 2);
         QVERIFY2(bvh.err.contains("only seed .animation files can be added"), qPrintable(bvh.err));
-        const Result anim = runCli({"convert", SKIN_SHIPPED_DATA_DIR "/anim/walk.animation", "x.gltf"});
+        const Result anim =
+            runCli({"convert", SKIN_SHIPPED_DATA_DIR "/anim/walk.animation", "x.gltf"});
         QCOMPARE(anim.exitCode, 2);
         QVERIFY2(anim.err.contains("is not a character"), qPrintable(anim.err));
     }

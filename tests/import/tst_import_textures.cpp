@@ -19,7 +19,8 @@ QString modelPath(const QString& rel) {
 // A 2x1 PNG (one red, one blue texel).
 QByteArray png() {
     return QByteArray::fromBase64(
-        "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAIAAAB7QOjdAAAADUlEQVR4nGP4zwAE/wEHAAH/4iOeWQAAAABJRU5ErkJggg==");
+        "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAIAAAB7QOjdAAAADUlEQVR4nGP4zwAE/wEHAAH/"
+        "4iOeWQAAAABJRU5ErkJggg==");
 }
 
 // A glTF triangle skinned to one joint, with UVs and a base colour texture given as a data
@@ -29,11 +30,11 @@ QByteArray texturedGltf() {
     auto floats = [&](std::initializer_list<float> fs) {
         for (float f : fs) bin.append(reinterpret_cast<const char*>(&f), 4);
     };
-    floats({0, 0, 0, 1, 0, 0, 0, 1, 0});                                       // positions, 36 bytes
-    floats({0, 0, 1, 0, 0, 1});                                                // uvs, 24 bytes
-    bin.append(QByteArray::fromHex("000000000000000000000000"));               // joints, 12 bytes
-    floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});                              // weights, 48 bytes
-    floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});                  // IBM, 64 bytes
+    floats({0, 0, 0, 1, 0, 0, 0, 1, 0});                          // positions, 36 bytes
+    floats({0, 0, 1, 0, 0, 1});                                   // uvs, 24 bytes
+    bin.append(QByteArray::fromHex("000000000000000000000000"));  // joints, 12 bytes
+    floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});                 // weights, 48 bytes
+    floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});     // IBM, 64 bytes
     return QString(R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0, 1]}],
  "nodes": [{"mesh": 0, "skin": 0}, {"name": "root"}],
  "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1, "JOINTS_0": 2, "WEIGHTS_0": 3},
@@ -91,7 +92,8 @@ private slots:
         core::Report isolatedReport;
         import::WorkerOptions w;
         w.worker = SKIN_IMPORT_WORKER;
-        const auto isolated = import::importSceneIsolated(path.toStdString(), {}, isolatedReport, w);
+        const auto isolated =
+            import::importSceneIsolated(path.toStdString(), {}, isolatedReport, w);
         QVERIFY(isolated && isolated->texture);
         QVERIFY(isolated->texture->encoded == scene->texture->encoded);
         QCOMPARE(isolated->texture->reference, scene->texture->reference);
@@ -119,17 +121,21 @@ private slots:
             QCOMPARE(rgba[4 * i + 2], t->pcData[i].b);
             QCOMPARE(rgba[4 * i + 3], t->pcData[i].a);
         }
-        QVERIFY2(report.text().find("the meshes use 3 textures") != std::string::npos, report.text().c_str());
+        QVERIFY2(report.text().find("the meshes use 3 textures") != std::string::npos,
+                 report.text().c_str());
         QVERIFY(scene->report.texture.find("(2 further textures not shown)") != std::string::npos);
     }
 
     void external_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<QString>("image");
-        QTest::newRow("gltf-png") << "glTF/CesiumMilkTruck/CesiumMilkTruck.gltf" << "glTF/CesiumMilkTruck/CesiumMilkTruck.png";
-        QTest::newRow("smd-tga") << "SMD/holy_grailref.smd" << "SMD/holygrail.tga";
+        QTest::newRow("gltf-png") << "glTF/CesiumMilkTruck/CesiumMilkTruck.gltf"
+                                  << "glTF/CesiumMilkTruck/CesiumMilkTruck.png";
+        QTest::newRow("smd-tga") << "SMD/holy_grailref.smd"
+                                 << "SMD/holygrail.tga";
         // "..\LWO\LWO2\MappingModes\earthSpherical.jpg": Windows separators, relative.
-        QTest::newRow("dae-backslashes") << "Collada/teapots.DAE" << "LWO/LWO2/MappingModes/earthSpherical.jpg";
+        QTest::newRow("dae-backslashes") << "Collada/teapots.DAE"
+                                         << "LWO/LWO2/MappingModes/earthSpherical.jpg";
     }
     void external() {
         QFETCH(QString, file);
@@ -137,8 +143,9 @@ private slots:
         core::Report report;
         const auto scene = load(modelPath(file), report);
         QVERIFY2(scene && scene->texture, report.text().c_str());
-        QCOMPARE(QFileInfo(QString::fromStdString(scene->texture->file.string())).canonicalFilePath(),
-                 QFileInfo(modelPath(image)).canonicalFilePath());
+        QCOMPARE(
+            QFileInfo(QString::fromStdString(scene->texture->file.string())).canonicalFilePath(),
+            QFileInfo(modelPath(image)).canonicalFilePath());
         QVERIFY(scene->texture->encoded.empty() && scene->texture->rgba.empty());
         QVERIFY(scene->report.texture.find(scene->texture->file.string()) != std::string::npos);
     }
@@ -148,9 +155,14 @@ private slots:
         const auto scene = load(modelPath("SMD/WusonSMD.smd"), report);
         QVERIFY(scene && scene->character);
         QVERIFY(!scene->texture);
-        QCOMPARE(scene->report.texture, std::string("'default.bmp' not found: the checker is shown"));
-        QVERIFY(report.text().find("WusonSMD.smd: warning: texture 'default.bmp' not found beside the file") != std::string::npos);
-        QVERIFY(import::formatImportReport(scene->report).find("texture: 'default.bmp' not found") != std::string::npos);
+        QCOMPARE(scene->report.texture,
+                 std::string("'default.bmp' not found: the checker is shown"));
+        QVERIFY(report.text().find(
+                    "WusonSMD.smd: warning: texture 'default.bmp' not found beside the file") !=
+                std::string::npos);
+        QVERIFY(
+            import::formatImportReport(scene->report).find("texture: 'default.bmp' not found") !=
+            std::string::npos);
     }
 
     void none() {

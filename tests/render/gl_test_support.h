@@ -13,8 +13,8 @@
 #include <QOpenGLFunctions>
 #include <QtTest>
 
-#include "render/gpu_methods.h"
 #include <cstdlib>
+#include "render/gpu_methods.h"
 
 #include "render/offscreen.h"
 
@@ -39,33 +39,37 @@ inline void preparePlatform() {
 }  // namespace gltest
 
 // Creates `context` (a render::OffscreenContext) or fails / skips as described above.
-#define SKIN_REQUIRE_GL(context)                                                              \
-    do {                                                                                      \
-        QString glError_;                                                                     \
-        if (!(context).create(&glError_)) {                                                   \
-            if (gltest::displayPromised()) QFAIL(qPrintable(glError_));                       \
+#define SKIN_REQUIRE_GL(context)                                                                 \
+    do {                                                                                         \
+        QString glError_;                                                                        \
+        if (!(context).create(&glError_)) {                                                      \
+            if (gltest::displayPromised()) QFAIL(qPrintable(glError_));                          \
             QSKIP(qPrintable("no display (DISPLAY unset; run under xvfb-run -a): " + glError_)); \
-        }                                                                                     \
+        }                                                                                        \
     } while (0)
 
 // gpu-lbs-compute needs OpenGL 4.3. Mesa llvmpipe (CI under Xvfb) has 4.5, so there a
 // context without it is a failure; on a real 3.3-only driver the compute rows skip, saying so.
-#define SKIN_REQUIRE_COMPUTE_FOR(backend)                                                       \
-    do {                                                                                        \
-        QOpenGLContext* ctx_ = QOpenGLContext::currentContext();                                \
-        const render::GpuMethodRow* row_ = render::findGpuMethodRow(QString(backend).toStdString()); \
+#define SKIN_REQUIRE_COMPUTE_FOR(backend)                                                          \
+    do {                                                                                           \
+        QOpenGLContext* ctx_ = QOpenGLContext::currentContext();                                   \
+        const render::GpuMethodRow* row_ =                                                         \
+            render::findGpuMethodRow(QString(backend).toStdString());                              \
         if (row_ && row_->glVersion >= 43 && ctx_ && ctx_->format().version() < qMakePair(4, 3)) { \
-            const QByteArray renderer_(reinterpret_cast<const char*>(ctx_->functions()->glGetString(GL_RENDERER))); \
-            if (renderer_.contains("llvmpipe")) QFAIL("llvmpipe without OpenGL 4.3: the 4.3 request failed"); \
-            QSKIP(qPrintable(QString(backend) + " needs OpenGL 4.3; this driver (" + renderer_ + ") gives less")); \
-        }                                                                                       \
+            const QByteArray renderer_(                                                            \
+                reinterpret_cast<const char*>(ctx_->functions()->glGetString(GL_RENDERER)));       \
+            if (renderer_.contains("llvmpipe"))                                                    \
+                QFAIL("llvmpipe without OpenGL 4.3: the 4.3 request failed");                      \
+            QSKIP(qPrintable(QString(backend) + " needs OpenGL 4.3; this driver (" + renderer_ +   \
+                             ") gives less"));                                                     \
+        }                                                                                          \
     } while (0)
 
-#define SKIN_GL_TEST_MAIN(TestClass)                  \
-    int main(int argc, char** argv) {                 \
-        gltest::preparePlatform();                    \
-        QGuiApplication app(argc, argv);              \
-        TestClass test;                               \
-        QTEST_SET_MAIN_SOURCE_PATH                    \
-        return QTest::qExec(&test, argc, argv);       \
+#define SKIN_GL_TEST_MAIN(TestClass)            \
+    int main(int argc, char** argv) {           \
+        gltest::preparePlatform();              \
+        QGuiApplication app(argc, argv);        \
+        TestClass test;                         \
+        QTEST_SET_MAIN_SOURCE_PATH              \
+        return QTest::qExec(&test, argc, argv); \
     }

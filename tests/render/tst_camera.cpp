@@ -37,12 +37,14 @@ private slots:
         c.pitchDeg = pitch;
         c.frameAll(lo, hi, float(width) / height);
         const glm::vec3 centre = c.project(0.5f * (lo + hi), width, height);
-        QVERIFY(std::abs(centre.x - width / 2.0f) < 0.01f && std::abs(centre.y - height / 2.0f) < 0.01f);
+        QVERIFY(std::abs(centre.x - width / 2.0f) < 0.01f &&
+                std::abs(centre.y - height / 2.0f) < 0.01f);
         for (int i = 0; i < 8; ++i) {
             const glm::vec3 corner(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
             const glm::vec3 s = c.project(corner, width, height);
-            QVERIFY2(s.x >= 0 && s.x <= width && s.y >= 0 && s.y <= height && s.z > 0 && s.z < 1,
-                     qPrintable(QString("corner %1 at %2 %3 %4").arg(i).arg(s.x).arg(s.y).arg(s.z)));
+            QVERIFY2(
+                s.x >= 0 && s.x <= width && s.y >= 0 && s.y <= height && s.z > 0 && s.z < 1,
+                qPrintable(QString("corner %1 at %2 %3 %4").arg(i).arg(s.x).arg(s.y).arg(s.z)));
         }
     }
 
@@ -54,8 +56,10 @@ private slots:
         const glm::vec3 before = c.project(point, 640, 480);
         c.pan(40.0f, -25.0f, 480.0f);  // drag right and up: the scene follows the mouse
         const glm::vec3 after = c.project(point, 640, 480);
-        QVERIFY2(std::abs(after.x - before.x - 40.0f) < 0.05f, qPrintable(QString::number(after.x - before.x)));
-        QVERIFY2(std::abs(after.y - before.y + 25.0f) < 0.05f, qPrintable(QString::number(after.y - before.y)));
+        QVERIFY2(std::abs(after.x - before.x - 40.0f) < 0.05f,
+                 qPrintable(QString::number(after.x - before.x)));
+        QVERIFY2(std::abs(after.y - before.y + 25.0f) < 0.05f,
+                 qPrintable(QString::number(after.y - before.y)));
     }
 
     void orbitClampsPitchAndZoomKeepsPositive() {

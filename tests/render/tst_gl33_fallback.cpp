@@ -8,8 +8,8 @@
 #include <QtTest>
 
 #include "core/io/animation_io.h"
-#include "core/skinning/reference_skinning.h"
 #include "core/sampling.h"
+#include "core/skinning/reference_skinning.h"
 #include "core/test_fixtures.h"
 #include "gl_test_support.h"
 #include "render/context_format.h"
@@ -25,14 +25,18 @@ private slots:
     void initTestCase() {
         SKIN_REQUIRE_GL(m_context);
         qInfo("%s", qPrintable(m_context.description()));
-        const auto* version = reinterpret_cast<const char*>(m_context.context()->functions()->glGetString(GL_VERSION));
+        const auto* version = reinterpret_cast<const char*>(
+            m_context.context()->functions()->glGetString(GL_VERSION));
         if (!QByteArray(version).contains("Mesa"))
-            QSKIP(qPrintable(QStringLiteral("a 3.3-only context is made with Mesa's MESA_GL_VERSION_OVERRIDE; "
-                                            "this driver is %1").arg(version)));
+            QSKIP(qPrintable(
+                QStringLiteral("a 3.3-only context is made with Mesa's MESA_GL_VERSION_OVERRIDE; "
+                               "this driver is %1")
+                    .arg(version)));
         m_arm = fixtures::loadArm();
         core::Report report;
-        auto anim = core::io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation",
-                                                m_arm->skeleton.jointCount(), report);
+        auto anim =
+            core::io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation",
+                                        m_arm->skeleton.jointCount(), report);
         QVERIFY2(anim, report.text().c_str());
         core::sample(*anim, 0.3, {}, m_bent);
     }
@@ -54,7 +58,8 @@ private slots:
         core::Report report;
         QVERIFY(!compute->prepare(*m_arm, report));
         QVERIFY2(report.text().find(backend.toStdString() +
-                                    ": needs OpenGL 4.3 compute shaders; this context is 3.3") != std::string::npos,
+                                    ": needs OpenGL 4.3 compute shaders; this context is 3.3") !=
+                     std::string::npos,
                  report.text().c_str());
         std::vector<glm::vec3> p(static_cast<size_t>(m_arm->mesh.vertexCount()));
         QVERIFY(!compute->skin(m_bent, p, {}));
@@ -92,7 +97,8 @@ private slots:
         for (int y = 0; y < image.height(); ++y)
             for (int x = 0; x < image.width(); ++x) {
                 const QRgb a = image.pixel(x, y), b = cpu.pixel(x, y);
-                if (std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))}) > 2)
+                if (std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                              std::abs(qBlue(a) - qBlue(b))}) > 2)
                     ++differing;
             }
         QVERIFY(differing <= image.width() * image.height() / 100);
@@ -105,7 +111,8 @@ private slots:
         QVERIFY2(renderer.setBackend("gpu-lbs-seed", *m_arm, &error), qPrintable(error));
         QVERIFY2(renderer.setCharacter(*m_arm, &error), qPrintable(error));
         QVERIFY(!renderer.setBackend("gpu-lbs-compute", *m_arm, &error));
-        QVERIFY2(error.contains("needs OpenGL 4.3 compute shaders; this context is 3.3"), qPrintable(error));
+        QVERIFY2(error.contains("needs OpenGL 4.3 compute shaders; this context is 3.3"),
+                 qPrintable(error));
         QCOMPARE(renderer.backendName(), std::string("gpu-lbs-seed"));
         renderer.cleanup();
     }
@@ -125,7 +132,9 @@ private:
     static std::string cpuTwin(const std::string& name) {
         const core::BackendRegistry& registry = render::allBackends();
         for (const core::BackendInfo& info : registry.list())
-            if (info.device == core::SkinningDevice::Cpu && info.module == registry.find(name)->module) return info.name;
+            if (info.device == core::SkinningDevice::Cpu &&
+                info.module == registry.find(name)->module)
+                return info.name;
         return {};
     }
 

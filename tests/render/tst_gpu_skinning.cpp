@@ -8,10 +8,10 @@
 #include <QtTest>
 #include <filesystem>
 
-#include "core/skinning/seed_form.h"
 #include "core/io/animation_io.h"
-#include "core/skinning/reference_skinning.h"
 #include "core/sampling.h"
+#include "core/skinning/reference_skinning.h"
+#include "core/skinning/seed_form.h"
 #include "core/test_fixtures.h"
 #include "gl_test_support.h"
 #include "render/gpu_backends.h"
@@ -46,7 +46,8 @@ private slots:
         QVERIFY(list.size() > rows.size());
         const size_t firstGpu = list.size() - rows.size();
         for (size_t i = 0; i < list.size(); ++i)
-            QCOMPARE(list[i].device, i < firstGpu ? core::SkinningDevice::Cpu : core::SkinningDevice::Gpu);
+            QCOMPARE(list[i].device,
+                     i < firstGpu ? core::SkinningDevice::Cpu : core::SkinningDevice::Gpu);
         for (size_t i = 0; i < rows.size(); ++i) {
             const core::BackendInfo& info = list[firstGpu + i];
             QCOMPARE(info.name, rows[i].info.name);
@@ -55,7 +56,8 @@ private slots:
             QVERIFY(render::findGpuMethodRow(info.name) == &rows[i]);
             // Every GPU method is one the CPU computes too: picking and export follow it.
             bool cpuTwin = false;
-            for (size_t j = 0; j < firstGpu; ++j) cpuTwin = cpuTwin || list[j].module == info.module;
+            for (size_t j = 0; j < firstGpu; ++j)
+                cpuTwin = cpuTwin || list[j].module == info.module;
             QVERIFY2(cpuTwin, info.name.c_str());
         }
     }
@@ -64,12 +66,14 @@ private slots:
     void needsContext() {
         QFETCH(QString, backend);
         SKIN_REQUIRE_COMPUTE_FOR(backend);
-        const core::Character arm = loadCharacterOrDie(std::string(SKIN_TEST_DATA_DIR) + "/arm.basemesh");
+        const core::Character arm =
+            loadCharacterOrDie(std::string(SKIN_TEST_DATA_DIR) + "/arm.basemesh");
         auto gpu = render::allBackends().create(backend.toStdString());
         core::Report report;
         m_context.doneCurrent();
         QVERIFY(!gpu->prepare(arm, report));
-        QVERIFY2(report.text().find("needs a current OpenGL 3.3 context") != std::string::npos, report.text().c_str());
+        QVERIFY2(report.text().find("needs a current OpenGL 3.3 context") != std::string::npos,
+                 report.text().c_str());
         QVERIFY(m_context.makeCurrent());
         QVERIFY(gpu->prepare(arm, report));
         std::vector<glm::vec3> p(static_cast<size_t>(arm.mesh.vertexCount()));
@@ -88,12 +92,14 @@ private slots:
         QFETCH(QString, backend);
         std::mt19937 rng(7);
         core::Report report;
-        auto character = core::buildCharacter("six", core::flatSkeleton(8), fixtures::randomMesh(rng, 20, 8, 6),
-                                              std::nullopt, report);
+        auto character =
+            core::buildCharacter("six", core::flatSkeleton(8), fixtures::randomMesh(rng, 20, 8, 6),
+                                 std::nullopt, report);
         QVERIFY2(character, report.text().c_str());
         auto gpu = render::allBackends().create(backend.toStdString());
         QVERIFY(!gpu->prepare(*character, report));
-        QVERIFY2(report.text().find(backend.toStdString() + ": supports up to 4 influences per vertex, the mesh has 6") !=
+        QVERIFY2(report.text().find(backend.toStdString() +
+                                    ": supports up to 4 influences per vertex, the mesh has 6") !=
                      std::string::npos,
                  report.text().c_str());
     }
@@ -103,8 +109,9 @@ private slots:
     void largeBindResidualIsRefused() {
         std::mt19937 rng(11);
         core::Report report;
-        auto character = core::buildCharacter("scattered", core::flatSkeleton(6), fixtures::randomMesh(rng, 40, 6, 3),
-                                              std::nullopt, report);
+        auto character =
+            core::buildCharacter("scattered", core::flatSkeleton(6),
+                                 fixtures::randomMesh(rng, 40, 6, 3), std::nullopt, report);
         QVERIFY2(character, report.text().c_str());
         QVERIFY(core::bindResidual(*character) > 1e-3f);
         int refused = 0;
@@ -115,7 +122,8 @@ private slots:
             auto gpu = render::allBackends().create(row.info.name);
             QVERIFY(!gpu->prepare(*character, r));
             QVERIFY2(r.text().find(row.info.name + ": ") != std::string::npos, r.text().c_str());
-            QVERIFY2(r.text().find("per-influence bind residual") != std::string::npos, r.text().c_str());
+            QVERIFY2(r.text().find("per-influence bind residual") != std::string::npos,
+                     r.text().c_str());
             ++refused;
         }
         QVERIFY(refused >= 4);

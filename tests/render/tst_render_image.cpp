@@ -1,7 +1,7 @@
 // Offscreen images: every GPU backend (every row of render/gpu_methods.h) and the CPU
-// backend of the same method draw the same picture (<= 1 % of pixels differ by more than 2/255) in every
-// display mode, the weights heatmap shows the expected ramp colour at vertices of
-// known weight, every display mode draws, and the skeleton shows through the mesh.
+// backend of the same method draw the same picture (<= 1 % of pixels differ by more than 2/255) in
+// every display mode, the weights heatmap shows the expected ramp colour at vertices of known
+// weight, every display mode draws, and the skeleton shows through the mesh.
 
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
@@ -11,9 +11,9 @@
 
 #include "render/renderer.h"
 
-#include "core/skinning/seed_form.h"
 #include "core/io/animation_io.h"
 #include "core/sampling.h"
+#include "core/skinning/seed_form.h"
 #include "core/test_fixtures.h"
 #include "gl_test_support.h"
 #include "render/color_ramps.h"
@@ -37,12 +37,14 @@ std::vector<std::string> gpuBackends() {
 std::string cpuTwin(const std::string& name) {
     const core::BackendRegistry& registry = render::allBackends();
     for (const core::BackendInfo& info : registry.list())
-        if (info.device == core::SkinningDevice::Cpu && info.module == registry.find(name)->module) return info.name;
+        if (info.device == core::SkinningDevice::Cpu && info.module == registry.find(name)->module)
+            return info.name;
     return {};
 }
 
 int channelDiff(QRgb a, QRgb b) {
-    return std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))});
+    return std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                     std::abs(qBlue(a) - qBlue(b))});
 }
 
 // Fraction of pixels whose largest channel difference exceeds `threshold`.
@@ -84,8 +86,9 @@ private slots:
         core::Report report;
         m_arm = core::loadCharacter(std::string(SKIN_TEST_DATA_DIR) + "/arm.basemesh", report);
         QVERIFY2(m_arm, report.text().c_str());
-        auto anim = core::io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation",
-                                                m_arm->skeleton.jointCount(), report);
+        auto anim =
+            core::io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation",
+                                        m_arm->skeleton.jointCount(), report);
         QVERIFY2(anim, report.text().c_str());
         core::sample(*anim, 0.23, {}, m_bent);  // between keys: slerped joints
     }
@@ -96,7 +99,8 @@ private slots:
         QTest::addColumn<bool>("skeleton");
         for (const std::string& name : gpuBackends()) {
             const char* backend = name.c_str();
-            for (const char* mode : {"shaded", "wireframe", "weights", "dominant", "influences", "weight-error"})
+            for (const char* mode :
+                 {"shaded", "wireframe", "weights", "dominant", "influences", "weight-error"})
                 QTest::addRow("%s/%s", backend, mode) << backend << mode << false;
             QTest::addRow("%s/shaded+skeleton", backend) << backend << "shaded" << true;
             QTest::addRow("%s/weights+skeleton", backend) << backend << "weights" << true;
@@ -120,10 +124,11 @@ private slots:
         QCOMPARE(gpu.size(), QSize(kW, kH));
         const QImage background = render(m_bent, emptyOptions());
         const double covered = differingFraction(gpu, background, 2);
-        QVERIFY2(covered > 0.05, qPrintable(QString("the mesh covers only %1 of the image").arg(covered)));
+        QVERIFY2(covered > 0.05,
+                 qPrintable(QString("the mesh covers only %1 of the image").arg(covered)));
         const double differ = differingFraction(gpu, cpu, 2);
-        qInfo("%s %s: %.4f %% of pixels differ by > 2/255 (mesh covers %.1f %%)", qPrintable(backend),
-              qPrintable(mode), 100.0 * differ, 100.0 * covered);
+        qInfo("%s %s: %.4f %% of pixels differ by > 2/255 (mesh covers %.1f %%)",
+              qPrintable(backend), qPrintable(mode), 100.0 * differ, 100.0 * covered);
         QVERIFY2(differ <= 0.01, qPrintable(QString::number(differ)));
     }
 
@@ -136,7 +141,8 @@ private slots:
         auto body = core::loadCharacter(shipped / "mesh" / "body.basemesh", report);
         QVERIFY2(body, report.text().c_str());
         for (const auto& entry : std::filesystem::directory_iterator(shipped / "anim")) {
-            auto anim = core::io::readAnimationFile(entry.path(), body->skeleton.jointCount(), report);
+            auto anim =
+                core::io::readAnimationFile(entry.path(), body->skeleton.jointCount(), report);
             QVERIFY2(anim, report.text().c_str());
             core::Pose pose;
             core::sample(*anim, anim->duration(true) * 0.5, {}, pose);
@@ -147,9 +153,11 @@ private slots:
                 SKIN_REQUIRE_COMPUTE_FOR(QString::fromStdString(backend));
                 options.backend = cpuTwin(backend);
                 QImage cpu, gpu;
-                QVERIFY2(render::renderToImage(*body, pose, options, cpu, &error), qPrintable(error));
+                QVERIFY2(render::renderToImage(*body, pose, options, cpu, &error),
+                         qPrintable(error));
                 options.backend = backend;
-                QVERIFY2(render::renderToImage(*body, pose, options, gpu, &error), qPrintable(error));
+                QVERIFY2(render::renderToImage(*body, pose, options, gpu, &error),
+                         qPrintable(error));
                 const double differ = differingFraction(gpu, cpu, 2);
                 qInfo("%s %s: %.4f %% of pixels differ by > 2/255 from %s", backend.c_str(),
                       entry.path().filename().c_str(), 100.0 * differ, cpuTwin(backend).c_str());
@@ -164,8 +172,8 @@ private slots:
         QTest::addColumn<int>("joint");
         QTest::addColumn<int>("ring");
         QTest::addColumn<float>("weight");
-        QTest::newRow("shoulder-1") << 0 << 1 << 1.0f;     // x = 0.25, shoulder only
-        QTest::newRow("shoulder-0") << 0 << 6 << 0.0f;     // x = 1.5, elbow only
+        QTest::newRow("shoulder-1") << 0 << 1 << 1.0f;  // x = 0.25, shoulder only
+        QTest::newRow("shoulder-0") << 0 << 6 << 0.0f;  // x = 1.5, elbow only
         QTest::newRow("elbow-1") << 1 << 6 << 1.0f;
         QTest::newRow("wrist-0") << 2 << 1 << 0.0f;
         QTest::newRow("shoulder-half") << 0 << 4 << 0.5f;  // x = 1.0, mid blend
@@ -184,7 +192,8 @@ private slots:
         options.draw.mode = render::DisplayMode::Weights;
         options.draw.weightJoint = joint;
         options.draw.lit = false;
-        options.camera = render::frameCharacter(*m_arm, m_arm->bindPose, 0.0f, 0.0f, float(kW) / kH);
+        options.camera =
+            render::frameCharacter(*m_arm, m_arm->bindPose, 0.0f, 0.0f, float(kW) / kH);
         const QImage image = render(m_arm->bindPose, options);
         const glm::vec3 s = options.camera->project(p, kW, kH);
         const QRgb pixel = image.pixel(int(s.x), int(s.y));
@@ -195,14 +204,16 @@ private slots:
             QVERIFY2(channelDiff(pixel, expected) <= 3, "colour differs from the ramp");
         } else {
             // The weight changes along the tube, so read the weight back from the colour.
-            QVERIFY2(std::abs(invertRamp(pixel) - weight) < 0.04f, qPrintable(QString::number(invertRamp(pixel))));
+            QVERIFY2(std::abs(invertRamp(pixel) - weight) < 0.04f,
+                     qPrintable(QString::number(invertRamp(pixel))));
         }
     }
 
     void zeroWeightIsDistinct() {
         // The zero colour is far from the ramp's low end, so "no influence" never reads as
         // "a little influence".
-        QVERIFY(channelDiff(toRgb(render::weightColor(0.0f)), toRgb(render::weightColor(0.001f))) > 40);
+        QVERIFY(channelDiff(toRgb(render::weightColor(0.0f)), toRgb(render::weightColor(0.001f))) >
+                40);
     }
 
     void skeletonShowsThroughMesh() {
@@ -214,8 +225,10 @@ private slots:
         const QImage withBones = render(m_bent, options);
         // The elbow joint lies inside the tube: it must still change the picture.
         const glm::vec3 s = options.camera->project(m_bent.positions[1], kW, kH);
-        const int diff = channelDiff(plain.pixel(int(s.x), int(s.y)), withBones.pixel(int(s.x), int(s.y)));
-        QVERIFY2(diff > 30, qPrintable(QString("the elbow changes the pixel by %1 only").arg(diff)));
+        const int diff =
+            channelDiff(plain.pixel(int(s.x), int(s.y)), withBones.pixel(int(s.x), int(s.y)));
+        QVERIFY2(diff > 30,
+                 qPrintable(QString("the elbow changes the pixel by %1 only").arg(diff)));
     }
 
     // The per-frame API the viewport uses: one renderer, several frames, CPU streaming
@@ -236,7 +249,8 @@ private slots:
         QVERIFY2(renderer.setBackend("cpu-lbs-seed", *m_arm, &error), qPrintable(error));
         QVERIFY2(renderer.setCharacter(*m_arm, &error), qPrintable(error));
         renderer.resize(kW, kH);
-        const render::OrbitCamera camera = render::frameCharacter(*m_arm, m_bent, 0.0f, 0.0f, float(kW) / kH);
+        const render::OrbitCamera camera =
+            render::frameCharacter(*m_arm, m_bent, 0.0f, 0.0f, float(kW) / kH);
         QVERIFY(renderer.draw(m_arm->bindPose, {}, camera));
         const QImage first = fbo.toImage();
         QVERIFY(renderer.draw(m_bent, {}, camera));
@@ -265,7 +279,8 @@ private slots:
         QVERIFY2(renderer.setBackend("cpu-lbs-seed", *m_arm, &error), qPrintable(error));
         QVERIFY2(renderer.setCharacter(*m_arm, &error), qPrintable(error));
         renderer.resize(kW, kH);
-        const render::OrbitCamera camera = render::frameCharacter(*m_arm, m_bent, 20.0f, 10.0f, float(kW) / kH);
+        const render::OrbitCamera camera =
+            render::frameCharacter(*m_arm, m_bent, 20.0f, 10.0f, float(kW) / kH);
         render::DrawOptions options;
         options.mode = render::DisplayMode::Weights;
         options.weightJoint = 1;
@@ -286,17 +301,20 @@ private slots:
             const QImage bent = fbo.toImage();
             QVERIFY2(differingFraction(bind, bent, 2) > 0.01, backend);  // the pose reached the GPU
             const double differ = differingFraction(bent, cpu, 2);
-            qInfo("%s: %.4f %% of pixels differ from %s", backend, 100.0 * differ, cpuTwin(name).c_str());
+            qInfo("%s: %.4f %% of pixels differ from %s", backend, 100.0 * differ,
+                  cpuTwin(name).c_str());
             QVERIFY2(differ <= 0.01, backend);
         }
         // A backend that cannot take the character leaves the previous one drawing.
         std::mt19937 rng(3);
         core::Report report;
-        auto scattered = core::buildCharacter("scattered", core::flatSkeleton(3),
-                                              fixtures::randomMesh(rng, 30, 3, 2), std::nullopt, report);
+        auto scattered =
+            core::buildCharacter("scattered", core::flatSkeleton(3),
+                                 fixtures::randomMesh(rng, 30, 3, 2), std::nullopt, report);
         QVERIFY(scattered);
         QVERIFY(!renderer.setBackend("gpu-lbs-palette", *scattered, &error));
-        QVERIFY2(error.startsWith("gpu-lbs-palette: scattered: linear blend (matrix palette): per-influence bind residual"),
+        QVERIFY2(error.startsWith("gpu-lbs-palette: scattered: linear blend (matrix palette): "
+                                  "per-influence bind residual"),
                  qPrintable(error));
         QCOMPARE(renderer.backendName(), gpuBackends().back());
         QVERIFY(renderer.draw(m_bent, options, camera));
@@ -311,11 +329,13 @@ private slots:
         QVERIFY(fbo.bind());
         render::Renderer renderer;
         QString error;
-        QVERIFY2(renderer.initialize(&error) && renderer.setBackend("gpu-lbs-seed", *m_arm, &error) &&
+        QVERIFY2(renderer.initialize(&error) &&
+                     renderer.setBackend("gpu-lbs-seed", *m_arm, &error) &&
                      renderer.setCharacter(*m_arm, &error),
                  qPrintable(error));
         renderer.resize(kW, kH);
-        const render::OrbitCamera camera = render::frameCharacter(*m_arm, m_bent, 30.0f, 15.0f, float(kW) / kH);
+        const render::OrbitCamera camera =
+            render::frameCharacter(*m_arm, m_bent, 30.0f, 15.0f, float(kW) / kH);
         QVERIFY(renderer.draw(m_bent, {}, camera));
         const QImage aliased = fbo.toImage();
         renderer.setSamples(4);
@@ -330,8 +350,8 @@ private slots:
         const QImage reference = render(m_bent, options);
         const double edges = differingFraction(aliased, smooth, 2);
         const double differ = differingFraction(smooth, reference, 2);
-        qInfo("4x: %.3f %% of pixels change against none, %.4f %% differ from a 4x framebuffer", 100.0 * edges,
-              100.0 * differ);
+        qInfo("4x: %.3f %% of pixels change against none, %.4f %% differ from a 4x framebuffer",
+              100.0 * edges, 100.0 * differ);
         QVERIFY(edges > 0.0005);
         QVERIFY(differ <= 0.01);
         renderer.setSamples(1);
@@ -360,7 +380,8 @@ private:
     // Same view, nothing drawn but the background (to measure the mesh's coverage).
     render::RenderOptions emptyOptions() const {
         render::RenderOptions options = baseOptions();
-        options.camera = render::frameCharacter(*m_arm, m_bent, options.yawDeg, options.pitchDeg, float(kW) / kH);
+        options.camera = render::frameCharacter(*m_arm, m_bent, options.yawDeg, options.pitchDeg,
+                                                float(kW) / kH);
         options.camera->target += glm::vec3(1000.0f);  // looks away from the arm
         return options;
     }
@@ -368,7 +389,8 @@ private:
     QImage render(const core::Pose& pose, const render::RenderOptions& options) {
         QImage image;
         QString error;
-        if (!render::renderToImage(*m_arm, pose, options, image, &error)) qWarning("%s", qPrintable(error));
+        if (!render::renderToImage(*m_arm, pose, options, image, &error))
+            qWarning("%s", qPrintable(error));
         return image;
     }
 

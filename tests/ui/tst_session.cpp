@@ -4,16 +4,20 @@
 #include <QSignalSpy>
 #include <QtTest>
 
-#include "core/skinning/reference_skinning.h"
 #include "core/sampling.h"
+#include "core/skinning/reference_skinning.h"
 #include "test_config.h"
 #include "ui/session.h"
 
 namespace {
 
-QString data(const char* file) { return QStringLiteral(SKIN_TEST_DATA_DIR "/") + QLatin1String(file); }
+QString data(const char* file) {
+    return QStringLiteral(SKIN_TEST_DATA_DIR "/") + QLatin1String(file);
+}
 #if SKIN_HAVE_IMPORT
-QString model(const QString& file) { return QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/") + file; }
+QString model(const QString& file) {
+    return QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/") + file;
+}
 #endif
 
 // Opens the arm with its bend clip and waits for the result.
@@ -144,10 +148,14 @@ void TestSession::openCharacterAsync() {
 void TestSession::badMeshKeepsEverything_data() {
     QTest::addColumn<QString>("file");
     QTest::addColumn<QString>("expected");  // part of the reader's message
-    QTest::newRow("face-index") << "bad/face_index_out_of_range.basemesh" << "face_index_out_of_range.basemesh:";
-    QTest::newRow("not-a-number") << "bad/not_a_number.basemesh" << "not_a_number.basemesh:";
-    QTest::newRow("wrong-magic") << "bad/wrong_magic.basemesh" << "wrong_magic.basemesh:1";
-    QTest::newRow("missing") << "no_such_file.basemesh" << "no_such_file.basemesh";
+    QTest::newRow("face-index") << "bad/face_index_out_of_range.basemesh"
+                                << "face_index_out_of_range.basemesh:";
+    QTest::newRow("not-a-number") << "bad/not_a_number.basemesh"
+                                  << "not_a_number.basemesh:";
+    QTest::newRow("wrong-magic") << "bad/wrong_magic.basemesh"
+                                 << "wrong_magic.basemesh:1";
+    QTest::newRow("missing") << "no_such_file.basemesh"
+                             << "no_such_file.basemesh";
 }
 
 void TestSession::badMeshKeepsEverything() {
@@ -165,7 +173,8 @@ void TestSession::badMeshKeepsEverything() {
     QVERIFY(session.waitForIdle());
     QCOMPARE(failed.count(), 1);
     QVERIFY(failed.front().at(0).toString().endsWith(file.section('/', -1)));
-    QVERIFY2(failed.front().at(1).toString().contains(expected), qPrintable(failed.front().at(1).toString()));
+    QVERIFY2(failed.front().at(1).toString().contains(expected),
+             qPrintable(failed.front().at(1).toString()));
     QCOMPARE(changed.count(), 0);
     QCOMPARE(session.character(), before);
     QCOMPARE(session.clips().front().animation, clipBefore);
@@ -183,7 +192,8 @@ void TestSession::mismatchedAnimationKeepsClips() {
     QVERIFY(session.waitForIdle());
     QCOMPARE(failed.count(), 1);
     QVERIFY(failed.front().at(0).toString().endsWith(QStringLiteral("sixty_joints.animation")));
-    QVERIFY2(failed.front().at(1).toString().contains(QStringLiteral("60")), qPrintable(failed.front().at(1).toString()));
+    QVERIFY2(failed.front().at(1).toString().contains(QStringLiteral("60")),
+             qPrintable(failed.front().at(1).toString()));
     QCOMPARE(clips.count(), 0);
     QCOMPARE(int(session.clips().size()), 1);
 }
@@ -202,7 +212,7 @@ void TestSession::openAnimationsAddsAndReplaces() {
     session.openAnimations({data("good/two_frames.animation")});
     QVERIFY(session.waitForIdle());
     QCOMPARE(int(session.clips().size()), 2);
-    QCOMPARE(session.currentClip(), 1);  // the new clip is shown
+    QCOMPARE(session.currentClip(), 1);                    // the new clip is shown
     session.openAnimations({data("arm_bend.animation")});  // already loaded: replaced in place
     QVERIFY(session.waitForIdle());
     QCOMPARE(int(session.clips().size()), 2);
@@ -230,16 +240,19 @@ void TestSession::reloadKeepsClipAndTime() {
 void TestSession::textureBesideMesh() {
     // The shipped layout: mesh/<stem>.basemesh and texture/texture.png.
     QTemporaryDir dir;
-    QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("mesh")) && QDir(dir.path()).mkpath(QStringLiteral("texture")));
+    QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("mesh")) &&
+            QDir(dir.path()).mkpath(QStringLiteral("texture")));
     for (const char* file : {"arm.basemesh", "arm.skeleton"})
-        QVERIFY(QFile::copy(data(file), dir.filePath(QStringLiteral("mesh/")) + QLatin1String(file)));
+        QVERIFY(
+            QFile::copy(data(file), dir.filePath(QStringLiteral("mesh/")) + QLatin1String(file)));
     QImage image(4, 4, QImage::Format_RGB32);
     image.fill(Qt::red);
     QVERIFY(image.save(dir.filePath(QStringLiteral("texture/texture.png"))));
     ui::Session session;
     session.openCharacter(dir.filePath(QStringLiteral("mesh/arm.basemesh")));
     QVERIFY(session.waitForIdle());
-    QCOMPARE(session.texturePath(), QDir::cleanPath(dir.filePath(QStringLiteral("texture/texture.png"))));
+    QCOMPARE(session.texturePath(),
+             QDir::cleanPath(dir.filePath(QStringLiteral("texture/texture.png"))));
     QCOMPARE(session.texture().size(), QSize(4, 4));
     // No image anywhere: a null texture (the viewport draws its checker).
     session.openCharacter(data("arm.basemesh"));
@@ -256,7 +269,8 @@ void TestSession::newCharacterResetsSelection() {
     session.setPlaying(true);
     // Whoever hears characterChanged must already see indices valid for the new character.
     int jointSeen = -2;
-    connect(&session, &ui::Session::characterChanged, this, [&] { jointSeen = session.selectedJoint(); });
+    connect(&session, &ui::Session::characterChanged, this,
+            [&] { jointSeen = session.selectedJoint(); });
     QSignalSpy playing(&session, &ui::Session::playingChanged);
     session.openCharacter(data("good/quad.basemesh"));
     QVERIFY(session.waitForIdle());
@@ -278,7 +292,8 @@ void TestSession::importCharacterWithClips() {
     QCOMPARE(ok.count(), 1);
     QCOMPARE(session.character()->skeleton.jointCount(), 37);
     QStringList names;
-    for (const ui::Clip& clip : session.clips()) names << QString::fromStdString(clip.animation->name());
+    for (const ui::Clip& clip : session.clips())
+        names << QString::fromStdString(clip.animation->name());
     QCOMPARE(names, QStringList({"Wuson_Run", "Wuson_Walk", "Wuson_Bind"}));
     QCOMPARE(session.currentClip(), 0);
     QCOMPARE(report.count(), 1);
@@ -312,7 +327,8 @@ void TestSession::brokenImportKeepsCharacter() {
     session.openCharacter(model(file));
     QVERIFY(session.waitForIdle());
     QCOMPARE(failed.count(), 1);
-    QVERIFY2(failed.front().at(1).toString().contains(file.section('/', -1)), qPrintable(failed.front().at(1).toString()));
+    QVERIFY2(failed.front().at(1).toString().contains(file.section('/', -1)),
+             qPrintable(failed.front().at(1).toString()));
     QCOMPARE(changed.count(), 0);
     QCOMPARE(session.character(), before);
     QCOMPARE(int(session.clips().size()), 1);
@@ -327,7 +343,8 @@ void TestSession::cancelledImportKeepsCharacter() {
     session.cancelLoading();  // before the conversion (at worst after it: dropped the same)
     QVERIFY(session.waitForIdle());
     QCOMPARE(failed.count(), 1);
-    QVERIFY2(failed.front().at(1).toString().contains("import cancelled"), qPrintable(failed.front().at(1).toString()));
+    QVERIFY2(failed.front().at(1).toString().contains("import cancelled"),
+             qPrintable(failed.front().at(1).toString()));
     QCOMPARE(session.character(), before);
     QCOMPARE(int(session.clips().size()), 1);
     QCOMPARE(session.loadProgress(), -1.0);
@@ -356,7 +373,8 @@ void TestSession::motionAppliedByJointName() {
     QVERIFY(session.waitForIdle());
     QCOMPARE(ok.count(), 1);
     QCOMPARE(int(session.clips().size()), clips);
-    QCOMPARE(session.clips().front().animation->jointCount(), session.character()->skeleton.jointCount());
+    QCOMPARE(session.clips().front().animation->jointCount(),
+             session.character()->skeleton.jointCount());
 }
 
 // invalid/OutOfMemory.off makes Assimp ask for ~16 GB: the import worker process hits its
@@ -371,7 +389,8 @@ void TestSession::hostileImportIsAnError() {
     QVERIFY(session.waitForIdle());
     QCOMPARE(failed.count(), 1);
     const QString message = failed.front().at(1).toString();
-    QVERIFY2(message.contains("the importer ran out of memory (limit ") && message.contains("reading OutOfMemory.off"),
+    QVERIFY2(message.contains("the importer ran out of memory (limit ") &&
+                 message.contains("reading OutOfMemory.off"),
              qPrintable(message));
     QCOMPARE(session.character(), before);
 }

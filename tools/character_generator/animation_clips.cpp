@@ -13,13 +13,17 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-std::string J(const char* base, int s) { return std::string(base) + (s > 0 ? "_l" : "_r"); }
+std::string J(const char* base, int s) {
+    return std::string(base) + (s > 0 ? "_l" : "_r");
+}
 
 void applyJ(LocalPose& p, const char* base, int s, const glm::dquat& q) {
     p.apply(J(base, s).c_str(), q);
 }
 
-glm::dquat armDown(int s, double deg) { return rot(kZ, -s * deg); }
+glm::dquat armDown(int s, double deg) {
+    return rot(kZ, -s * deg);
+}
 
 // Upper arm: hang by `down` degrees, then swing forward by `swing` degrees.
 void setArm(LocalPose& p, int s, double down, double swing, double elbow) {
@@ -36,8 +40,8 @@ void curlHand(LocalPose& p, int s, double a1, double a2, double a3, double thumb
         applyJ(p, (base + "_03").c_str(), s, rot(kZ, -s * a3));
     }
     const Rig& r = rig();
-    const glm::dvec3 dir = r.bindPositions[r.find(J("thumb_03", s))] -
-                           r.bindPositions[r.find(J("thumb_02", s))];
+    const glm::dvec3 dir =
+        r.bindPositions[r.find(J("thumb_03", s))] - r.bindPositions[r.find(J("thumb_02", s))];
     const glm::dvec3 axis = glm::cross(dir, glm::dvec3(0, -1, 0));
     applyJ(p, "thumb_02", s, rot(axis, thumb));
     applyJ(p, "thumb_03", s, rot(axis, thumb));
@@ -54,7 +58,9 @@ void setLeg(LocalPose& p, int s, double hip, double knee, double dorsi, double t
     p[J("toe", s).c_str()] = rot(kX, -toe);
 }
 
-double pos(double v) { return v > 0.0 ? v : 0.0; }
+double pos(double v) {
+    return v > 0.0 ? v : 0.0;
+}
 
 LocalPose walk(double t) {
     LocalPose p;
@@ -129,11 +135,25 @@ LocalPose wave(double t) {
 LocalPose jump(double t) {
     LocalPose p;
     constexpr double kTakeoff = 0.38, kLanding = 0.60, kDuration = 2.4, kG = 9.81;
-    const double k = curve(t, {{0, 0}, {0.12, 0}, {0.30, 1}, {kTakeoff, 0}, {0.49, 0.35},
-                               {kLanding, 0.05}, {0.68, 0.85}, {0.88, 0}, {1, 0}});
+    const double k = curve(t, {{0, 0},
+                               {0.12, 0},
+                               {0.30, 1},
+                               {kTakeoff, 0},
+                               {0.49, 0.35},
+                               {kLanding, 0.05},
+                               {0.68, 0.85},
+                               {0.88, 0},
+                               {1, 0}});
     const double point = curve(t, {{0, 0}, {0.36, 0}, {0.41, 1}, {0.55, 1}, {kLanding, 0}, {1, 0}});
-    const double swing = curve(t, {{0, 0}, {0.10, 0}, {0.30, -30}, {0.50, 110}, {0.56, 110},
-                                   {0.68, 10}, {0.76, -5}, {0.9, 0}, {1, 0}});
+    const double swing = curve(t, {{0, 0},
+                                   {0.10, 0},
+                                   {0.30, -30},
+                                   {0.50, 110},
+                                   {0.56, 110},
+                                   {0.68, 10},
+                                   {0.76, -5},
+                                   {0.9, 0},
+                                   {1, 0}});
     for (int s : {1, -1}) {
         setLeg(p, s, 62 * k, 80 * k, 34 * k - 28 * point, 0);
         setArm(p, s, 72, swing, 15 + 12 * k);
@@ -201,12 +221,18 @@ std::vector<WorldPose> makeClip(const std::string& name) {
     for (int f = 0; f < frames; ++f) {
         const double t = static_cast<double>(f) / frames;
         LocalPose p;
-        if (name == "walk") p = walk(t);
-        else if (name == "run") p = run(t);
-        else if (name == "wave") p = wave(t);
-        else if (name == "jump") p = jump(t);
-        else if (name == "idle") p = idle(t);
-        else if (name == "twist") p = twist(t);
+        if (name == "walk")
+            p = walk(t);
+        else if (name == "run")
+            p = run(t);
+        else if (name == "wave")
+            p = wave(t);
+        else if (name == "jump")
+            p = jump(t);
+        else if (name == "idle")
+            p = idle(t);
+        else if (name == "twist")
+            p = twist(t);
         keys.push_back(forwardKinematics(p));
     }
     return keys;

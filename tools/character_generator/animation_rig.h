@@ -16,7 +16,7 @@
 namespace chargen {
 
 struct LocalPose {
-    glm::dvec3 rootOffset{0.0};       // added to the root's bind position
+    glm::dvec3 rootOffset{0.0};        // added to the root's bind position
     std::vector<glm::dquat> rotation;  // one per joint, identity = bind
 
     LocalPose();

@@ -4,10 +4,10 @@
 #include "edge_collapse.h"
 
 #include <algorithm>
-#include <thread>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
+#include <thread>
 
 namespace chargen {
 namespace {
@@ -131,7 +131,8 @@ public:
                 }
             }
             // Costs in parallel (each edge independent; the result does not depend on it).
-            const unsigned workers = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+            const unsigned workers =
+                std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
             std::vector<std::thread> pool;
             for (unsigned k = 0; k < workers; ++k)
                 pool.emplace_back([&, k] {
@@ -206,7 +207,8 @@ private:
     double cost(std::uint32_t u, std::uint32_t w) const {
         dvec3 p;
         placement(u, w, p);
-        const double len2 = glm::dot(m.positions[u] - m.positions[w], m.positions[u] - m.positions[w]);
+        const double len2 =
+            glm::dot(m.positions[u] - m.positions[w], m.positions[u] - m.positions[w]);
         return (quadrics[u] + quadrics[w]).error(p) + lambda * len2;
     }
 
@@ -224,8 +226,10 @@ private:
         size_t shared = 0;
         std::uint32_t common[2] = {0, 0};
         for (size_t i = 0, j = 0; i < scratchA.size() && j < scratchB.size();) {
-            if (scratchA[i] < scratchB[j]) ++i;
-            else if (scratchA[i] > scratchB[j]) ++j;
+            if (scratchA[i] < scratchB[j])
+                ++i;
+            else if (scratchA[i] > scratchB[j])
+                ++j;
             else {
                 if (shared < 2) common[shared] = scratchA[i];
                 ++shared, ++i, ++j;
@@ -306,7 +310,8 @@ public:
     void finish() {
         std::vector<std::uint32_t> kept;
         for (size_t t = 0; t < alive.size(); ++t)
-            if (alive[t]) kept.insert(kept.end(), m.indices.begin() + 3 * t, m.indices.begin() + 3 * t + 3);
+            if (alive[t])
+                kept.insert(kept.end(), m.indices.begin() + 3 * t, m.indices.begin() + 3 * t + 3);
         m.indices = std::move(kept);
     }
 };

@@ -17,7 +17,9 @@ namespace {
 
 using glm::dvec3;
 
-double sgn(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+double sgn(double v) {
+    return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
+}
 
 double roundCone(const dvec3& p, const dvec3& a, const dvec3& b, double r1, double r2) {
     const dvec3 ba = b - a;
@@ -51,7 +53,7 @@ struct Row {
     dvec3 size;
     double blend;
     const char* joint;
-    int finger;          // 0 body; 1..5 thumb..pinky phalanges
+    int finger;  // 0 body; 1..5 thumb..pinky phalanges
 };
 
 Row cone(dvec3 a, dvec3 b, double ra, double rb, double blend, const char* joint) {
@@ -74,8 +76,8 @@ std::vector<Row> centreRows() {
         ell({0.0, 1.668, -0.006}, {0.077, 0.085, 0.095}, 0.025, "head"),
         ell({0.0, 1.612, 0.032}, {0.055, 0.058, 0.066}, 0.03, "jaw"),
         cone({0.0, 1.675, 0.086}, {0.0, 1.638, 0.11}, 0.007, 0.0105, 0.012, "head"),  // nose
-        ell({0.0, 1.692, 0.071}, {0.062, 0.016, 0.024}, 0.02, "head"),                 // brow
-        ell({0.0, 1.566, 0.074}, {0.026, 0.02, 0.02}, 0.02, "jaw"),                    // chin
+        ell({0.0, 1.692, 0.071}, {0.062, 0.016, 0.024}, 0.02, "head"),                // brow
+        ell({0.0, 1.566, 0.074}, {0.026, 0.02, 0.02}, 0.02, "jaw"),                   // chin
     };
 }
 
@@ -85,7 +87,7 @@ std::vector<Row> leftRows() {
         ell({0.064, 1.322, 0.042}, {0.068, 0.058, 0.05}, 0.03, "spine_03"),
         ell({0.033, 1.672, 0.0745}, {0.0125, 0.0125, 0.0125}, 0.005, "eye_l"),
         ell({0.076, 1.655, -0.006}, {0.012, 0.027, 0.017}, 0.01, "head"),  // ear
-        ell({0.043, 1.642, 0.058}, {0.026, 0.02, 0.026}, 0.02, "head"),     // cheekbone
+        ell({0.043, 1.642, 0.058}, {0.026, 0.02, 0.026}, 0.02, "head"),    // cheekbone
         cone({0.02, 1.405, -0.018}, {0.165, 1.412, -0.025}, 0.05, 0.05, 0.04, "clavicle_l"),
         ell({0.18, 1.418, -0.02}, {0.072, 0.057, 0.057}, 0.035, "upperarm_l"),
         cone({0.175, 1.42, -0.02}, {0.455, 1.42, -0.02}, 0.046, 0.035, 0.03, "upperarm_l"),
@@ -112,7 +114,7 @@ std::vector<Row> leftRows() {
 struct FingerDef {
     const char* base;  // "index" -> index_01_l .. index_03_l
     double tipLength;
-    double r[4];       // radius at the three joints and the tip
+    double r[4];  // radius at the three joints and the tip
     int id;
 };
 
@@ -161,17 +163,17 @@ std::string mirrorName(const char* n) {
 
 double Primitive::distance(const dvec3& p) const {
     switch (kind) {
-    case ShapeKind::RoundCone:
-        return roundCone(p, a, b, ra, rb);
-    case ShapeKind::Ellipsoid: {
-        const dvec3 q = (p - a) / size;
-        return (glm::length(q) - 1.0) * std::min(size.x, std::min(size.y, size.z));
-    }
-    case ShapeKind::RoundBox: {
-        const dvec3 q = glm::abs(p - a) - size;
-        const dvec3 qp = glm::max(q, dvec3(0.0));
-        return glm::length(qp) + std::min(std::max(q.x, std::max(q.y, q.z)), 0.0) - ra;
-    }
+        case ShapeKind::RoundCone:
+            return roundCone(p, a, b, ra, rb);
+        case ShapeKind::Ellipsoid: {
+            const dvec3 q = (p - a) / size;
+            return (glm::length(q) - 1.0) * std::min(size.x, std::min(size.y, size.z));
+        }
+        case ShapeKind::RoundBox: {
+            const dvec3 q = glm::abs(p - a) - size;
+            const dvec3 qp = glm::max(q, dvec3(0.0));
+            return glm::length(qp) + std::min(std::max(q.x, std::max(q.y, q.z)), 0.0) - ra;
+        }
     }
     return 0.0;
 }
@@ -222,7 +224,8 @@ Body::Body() {
                                         {"neck_01", "neck_02", "head"}};
         for (const Split& sp : kSplits) {
             const std::string& n = names[i];
-            const std::string side = n.size() > 2 && n[n.size() - 2] == '_' ? n.substr(n.size() - 2) : "";
+            const std::string side =
+                n.size() > 2 && n[n.size() - 2] == '_' ? n.substr(n.size() - 2) : "";
             const std::string base = side == "_l" || side == "_r" ? n.substr(0, n.size() - 2) : n;
             if (base != sp.joint) continue;
             const std::string sfx = side == "_l" || side == "_r" ? side : "";
@@ -269,7 +272,9 @@ double Body::field(const dvec3& p, std::span<const int> candidates) const {
     return result;
 }
 
-double Body::field(const dvec3& p) const { return field(p, m_all); }
+double Body::field(const dvec3& p) const {
+    return field(p, m_all);
+}
 
 void Body::candidatesNear(const dvec3& centre, double radius, std::vector<int>& out) const {
     out.clear();
@@ -286,7 +291,9 @@ void Body::candidatesNear(const dvec3& centre, double radius, std::vector<int>& 
         if (d[i] <= limit) out.push_back(static_cast<int>(i));
 }
 
-glm::dvec3 Body::gradient(const dvec3& p) const { return gradient(p, m_all); }
+glm::dvec3 Body::gradient(const dvec3& p) const {
+    return gradient(p, m_all);
+}
 
 glm::dvec3 Body::gradient(const dvec3& p, std::span<const int> c) const {
     const double e = 1e-5;

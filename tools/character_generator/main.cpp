@@ -77,8 +77,8 @@ TriMesh buildSurface(const Body& body, int threads, std::string& log) {
     if (!simplify(m, kTargetVertices, log)) return {};
     relax(m, body, 3);
     const MeshCheck check = checkMesh(m);
-    log += "after relaxation: " + check.text() + ", folds " +
-           std::to_string(countFolds(m, body)) + "\n";
+    log += "after relaxation: " + check.text() + ", folds " + std::to_string(countFolds(m, body)) +
+           "\n";
     if (!check.ok()) return {};
     return m;
 }
@@ -117,7 +117,8 @@ std::optional<core::SkinnedMesh> buildSkinnedMesh(const TriMesh& m, const Body& 
     }
     for (size_t t = 0; t < m.indices.size(); t += 3) {
         raw.faceSizes.push_back(3);
-        raw.faceIndices.insert(raw.faceIndices.end(), m.indices.begin() + t, m.indices.begin() + t + 3);
+        raw.faceIndices.insert(raw.faceIndices.end(), m.indices.begin() + t,
+                               m.indices.begin() + t + 3);
     }
     return core::buildMesh(std::move(raw), kJointCount, report, "body.basemesh");
 }
@@ -139,7 +140,8 @@ bool writeClips(const fs::path& out, const core::SkinnedMesh& mesh,
         }
         std::optional<core::Animation> clip =
             core::buildAnimation(toRawAnimation(def.name, keys), report, def.name + ".animation");
-        if (!clip || !core::io::writeAnimationFile(out / "anim" / (def.name + ".animation"), *clip, report))
+        if (!clip ||
+            !core::io::writeAnimationFile(out / "anim" / (def.name + ".animation"), *clip, report))
             return false;
         for (const ObjRequest& req : objs) {
             if (req.clip != def.name) continue;
@@ -160,7 +162,10 @@ bool writeClips(const fs::path& out, const core::SkinnedMesh& mesh,
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 2) return fail("usage: skinspect-generate-character OUTDIR [--obj CLIP:FRAME:FILE.obj]... [--threads N]");
+    if (argc < 2)
+        return fail(
+            "usage: skinspect-generate-character OUTDIR [--obj CLIP:FRAME:FILE.obj]... [--threads "
+            "N]");
     const fs::path out = argv[1];
     std::vector<ObjRequest> objs;
     int threads = static_cast<int>(std::min(4u, std::max(1u, std::thread::hardware_concurrency())));
@@ -171,7 +176,8 @@ int main(int argc, char** argv) {
         } else if (a == "--obj" && i + 1 < argc) {
             const std::string spec = argv[++i];
             const size_t c1 = spec.find(':'), c2 = spec.find(':', c1 + 1);
-            if (c1 == std::string::npos || c2 == std::string::npos) return fail("bad --obj " + spec);
+            if (c1 == std::string::npos || c2 == std::string::npos)
+                return fail("bad --obj " + spec);
             objs.push_back({spec.substr(0, c1), std::atoi(spec.substr(c1 + 1, c2 - c1 - 1).c_str()),
                             spec.substr(c2 + 1)});
         } else {
@@ -189,7 +195,8 @@ int main(int argc, char** argv) {
     core::RawSkeleton rawSkeleton;
     rawSkeleton.names = rig().names;
     rawSkeleton.parents = rig().parents;
-    const std::optional<core::Skeleton> skeleton = core::buildSkeleton(rawSkeleton, report, "body.skeleton");
+    const std::optional<core::Skeleton> skeleton =
+        core::buildSkeleton(rawSkeleton, report, "body.skeleton");
     const core::Pose bind = bindPose();
     const std::optional<core::SkinnedMesh> mesh = buildSkinnedMesh(surface, body, bind, report);
     if (!skeleton || !mesh || report.hasErrors()) return fail(report.text());
@@ -206,7 +213,8 @@ int main(int argc, char** argv) {
     if (!writeClips(out, *mesh, objs, report)) return fail(report.text());
     const QImage texture = makeTexture(body);
     const fs::path png = out / "texture" / "texture.png";
-    if (!texture.save(QString::fromStdString(png.string()), "PNG")) return fail("cannot write " + png.string());
+    if (!texture.save(QString::fromStdString(png.string()), "PNG"))
+        return fail("cannot write " + png.string());
     std::printf("wrote %s in %.1f s\n", out.string().c_str(), clock.seconds());
     return 0;
 }

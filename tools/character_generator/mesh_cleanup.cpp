@@ -5,11 +5,11 @@
 
 #include "edge_collapse.h"
 
+#include <meshoptimizer.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
-#include <meshoptimizer.h>
 #include <numeric>
 #include <utility>
 
@@ -168,8 +168,8 @@ void keepLargestComponent(TriMesh& m) {
     const std::vector<std::uint32_t> comp = componentOf(m);
     std::vector<std::uint32_t> count(m.positions.size(), 0);
     for (size_t t = 0; t < m.indices.size(); t += 3) ++count[comp[m.indices[t]]];
-    const std::uint32_t best = static_cast<std::uint32_t>(
-        std::max_element(count.begin(), count.end()) - count.begin());
+    const std::uint32_t best =
+        static_cast<std::uint32_t>(std::max_element(count.begin(), count.end()) - count.begin());
     std::vector<std::uint32_t> kept;
     for (size_t t = 0; t < m.indices.size(); t += 3)
         if (comp[m.indices[t]] == best)
@@ -185,7 +185,8 @@ bool simplify(TriMesh& mesh, int targetVertices, std::string& log) {
     TriMesh candidate = mesh;
     collapseEdges(candidate, targetVertices, kLengthWeight);
     const MeshCheck check = checkMesh(candidate);
-    std::snprintf(line, sizeof line, "link-condition edge collapse: %zu vertices, %zu triangles; %s\n",
+    std::snprintf(line, sizeof line,
+                  "link-condition edge collapse: %zu vertices, %zu triangles; %s\n",
                   candidate.positions.size(), candidate.indices.size() / 3, check.text().c_str());
     log += line;
     if (!check.ok()) return false;

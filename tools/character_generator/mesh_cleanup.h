@@ -11,8 +11,8 @@
 namespace chargen {
 
 struct MeshCheck {
-    int boundaryEdges = 0;      // directed edges without their opposite
-    int nonManifoldEdges = 0;   // directed edges used twice (also: flipped neighbours)
+    int boundaryEdges = 0;        // directed edges without their opposite
+    int nonManifoldEdges = 0;     // directed edges used twice (also: flipped neighbours)
     int nonManifoldVertices = 0;  // vertices whose triangle fan is not a single disk
     int degenerateTriangles = 0;  // repeated index or area < 1e-12 m^2
     int components = 0;
@@ -30,8 +30,9 @@ MeshCheck checkMesh(const TriMesh& mesh);
 void keepLargestComponent(TriMesh& mesh);
 
 // Simplifies to about `targetVertices` vertices with the link-condition edge collapse of
-// edge_collapse.h; the result must pass checkMesh(). Vertices end up in first-use order of a vertex-cache-optimised
-// index buffer. Appends what happened to `log`; false when no result passed (mesh unchanged).
+// edge_collapse.h; the result must pass checkMesh(). Vertices end up in first-use order of a
+// vertex-cache-optimised index buffer. Appends what happened to `log`; false when no result passed
+// (mesh unchanged).
 bool simplify(TriMesh& mesh, int targetVertices, std::string& log);
 
 // Moves each vertex onto the zero set of `body` (a few Newton steps along the gradient),

@@ -16,9 +16,9 @@ constexpr int kBlock = 8;
 
 struct Blocks {
     int bx = 0, by = 0, bz = 0;
-    std::vector<int> slot;             // block index -> slot in values, -1 when not evaluated
-    std::vector<float> values;         // kBlock^3 corner values per evaluated block
-    std::vector<unsigned char> active; // block may hold surface (cells are polygonised)
+    std::vector<int> slot;              // block index -> slot in values, -1 when not evaluated
+    std::vector<float> values;          // kBlock^3 corner values per evaluated block
+    std::vector<unsigned char> active;  // block may hold surface (cells are polygonised)
 
     int index(int x, int y, int z) const { return x + bx * (y + by * z); }
 };
@@ -73,7 +73,8 @@ Blocks evaluate(const Body& body, const GridSpec& g, int threads) {
     b.values.assign(todo.size() * kPerBlock, 0.0f);
     auto work = [&](int first, int step) {
         std::vector<int> cand;
-        for (size_t t = static_cast<size_t>(first); t < todo.size(); t += static_cast<size_t>(step)) {
+        for (size_t t = static_cast<size_t>(first); t < todo.size();
+             t += static_cast<size_t>(step)) {
             const int id = todo[t];
             const int x = id % b.bx, y = (id / b.bx) % b.by, z = id / (b.bx * b.by);
             body.candidatesNear(centreOf(x, y, z), halfDiag, cand);
@@ -82,8 +83,8 @@ Blocks evaluate(const Body& body, const GridSpec& g, int threads) {
                 for (int j = 0; j < kBlock; ++j)
                     for (int i = 0; i < kBlock; ++i) {
                         const glm::dvec3 p =
-                            g.origin + glm::dvec3(x * kBlock + i, y * kBlock + j, z * kBlock + k) *
-                                           g.cell;
+                            g.origin +
+                            glm::dvec3(x * kBlock + i, y * kBlock + j, z * kBlock + k) * g.cell;
                         float v = static_cast<float>(body.field(p, cand));
                         // No corner exactly on the surface: keeps every crossing inside an edge.
                         if (std::abs(v) < 1e-7f) v = 1e-7f;
@@ -182,7 +183,8 @@ struct Extractor {
         }
         if (!anyIn || !anyOut) return;
         for (const auto& t : kTets) {
-            const std::array<int, 3> c[4] = {corner[t[0]], corner[t[1]], corner[t[2]], corner[t[3]]};
+            const std::array<int, 3> c[4] = {corner[t[0]], corner[t[1]], corner[t[2]],
+                                             corner[t[3]]};
             const float v[4] = {value[t[0]], value[t[1]], value[t[2]], value[t[3]]};
             tet(c, v);
         }

@@ -23,7 +23,7 @@ struct TriMesh {
 
 struct GridSpec {
     glm::dvec3 origin{0.0};
-    double cell = 0.0025;  // metres
+    double cell = 0.0025;                    // metres
     int cellsX = 0, cellsY = 0, cellsZ = 0;  // multiples of 8
 };
 

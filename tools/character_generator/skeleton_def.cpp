@@ -82,7 +82,8 @@ Rig buildRig() {
             const double sx = side == 0 ? 1.0 : -1.0;
             entries.push_back({side == 0 ? std::string(r.name) : mirrored(r.name),
                                side == 0 ? std::string(r.parent) : mirrored(r.parent),
-                               {sx * r.x, r.y, r.z}, r.deforms});
+                               {sx * r.x, r.y, r.z},
+                               r.deforms});
         }
     }
     for (int side = 0; side < 2; ++side) {
@@ -90,7 +91,8 @@ Rig buildRig() {
             const double sx = side == 0 ? 1.0 : -1.0;
             entries.push_back({side == 0 ? std::string(r.name) : mirrored(r.name),
                                side == 0 ? std::string(r.parent) : mirrored(r.parent),
-                               {sx * r.x, r.y, r.z}, r.deforms});
+                               {sx * r.x, r.y, r.z},
+                               r.deforms});
         }
     }
     Rig rig;
@@ -99,7 +101,8 @@ Rig buildRig() {
         rig.bindPositions.push_back(e.p);
         rig.deforms.push_back(e.deforms);
     }
-    for (const Entry& e : entries) rig.parents.push_back(e.parent.empty() ? -1 : rig.find(e.parent));
+    for (const Entry& e : entries)
+        rig.parents.push_back(e.parent.empty() ? -1 : rig.find(e.parent));
     if (rig.jointCount() != kJointCount) {
         std::fprintf(stderr, "chargen::rig(): %d joints, expected %d\n", rig.jointCount(),
                      kJointCount);

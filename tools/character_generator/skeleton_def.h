@@ -15,9 +15,9 @@ namespace chargen {
 inline constexpr int kJointCount = 62;
 
 struct Rig {
-    std::vector<std::string> names;          // kJointCount, in index order
-    std::vector<int> parents;                // -1 for the root
-    std::vector<glm::dvec3> bindPositions;   // world position in the T-pose
+    std::vector<std::string> names;         // kJointCount, in index order
+    std::vector<int> parents;               // -1 for the root
+    std::vector<glm::dvec3> bindPositions;  // world position in the T-pose
     // Joints whose vertices move with them (root and the end joint carry no weight).
     std::vector<bool> deforms;
 

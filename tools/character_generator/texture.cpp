@@ -30,8 +30,7 @@ Rgb partColour(const std::string& n) {
     if (has("clavicle")) return left ? Rgb{230, 150, 150} : Rgb{150, 190, 230};
     if (has("upperarm")) return left ? Rgb{215, 75, 65} : Rgb{55, 165, 105};
     if (has("forearm")) return left ? Rgb{235, 140, 55} : Rgb{55, 175, 175};
-    if (has("hand") || has("thumb") || has("index") || has("middle") || has("ring") ||
-        has("pinky"))
+    if (has("hand") || has("thumb") || has("index") || has("middle") || has("ring") || has("pinky"))
         return left ? Rgb{240, 205, 70} : Rgb{140, 200, 85};
     if (has("thigh")) return left ? Rgb{195, 65, 110} : Rgb{65, 105, 200};
     if (has("shin")) return left ? Rgb{230, 115, 135} : Rgb{100, 155, 230};
@@ -42,7 +41,8 @@ Rgb partColour(const std::string& n) {
 }  // namespace
 
 glm::vec2 uvOf(const glm::dvec3& p) {
-    return glm::vec2(static_cast<float>((p.x - kU0) / kSpan), static_cast<float>((p.y - kV0) / kSpan));
+    return glm::vec2(static_cast<float>((p.x - kU0) / kSpan),
+                     static_cast<float>((p.y - kV0) / kSpan));
 }
 
 QImage makeTexture(const Body& body) {
@@ -69,7 +69,8 @@ QImage makeTexture(const Body& body) {
     std::vector<Rgb> part(kMap * kMap);
     for (int j = 0; j < kMap; ++j) {
         for (int i = 0; i < kMap; ++i) {
-            const size_t c = static_cast<size_t>((j * kCoarse / kMap) * kCoarse + i * kCoarse / kMap);
+            const size_t c =
+                static_cast<size_t>((j * kCoarse / kMap) * kCoarse + i * kCoarse / kMap);
             const double x = kU0 + (i + 0.5) / kMap * kSpan;
             const double y = kV0 + (j + 0.5) / kMap * kSpan;
             part[static_cast<size_t>(j * kMap + i)] =

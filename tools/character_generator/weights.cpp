@@ -26,7 +26,8 @@ struct Graph {
 Graph edgeGraph(const TriMesh& m) {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
     for (size_t t = 0; t < m.indices.size(); t += 3)
-        for (int k = 0; k < 3; ++k) edges.emplace_back(m.indices[t + k], m.indices[t + (k + 1) % 3]);
+        for (int k = 0; k < 3; ++k)
+            edges.emplace_back(m.indices[t + k], m.indices[t + (k + 1) % 3]);
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     Graph g;
@@ -56,8 +57,7 @@ double blendRadius(const std::string& n) {
     if (starts("forearm")) return 0.045;
     if (starts("hand")) return 0.025;
     if (starts("thumb_01")) return 0.02;
-    if (starts("thumb") || starts("index") || starts("middle") || starts("ring") ||
-        starts("pinky"))
+    if (starts("thumb") || starts("index") || starts("middle") || starts("ring") || starts("pinky"))
         return 0.011;
     if (starts("thigh")) return 0.08;
     if (starts("shin")) return 0.06;
@@ -91,7 +91,8 @@ bool mayBlend(const std::string& a, const std::string& b) {
 using Sparse = std::map<int, double>;  // joint -> weight; ordered, so iteration is stable
 
 // Step 2: each part's weight spreads over the geodesic neighbourhood of the part.
-std::vector<Sparse> blendAcrossParts(const TriMesh& mesh, const Graph& g, const std::vector<int>& label) {
+std::vector<Sparse> blendAcrossParts(const TriMesh& mesh, const Graph& g,
+                                     const std::vector<int>& label) {
     const Rig& r = rig();
     const size_t nv = mesh.positions.size();
     std::vector<Sparse> w(nv);
@@ -125,7 +126,8 @@ std::vector<Sparse> blendAcrossParts(const TriMesh& mesh, const Graph& g, const 
         }
         for (std::uint32_t v : touched) {
             const int j = label[v];
-            if (j != k && mayBlend(r.names[static_cast<size_t>(j)], r.names[static_cast<size_t>(k)])) {
+            if (j != k &&
+                mayBlend(r.names[static_cast<size_t>(j)], r.names[static_cast<size_t>(k)])) {
                 const double radius = std::min(rk, blendRadius(r.names[static_cast<size_t>(j)]));
                 const double x = dist[v] / radius;
                 if (x < 1.0) w[v][k] = (1.0 - x * x) * (1.0 - x * x);

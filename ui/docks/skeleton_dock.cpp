@@ -24,7 +24,8 @@ public:
     bool event(QEvent* event) override {
         if (event->type() == QEvent::ShortcutOverride) {
             const auto* key = static_cast<QKeyEvent*>(event);
-            if ((key->key() == Qt::Key_Left || key->key() == Qt::Key_Right) && key->modifiers() == Qt::NoModifier) {
+            if ((key->key() == Qt::Key_Left || key->key() == Qt::Key_Right) &&
+                key->modifiers() == Qt::NoModifier) {
                 event->accept();
                 return true;
             }
@@ -56,7 +57,8 @@ SkeletonDock::SkeletonDock(QWidget* parent)
     m_tree->setAlternatingRowColors(true);
     m_tree->header()->setStretchLastSection(false);
     m_tree->header()->setSectionResizeMode(JointTreeModel::NameColumn, QHeaderView::Stretch);
-    m_tree->header()->setSectionResizeMode(JointTreeModel::IndexColumn, QHeaderView::ResizeToContents);
+    m_tree->header()->setSectionResizeMode(JointTreeModel::IndexColumn,
+                                           QHeaderView::ResizeToContents);
     m_summary->setObjectName(QStringLiteral("skeletonSummary"));
 
     auto* content = new SizedWidget({310, 250});
@@ -79,7 +81,8 @@ void SkeletonDock::setSession(Session* session) {
     m_session = session;
     if (m_session) {
         connect(m_session, &Session::characterChanged, this, &SkeletonDock::onCharacterChanged);
-        connect(m_session, &Session::selectedJointChanged, this, &SkeletonDock::onSelectedJointChanged);
+        connect(m_session, &Session::selectedJointChanged, this,
+                &SkeletonDock::onSelectedJointChanged);
     }
     onCharacterChanged();
 }
@@ -98,8 +101,10 @@ void SkeletonDock::onSelectedJointChanged(int joint) {
         if (joint < 0) selection->clear();
         return;
     }
-    if (selection->currentIndex().siblingAtColumn(0) == index && selection->isSelected(index)) return;
-    selection->setCurrentIndex(index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+    if (selection->currentIndex().siblingAtColumn(0) == index && selection->isSelected(index))
+        return;
+    selection->setCurrentIndex(index,
+                               QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     m_tree->scrollTo(index);
 }
 

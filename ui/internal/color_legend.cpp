@@ -19,7 +19,8 @@ ColorLegend::ColorLegend(QWidget* parent) : QWidget(parent) {
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
 }
 
-void ColorLegend::setRamp(std::function<QColor(float)> color, std::vector<Tick> ticks, std::vector<Swatch> extras) {
+void ColorLegend::setRamp(std::function<QColor(float)> color, std::vector<Tick> ticks,
+                          std::vector<Swatch> extras) {
     m_color = std::move(color);
     m_ticks = std::move(ticks);
     m_swatches = std::move(extras);
@@ -35,7 +36,9 @@ void ColorLegend::setSwatches(std::vector<Swatch> swatches) {
     update();
 }
 
-void ColorLegend::clear() { setSwatches({}); }
+void ColorLegend::clear() {
+    setSwatches({});
+}
 
 QStringList ColorLegend::labels() const {
     QStringList out;
@@ -48,7 +51,9 @@ int ColorLegend::rampHeight() const {
     return m_color ? kBarHeight + fontMetrics().height() + 2 * kMargin : 0;
 }
 
-int ColorLegend::swatchRowHeight() const { return std::max(kSwatchSize, fontMetrics().height()) + 2; }
+int ColorLegend::swatchRowHeight() const {
+    return std::max(kSwatchSize, fontMetrics().height()) + 2;
+}
 
 QSize ColorLegend::sizeHint() const {
     const int rows = static_cast<int>(m_swatches.size());
@@ -68,7 +73,8 @@ void ColorLegend::paintEvent(QPaintEvent*) {
 
 void ColorLegend::paintRamp(QPainter& painter, int top) const {
     const int left = kMargin + fontMetrics().horizontalAdvance(QStringLiteral("0.0")) / 2;
-    const int right = width() - kMargin - fontMetrics().horizontalAdvance(QStringLiteral("1e-2")) / 2;
+    const int right =
+        width() - kMargin - fontMetrics().horizontalAdvance(QStringLiteral("1e-2")) / 2;
     const QRect bar(left, top, std::max(1, right - left), kBarHeight);
     QLinearGradient gradient(bar.topLeft(), bar.topRight());
     for (int i = 0; i <= kRampStops; ++i) {
@@ -81,7 +87,8 @@ void ColorLegend::paintRamp(QPainter& painter, int top) const {
     painter.setPen(palette().color(QPalette::WindowText));
     const QFontMetrics fm = fontMetrics();
     for (const Tick& tick : m_ticks) {
-        const int x = bar.left() + static_cast<int>(tick.position * static_cast<float>(bar.width() - 1));
+        const int x =
+            bar.left() + static_cast<int>(tick.position * static_cast<float>(bar.width() - 1));
         painter.drawLine(x, bar.bottom() + 1, x, bar.bottom() + 3);
         const int w = fm.horizontalAdvance(tick.label);
         const int textX = std::clamp(x - w / 2, 0, std::max(0, width() - w));
@@ -89,7 +96,8 @@ void ColorLegend::paintRamp(QPainter& painter, int top) const {
     }
 }
 
-void ColorLegend::paintSwatches(QPainter& painter, const std::vector<Swatch>& swatches, int top) const {
+void ColorLegend::paintSwatches(QPainter& painter, const std::vector<Swatch>& swatches,
+                                int top) const {
     const QFontMetrics fm = fontMetrics();
     const int row = swatchRowHeight();
     for (size_t i = 0; i < swatches.size(); ++i) {
@@ -99,8 +107,10 @@ void ColorLegend::paintSwatches(QPainter& painter, const std::vector<Swatch>& sw
         painter.setPen(palette().color(QPalette::Mid));
         painter.drawRect(box.adjusted(0, 0, -1, -1));
         painter.setPen(palette().color(QPalette::WindowText));
-        const QString text = fm.elidedText(swatches[i].label, Qt::ElideRight, width() - box.right() - 2 * kMargin);
-        painter.drawText(box.right() + 2 * kMargin, y + (row + fm.ascent() - fm.descent()) / 2, text);
+        const QString text =
+            fm.elidedText(swatches[i].label, Qt::ElideRight, width() - box.right() - 2 * kMargin);
+        painter.drawText(box.right() + 2 * kMargin, y + (row + fm.ascent() - fm.descent()) / 2,
+                         text);
     }
 }
 

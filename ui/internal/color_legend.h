@@ -26,7 +26,8 @@ public:
     explicit ColorLegend(QWidget* parent = nullptr);
 
     // A ramp: `color(t)` for t in [0, 1], labels at `ticks`, then `extras` below it.
-    void setRamp(std::function<QColor(float)> color, std::vector<Tick> ticks, std::vector<Swatch> extras = {});
+    void setRamp(std::function<QColor(float)> color, std::vector<Tick> ticks,
+                 std::vector<Swatch> extras = {});
     void setSwatches(std::vector<Swatch> swatches);
     void clear();
     // The labels shown, in order (ticks then swatches), for tests and accessibility.

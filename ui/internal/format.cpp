@@ -17,7 +17,9 @@ QString number(float x, int decimals) {
     return QString::number(static_cast<double>(x), 'f', decimals);
 }
 
-QString tr(const char* text) { return QCoreApplication::translate("ui::format", text); }
+QString tr(const char* text) {
+    return QCoreApplication::translate("ui::format", text);
+}
 
 }  // namespace
 
@@ -25,15 +27,19 @@ QString countOf(int n, const QString& singular, const QString& plural) {
     return QStringLiteral("%1 %2").arg(n).arg(n == 1 ? singular : plural);
 }
 
-QString formatNumber(float x, int decimals) { return number(x, decimals); }
+QString formatNumber(float x, int decimals) {
+    return number(x, decimals);
+}
 
 QString formatVec(const glm::vec3& v, int decimals) {
-    return QStringLiteral("(%1, %2, %3)").arg(number(v.x, decimals), number(v.y, decimals), number(v.z, decimals));
+    return QStringLiteral("(%1, %2, %3)")
+        .arg(number(v.x, decimals), number(v.y, decimals), number(v.z, decimals));
 }
 
 QString formatQuat(const glm::quat& q, int decimals) {
     return QStringLiteral("(%1, %2, %3, %4)")
-        .arg(number(q.x, decimals), number(q.y, decimals), number(q.z, decimals), number(q.w, decimals));
+        .arg(number(q.x, decimals), number(q.y, decimals), number(q.z, decimals),
+             number(q.w, decimals));
 }
 
 QString formatEulerDegrees(const glm::quat& q) {
@@ -57,7 +63,9 @@ QString childList(const core::Skeleton& skeleton, int joint, bool links) {
     QStringList names;
     for (size_t i = 0; i < children.size() && i < kChildrenListed; ++i) {
         const QString name = jointName(skeleton, children[i]);
-        names << (links ? QStringLiteral("<a href=\"%2\">%1</a> #%2").arg(name.toHtmlEscaped()).arg(children[i])
+        names << (links ? QStringLiteral("<a href=\"%2\">%1</a> #%2")
+                              .arg(name.toHtmlEscaped())
+                              .arg(children[i])
                         : QStringLiteral("%1 #%2").arg(name).arg(children[i]));
     }
     QString text = names.join(QStringLiteral(", "));

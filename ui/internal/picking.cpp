@@ -8,7 +8,9 @@ namespace ui::picking {
 
 namespace {
 
-bool visible(const glm::vec3& projected) { return projected.z >= 0.0f && projected.z <= 1.0f; }
+bool visible(const glm::vec3& projected) {
+    return projected.z >= 0.0f && projected.z <= 1.0f;
+}
 
 float distanceToSegment(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b) {
     const glm::vec2 ab = b - a;
@@ -37,7 +39,8 @@ float intersect(const Ray& ray, const glm::vec3& a, const glm::vec3& b, const gl
 
 }  // namespace
 
-Ray rayThroughPixel(const render::OrbitCamera& camera, const glm::vec2& pixel, int width, int height) {
+Ray rayThroughPixel(const render::OrbitCamera& camera, const glm::vec2& pixel, int width,
+                    int height) {
     const float w = static_cast<float>(std::max(width, 1));
     const float h = static_cast<float>(std::max(height, 1));
     const glm::mat4 inverse = glm::inverse(camera.projection(w / h) * camera.view());
@@ -50,8 +53,9 @@ Ray rayThroughPixel(const render::OrbitCamera& camera, const glm::vec2& pixel, i
     return {glm::vec3(nearPoint), glm::normalize(glm::vec3(farPoint - nearPoint))};
 }
 
-int pickJointOrBone(const core::Skeleton& skeleton, const core::Pose& pose, const render::OrbitCamera& camera,
-                    const glm::vec2& pixel, int width, int height, float radiusPx) {
+int pickJointOrBone(const core::Skeleton& skeleton, const core::Pose& pose,
+                    const render::OrbitCamera& camera, const glm::vec2& pixel, int width,
+                    int height, float radiusPx) {
     const int count = std::min(skeleton.jointCount(), pose.jointCount());
     int bestJoint = -1;
     float bestJointDistance = radiusPx;
@@ -67,7 +71,8 @@ int pickJointOrBone(const core::Skeleton& skeleton, const core::Pose& pose, cons
         }
         const int parent = skeleton.parent(j);
         if (parent < 0) continue;
-        const glm::vec3 q = camera.project(pose.positions[static_cast<size_t>(parent)], width, height);
+        const glm::vec3 q =
+            camera.project(pose.positions[static_cast<size_t>(parent)], width, height);
         if (!visible(q)) continue;
         const float boneDistance = distanceToSegment(pixel, glm::vec2(q), glm::vec2(p));
         if (boneDistance < bestBoneDistance) {
@@ -78,12 +83,14 @@ int pickJointOrBone(const core::Skeleton& skeleton, const core::Pose& pose, cons
     return bestJoint >= 0 ? bestJoint : bestBone;
 }
 
-int pickVertex(std::span<const glm::vec3> positions, std::span<const std::uint32_t> triangles, const Ray& ray) {
+int pickVertex(std::span<const glm::vec3> positions, std::span<const std::uint32_t> triangles,
+               const Ray& ray) {
     float nearest = std::numeric_limits<float>::max();
     int best = -1;
     for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
         const std::uint32_t i[3] = {triangles[t], triangles[t + 1], triangles[t + 2]};
-        if (i[0] >= positions.size() || i[1] >= positions.size() || i[2] >= positions.size()) continue;
+        if (i[0] >= positions.size() || i[1] >= positions.size() || i[2] >= positions.size())
+            continue;
         const float distance = intersect(ray, positions[i[0]], positions[i[1]], positions[i[2]]);
         if (distance <= 0.0f || distance >= nearest) continue;
         nearest = distance;

@@ -25,7 +25,8 @@ bool JointFilterModel::jointMatches(int joint, const QString& name) const {
 }
 
 bool JointFilterModel::filterAcceptsRow(int sourceRow, const QModelIndex& sourceParent) const {
-    const QModelIndex index = sourceModel()->index(sourceRow, JointTreeModel::NameColumn, sourceParent);
+    const QModelIndex index =
+        sourceModel()->index(sourceRow, JointTreeModel::NameColumn, sourceParent);
     return jointMatches(JointTreeModel::jointOf(index), index.data(Qt::DisplayRole).toString());
 }
 

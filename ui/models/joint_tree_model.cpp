@@ -58,7 +58,9 @@ int JointTreeModel::rowCount(const QModelIndex& parent) const {
     return static_cast<int>(childrenOf(jointOf(parent)).size());
 }
 
-int JointTreeModel::columnCount(const QModelIndex&) const { return ColumnCount; }
+int JointTreeModel::columnCount(const QModelIndex&) const {
+    return ColumnCount;
+}
 
 QVariant JointTreeModel::data(const QModelIndex& index, int role) const {
     const int joint = jointOf(index);
@@ -71,7 +73,9 @@ QVariant JointTreeModel::data(const QModelIndex& index, int role) const {
         case Qt::ToolTipRole: {
             const int parentJoint = s->parent(joint);
             const QString parentText =
-                parentJoint < 0 ? tr("root") : tr("child of %1").arg(QString::fromStdString(s->name(parentJoint)));
+                parentJoint < 0
+                    ? tr("root")
+                    : tr("child of %1").arg(QString::fromStdString(s->name(parentJoint)));
             const int children = static_cast<int>(s->children(joint).size());
             return tr("Joint %1 \"%2\", %3, %4")
                 .arg(joint)

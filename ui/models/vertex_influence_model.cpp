@@ -12,7 +12,8 @@ namespace {
 
 // x, y and z on three lines: narrow columns that still line the digits up.
 QString stackedComponents(const glm::vec3& v) {
-    return QStringLiteral("%1\n%2\n%3").arg(formatNumber(v.x), formatNumber(v.y), formatNumber(v.z));
+    return QStringLiteral("%1\n%2\n%3")
+        .arg(formatNumber(v.x), formatNumber(v.y), formatNumber(v.z));
 }
 
 }  // namespace
@@ -46,8 +47,9 @@ void VertexInfluenceModel::computeContributions(const core::Pose& pose) {
             continue;
         }
         // The seed formula's term for this slot: w_k (p_jk + q_jk x_k).
-        row.contribution = row.influence.weight *
-                           (pose.positions[j] + core::applyRotation(pose.orientations[j], row.influence.local));
+        row.contribution =
+            row.influence.weight *
+            (pose.positions[j] + core::applyRotation(pose.orientations[j], row.influence.local));
     }
 }
 
@@ -77,8 +79,10 @@ QVariant VertexInfluenceModel::data(const QModelIndex& index, int role) const {
     }
     if (role == Qt::TextAlignmentRole && index.column() != JointColumn)
         return int(Qt::AlignRight | Qt::AlignVCenter);
-    if (role == Qt::ToolTipRole && index.column() == LocalColumn) return formatVec(row.influence.local);
-    if (role == Qt::ToolTipRole && index.column() == ContributionColumn) return formatVec(row.contribution);
+    if (role == Qt::ToolTipRole && index.column() == LocalColumn)
+        return formatVec(row.influence.local);
+    if (role == Qt::ToolTipRole && index.column() == ContributionColumn)
+        return formatVec(row.contribution);
     if (role != Qt::DisplayRole && role != Qt::ToolTipRole) return {};
     switch (index.column()) {
         case JointColumn:
@@ -94,19 +98,27 @@ QVariant VertexInfluenceModel::data(const QModelIndex& index, int role) const {
     }
 }
 
-QVariant VertexInfluenceModel::headerData(int section, Qt::Orientation orientation, int role) const {
+QVariant VertexInfluenceModel::headerData(int section, Qt::Orientation orientation,
+                                          int role) const {
     if (orientation != Qt::Horizontal) return {};
     if (role == Qt::ToolTipRole && section == LocalColumn)
         return tr("The vertex in the joint's bind frame, as stored in the mesh file");
     if (role == Qt::ToolTipRole && section == ContributionColumn)
-        return tr("w · (joint position + joint rotation · local): the slot's share of the deformed position");
+        return tr(
+            "w · (joint position + joint rotation · local): the slot's share of the deformed "
+            "position");
     if (role != Qt::DisplayRole) return {};
     switch (section) {
-        case JointColumn: return tr("Joint");
-        case WeightColumn: return tr("Weight");
-        case LocalColumn: return tr("Local");
-        case ContributionColumn: return tr("Contrib.");
-        default: return {};
+        case JointColumn:
+            return tr("Joint");
+        case WeightColumn:
+            return tr("Weight");
+        case LocalColumn:
+            return tr("Local");
+        case ContributionColumn:
+            return tr("Contrib.");
+        default:
+            return {};
     }
 }
 

@@ -22,7 +22,8 @@ public:
     explicit VertexInfluenceModel(QObject* parent = nullptr);
 
     // Shows `vertex` of `character` (nullptr or -1: empty) at `pose`.
-    void setVertex(std::shared_ptr<const core::Character> character, int vertex, const core::Pose& pose);
+    void setVertex(std::shared_ptr<const core::Character> character, int vertex,
+                   const core::Pose& pose);
     // Recomputes the contributions for a new pose (same vertex).
     void setPose(const core::Pose& pose);
     int vertex() const { return m_vertex; }
@@ -32,7 +33,8 @@ public:
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;
     QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
-    QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+    QVariant headerData(int section, Qt::Orientation orientation,
+                        int role = Qt::DisplayRole) const override;
 
 private:
     struct Row {
