@@ -149,11 +149,15 @@ bool checkNode(ClipNode& n, size_t index, const std::string& clip, ChannelFixes&
         !checkTimes(n.scale, channelWhere(clip, index, n, "scale"), report, file) ||
         !checkRotations(n.rotation, channelWhere(clip, index, n, "rotation"), fixes, report, file))
         return false;
-    for (const glm::dvec3& s : n.scale.values)
+    const size_t per = n.scale.interpolation == ChannelInterpolation::CubicSpline ? 3 : 1;
+    for (size_t k = 0; k < n.scale.values.size(); ++k) {
+        if (per == 3 && k % 3 != 1) continue;  // a tangent of 0 is a flat curve, not a scale
+        const glm::dvec3& s = n.scale.values[k];
         if (s.x == 0.0 || s.y == 0.0 || s.z == 0.0) {
             if (fixes.zeroScales++ == 0)
                 fixes.firstZeroScale = n.name.empty() ? std::to_string(index) : n.name;
         }
+    }
     return true;
 }
 
@@ -381,14 +385,20 @@ RawAnimation Animation::toRaw() const {
     return resampleToWorldKeys(*this, m_keyRate);
 }
 
+double resampledKeyCount(const Animation& animation, float rate) {
+    // Frames up to and including the last key; a duration within 1e-6 of a frame ends on it.
+    return std::ceil(animation.duration(false) * double(rate) - 1e-6) + 1.0;
+}
+
 RawAnimation resampleToWorldKeys(const Animation& animation, float rate) {
     SKIN_ASSERT(rate > 0.0f && std::isfinite(rate),
                 "core::resampleToWorldKeys(): rate must be > 0");
+    const double count = resampledKeyCount(animation, rate);
+    SKIN_ASSERT(count <= kMaxResampledKeys,
+                "core::resampleToWorldKeys(): too many keys (check resampledKeyCount() first)");
     RawAnimation raw{animation.name(), rate, {}};
     const double end = animation.duration(false);
-    // Frames up to and including the last key; a duration within 1e-6 of a frame ends on it.
-    const double n = end * double(rate);
-    const long long frames = static_cast<long long>(std::ceil(n - 1e-6)) + 1;
+    const long long frames = static_cast<long long>(count);
     raw.keys.reserve(static_cast<size_t>(frames));
     const SampleOptions once{false, Interpolation::Slerp, InterpolationSpace::Local};
     for (long long f = 0; f < frames; ++f) {

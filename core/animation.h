@@ -148,7 +148,13 @@ inline std::optional<Animation> buildAnimation(RawAnimation raw, Report& report,
 }
 
 // World poses of `animation` sampled every 1 / rate seconds over its once duration (the
-// last key included), with local interpolation: what a seed ".animation" holds. rate > 0.
+// last key included), with local interpolation: what a seed ".animation" holds. rate > 0,
+// and resampledKeyCount(animation, rate) at most kMaxResampledKeys (asserted): the count
+// comes from file data (durations, key rates) and user options, so callers check it first.
 RawAnimation resampleToWorldKeys(const Animation& animation, float rate);
+// The number of keys resampleToWorldKeys(animation, rate) makes, computed in double (it may
+// be astronomically large, or not finite for a non-finite rate).
+double resampledKeyCount(const Animation& animation, float rate);
+inline constexpr double kMaxResampledKeys = 1e9;
 
 }  // namespace core

@@ -13,29 +13,33 @@
 namespace core {
 
 std::optional<Character> buildCharacter(std::string name, Skeleton skeleton, SkinnedMesh mesh,
-                                        std::optional<Pose> bindPose, Report& report) {
+                                        std::optional<Pose> bindPose, Report& report,
+                                        std::string file) {
     const std::string cleanName = internal::replaceInvalidUtf8(name);
-    internal::sanitizeName(name, "character '" + cleanName + "'", report, cleanName);
+    internal::sanitizeName(name, "character '" + cleanName + "'", report,
+                           file.empty() ? cleanName : file);
+    const std::string label = file.empty() ? name : file;
     if (mesh.jointCountUsed() > skeleton.jointCount()) {
-        report.error(name, 0,
+        report.error(label, 0,
                      "the mesh uses joint " + std::to_string(mesh.jointCountUsed() - 1) +
                          " but the skeleton has " + std::to_string(skeleton.jointCount()) +
                          " joints (0.." + std::to_string(skeleton.jointCount() - 1) + ")");
         return std::nullopt;
     }
     if (bindPose && bindPose->jointCount() != skeleton.jointCount()) {
-        report.error(name, 0,
+        report.error(label, 0,
                      "bind pose has " + std::to_string(bindPose->jointCount()) +
                          " joints, the skeleton " + std::to_string(skeleton.jointCount()));
         return std::nullopt;
     }
     Character c;
     c.name = std::move(name);
+    c.file = std::move(file);
     if (bindPose) {
         c.bindPose = std::move(*bindPose);
         c.bindPoseSource = BindPoseSource::SkeletonFile;
     } else {
-        c.bindPose = fitBindPose(mesh, skeleton, report, c.name).pose;
+        c.bindPose = fitBindPose(mesh, skeleton, report, c.messageLabel()).pose;
         c.bindPoseSource = BindPoseSource::FittedFromMesh;
     }
     c.skeleton = std::move(skeleton);
@@ -60,12 +64,13 @@ std::optional<Character> loadCharacter(const std::filesystem::path& meshPath, Re
     std::optional<SkinnedMesh> mesh = io::readBasemeshFile(meshPath, jointCount, report);
     if (!mesh) return std::nullopt;
     const std::string name = meshPath.stem().string();
+    const std::string file = meshPath.filename().string();
     if (!skeletonFile) {
         Skeleton flat = flatSkeleton(std::max(1, mesh->jointCountUsed()));
-        return buildCharacter(name, std::move(flat), std::move(*mesh), std::nullopt, report);
+        return buildCharacter(name, std::move(flat), std::move(*mesh), std::nullopt, report, file);
     }
     return buildCharacter(name, std::move(skeletonFile->skeleton), std::move(*mesh),
-                          std::move(skeletonFile->bindPose), report);
+                          std::move(skeletonFile->bindPose), report, file);
 }
 
 float bindResidual(const Character& character) {
@@ -101,10 +106,12 @@ Character withRebuiltMesh(const Character& character, RawMesh mesh, const char* 
         skeleton = buildSkeleton(character.skeleton.toRaw(), report);
     SKIN_ASSERT(skeleton, what);
     const int joints = skeleton->jointCount();
-    std::optional<SkinnedMesh> built = buildMesh(std::move(mesh), joints, report, character.name);
+    std::optional<SkinnedMesh> built =
+        buildMesh(std::move(mesh), joints, report, character.messageLabel());
     SKIN_ASSERT(built, what);
-    std::optional<Character> result = buildCharacter(character.name, std::move(*skeleton),
-                                                     std::move(*built), character.bindPose, report);
+    std::optional<Character> result =
+        buildCharacter(character.name, std::move(*skeleton), std::move(*built), character.bindPose,
+                       report, character.file);
     SKIN_ASSERT(result, what);
     result->bindPoseSource = character.bindPoseSource;
     return std::move(*result);

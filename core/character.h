@@ -21,16 +21,25 @@ enum class BindPoseSource { SkeletonFile, FittedFromMesh, Imported };
 
 struct Character {
     std::string name;  // the mesh file's stem
+    // The file it was read from, as messages name it ("arm.basemesh", "robot.glb"); empty
+    // for characters made in code.
+    std::string file;
     Skeleton skeleton;
     SkinnedMesh mesh;
     Pose bindPose;  // skeleton.jointCount() joints
     BindPoseSource bindPoseSource = BindPoseSource::FittedFromMesh;
+
+    // What messages about the character are labelled with: its file, else its name.
+    const std::string& messageLabel() const { return file.empty() ? name : file; }
 };
 
 // Combines the parts. Errors: a mesh influence pointing past the skeleton, a bind pose of
 // another joint count. Without `bindPose` it is fitted from the mesh. nullopt on error.
+// `file` (the file the parts were read from, e.g. "arm.basemesh") labels the messages and
+// becomes Character::file; without it they are labelled with `name`.
 std::optional<Character> buildCharacter(std::string name, Skeleton skeleton, SkinnedMesh mesh,
-                                        std::optional<Pose> bindPose, Report& report);
+                                        std::optional<Pose> bindPose, Report& report,
+                                        std::string file = {});
 
 // `character` with its mesh replaced by `mesh`, through buildMesh() and buildCharacter() (so
 // validated); an independent copy of the skeleton, the bind pose, name and bind-pose source

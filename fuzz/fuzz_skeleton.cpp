@@ -9,34 +9,9 @@
 #include <vector>
 
 #include "core/io/skeleton_io.h"
-#include "fuzz/fuzz_checks.h"
+#include "fuzz/character_checks.h"
 
 namespace {
-
-void checkHierarchy(const core::Skeleton& s) {
-    const int n = s.jointCount();
-    FUZZ_CHECK(n >= 1 && n <= core::kMaxJoints, "joint count out of range");
-    FUZZ_CHECK(int(s.parents().size()) == n && int(s.names().size()) == n, "table sizes");
-    FUZZ_CHECK(!s.roots().empty(), "no root");
-    for (int j = 0; j < n; ++j) {
-        FUZZ_CHECK(s.parent(j) >= -1 && s.parent(j) < n && s.parent(j) != j, "parent out of range");
-        FUZZ_CHECK(!s.name(j).empty() && s.findJoint(s.name(j)) == j,
-                   "name does not find its joint");
-        for (int c : s.children(j)) FUZZ_CHECK(c >= 0 && c < n && s.parent(c) == j, "child table");
-    }
-    // Parents first: each joint appears once, after its parent (so there is no cycle).
-    std::vector<int> position(size_t(n), -1);
-    const auto order = s.topologicalOrder();
-    FUZZ_CHECK(int(order.size()) == n, "order does not cover every joint");
-    for (int i = 0; i < n; ++i) {
-        const int j = order[size_t(i)];
-        FUZZ_CHECK(j >= 0 && j < n && position[size_t(j)] < 0, "order repeats a joint");
-        position[size_t(j)] = i;
-        const int p = s.parent(j);
-        FUZZ_CHECK(p < 0 || position[size_t(p)] >= 0, "a child comes before its parent");
-        FUZZ_CHECK(s.depth(j) == (p < 0 ? 0 : s.depth(p) + 1), "depth");
-    }
-}
 
 void checkBindPose(const core::io::SkeletonFile& file) {
     if (!file.bindPose) return;
@@ -68,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto file = core::io::readSkeleton(text, "fuzz.skeleton", report);
     FUZZ_CHECK(file.has_value() != report.hasErrors(), "result and report disagree");
     if (!file) return 0;
-    checkHierarchy(file->skeleton);
+    fuzz::checkHierarchy(file->skeleton);
     checkBindPose(*file);
     checkRoundTrip(*file);
     return 0;

@@ -16,7 +16,9 @@ add_library(skinspect_import STATIC
     internal/clip_builder.cpp
     internal/clip_analysis.cpp
     internal/gltf_container.cpp
-    internal/gltf_animation.cpp)
+    internal/gltf_preflight.cpp
+    internal/gltf_animation.cpp
+    internal/gltf_skin_check.cpp)
 set_target_properties(skinspect_import PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF
                                                   POSITION_INDEPENDENT_CODE ON)
 target_include_directories(skinspect_import PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,6 +7,11 @@
 namespace import {
 namespace {
 
+// " (first: X)", or nothing without a first one.
+std::string first(const std::string& what) {
+    return what.empty() ? std::string() : " (first: " + what + ")";
+}
+
 void formatClip(std::ostringstream& s, const ClipReport& c) {
     s << "clip '" << c.name << "': " << c.durationSeconds << " s (ticks " << c.startTicks << ".."
       << c.endTicks << " at " << c.ticksPerSecond << "/s"
@@ -16,6 +21,8 @@ void formatClip(std::ostringstream& s, const ClipReport& c) {
     if (c.stepChannels + c.cubicSplineChannels > 0)
         s << " (" << c.stepChannels << " step, " << c.cubicSplineChannels << " cubic spline)";
     if (c.channelsReadFromFile > 0) s << ", " << c.channelsReadFromFile << " read from the file";
+    if (c.keysDropped > 0) s << ", " << c.keysDropped << " keys dropped";
+    if (c.nonUnitRotationKeys > 0) s << ", " << c.nonUnitRotationKeys << " rotations normalised";
     s << ", scale ";
     if (c.scaledNodes > 0)
         s << "animated on " << c.scaledNodes << " nodes (first '" << c.firstScaledNode << "')";
@@ -45,7 +52,8 @@ std::string formatImportReport(const ImportReport& r) {
       << '\n'
       << "skipped: " << w.zeroWeightsSkipped << " zero weights, " << w.invalidWeightsSkipped
       << " invalid weights, " << w.invalidFacesSkipped << " invalid faces, "
-      << w.duplicateWeightsMerged << " repeated weights merged\n"
+      << w.duplicateWeightsMerged << " repeated weights merged" << first(w.firstInvalidWeight)
+      << '\n'
       << "joints without influence: " << w.jointsWithoutInfluence.size();
     for (size_t i = 0; i < w.jointsWithoutInfluence.size() && i < 10; ++i)
         s << (i ? ", " : " (") << w.jointsWithoutInfluence[i];
@@ -53,8 +61,8 @@ std::string formatImportReport(const ImportReport& r) {
         s << (w.jointsWithoutInfluence.size() > 10 ? ", ...)" : ")");
     s << '\n'
       << "bind residual: " << r.bindResidual << '\n'
-      << "singular offsets: " << r.singularOffsets << ", bones without node: " << r.bonesWithoutNode
-      << '\n';
+      << "singular offsets: " << r.singularOffsets << first(r.firstSingularOffset)
+      << ", bones without node: " << r.bonesWithoutNode << first(r.firstBoneWithoutNode) << '\n';
     if (r.skinnedMeshTransformIgnored) s << "skinned mesh node transform: ignored (glTF)\n";
     const IgnoredData& ig = r.ignored;
     s << "ignored: " << ig.morphTargets << " morph targets, " << ig.morphAnimations

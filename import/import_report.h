@@ -16,9 +16,13 @@ struct WeightReport {
     int verticesNotSummingToOne = 0;  // |sum - 1| > core::kWeightSumTolerance (renormalised)
     float minWeightSum = 0.0f;        // over weighted vertices, before normalisation
     float maxWeightSum = 0.0f;
-    int unweightedVertices = 0;         // no bone weight: bound rigidly to their mesh's node
-    int zeroWeightsSkipped = 0;         // weights of exactly 0 (Assimp pads glTF with them)
-    int invalidWeightsSkipped = 0;      // vertex id out of range, NaN/negative weight, null array
+    int unweightedVertices = 0;     // no bone weight: bound rigidly to their mesh's node
+    int zeroWeightsSkipped = 0;     // weights of exactly 0 (Assimp pads glTF with them)
+    int invalidWeightsSkipped = 0;  // vertex id out of range, NaN/negative weight, null array
+    // The first of them: "mesh 'tri', joint 'tip', vertex 2: weight -0.25 is negative";
+    // for glTF, the file's own vertex ("mesh 'tri', primitive 0, vertex 1, JOINTS_0 slot 1:
+    // joint 5 is not one of the skin's 2 joints (weight 0.5)").
+    std::string firstInvalidWeight;
     int invalidFacesSkipped = 0;        // faces with a vertex index out of range
     int duplicateWeightsMerged = 0;     // the same joint twice on a vertex: weights added
     int truncatedVertices = 0;          // vertices that had more than influencesPerVertex
@@ -43,6 +47,8 @@ struct ClipReport {
     int channels = 0;              // node channels used
     int channelsSkipped = 0;       // aimed at absent nodes, duplicated, or without keys
     int keysReordered = 0;         // channels whose key times were not increasing
+    int keysDropped = 0;           // keys with a non-finite time or value (left out)
+    int nonUnitRotationKeys = 0;   // rotation keys not of unit length (normalised)
     int nodes = 0;                 // hierarchy nodes of the clip (the joints' nodes and ancestors)
     // Component channels (translation, rotation or scale of one node) by interpolation;
     // the others are linear (slerp for rotations).
@@ -84,6 +90,9 @@ struct ImportReport {
     int rigidMeshes = 0;      // meshes without bones: bound with weight 1 to their node
     int singularOffsets = 0;  // offset matrices that were not invertible or finite
     int bonesWithoutNode = 0;
+    // The first of each: "joint 'tip' of mesh 'tri' (determinant 0)", "joint 'x' of mesh 'tri'".
+    std::string firstSingularOffset;
+    std::string firstBoneWithoutNode;
     int renamedJoints = 0;  // names with blanks/'#', empty or duplicated, made valid
     WeightReport weights;
     float bindResidual = 0.0f;                 // core::bindResidual() of the character (file units)

@@ -18,6 +18,8 @@
 #include "import/internal/axis_conversion.h"
 #include "import/internal/clip_builder.h"
 #include "import/internal/gltf_animation.h"
+#include "import/internal/gltf_preflight.h"
+#include "import/internal/gltf_skin_check.h"
 #include "import/internal/scene_graph.h"
 #include "import/internal/skin_builder.h"
 #include "import/internal/texture_source.h"
@@ -124,7 +126,7 @@ std::optional<core::Character> makeCharacter(internal::SkinBuild& build, const s
         core::buildMesh(std::move(build.mesh), skeleton->jointCount(), report, file);
     if (!mesh) return std::nullopt;
     std::optional<core::Character> c = core::buildCharacter(
-        name, std::move(*skeleton), std::move(*mesh), build.joints.bindPose, report);
+        name, std::move(*skeleton), std::move(*mesh), build.joints.bindPose, report, file);
     if (c) c->bindPoseSource = core::BindPoseSource::Imported;
     return c;
 }
@@ -158,7 +160,28 @@ void describeWeights(ImportReport& out, core::Report& report, const std::string&
     if (w.invalidWeightsSkipped + w.invalidFacesSkipped > 0)
         note(out, report, file,
              n(w.invalidWeightsSkipped) + " invalid weights and " + n(w.invalidFacesSkipped) +
-                 " faces with out-of-range indices skipped");
+                 " faces with out-of-range indices skipped" +
+                 (w.firstInvalidWeight.empty() ? "" : "; first: " + w.firstInvalidWeight));
+}
+
+// glTF: the weights Assimp 5.2.5 dropped without a word (gltf_skin_check.h) count as
+// skipped; the first is named unless Assimp's scene already had a bad one.
+void addGltfWeightFindings(const std::filesystem::path& path, WeightReport& w) {
+    const std::optional<internal::GltfSkinFindings> f = internal::checkGltfSkins(path);
+    if (!f || f->invalidWeights == 0) return;
+    if (w.firstInvalidWeight.empty()) w.firstInvalidWeight = f->firstInvalidWeight;
+    w.invalidWeightsSkipped += f->invalidWeights;
+}
+
+// Assimp's reason for refusing the file; for glTF, a skin joint that indexes no node is
+// named too (Assimp only says "Array index N is out of bounds").
+std::string assimpFailure(const std::filesystem::path& path, const char* assimpError) {
+    std::string text = std::string("Assimp cannot read it: ") + assimpError;
+    const std::string ext = lowerExtension(path);
+    if (ext != "gltf" && ext != "glb") return text;
+    const std::optional<internal::GltfSkinFindings> f = internal::checkGltfSkins(path);
+    if (f && !f->missingJointNode.empty()) text += " (" + f->missingJointNode + ")";
+    return text;
 }
 
 // Sentences for what the joint conversion changed; joints without influence.
@@ -167,12 +190,12 @@ void describeJoints(const JointSet& joints, const core::Character& character, Im
     if (out.singularOffsets > 0)
         note(out, report, file,
              n(out.singularOffsets) +
-                 " bones had a singular or non-finite offset matrix: their node's rest transform "
-                 "is the bind pose");
+                 " bones had a singular or non-finite offset (inverse bind) matrix; first: " +
+                 out.firstSingularOffset + ": its node's rest transform is the bind pose");
     if (out.bonesWithoutNode > 0)
         note(out, report, file,
-             n(out.bonesWithoutNode) +
-                 " bones name no node: kept as roots that stay in the bind pose");
+             n(out.bonesWithoutNode) + " bones name no node; first: " + out.firstBoneWithoutNode +
+                 ": kept as roots that stay in the bind pose");
     if (out.nonConvexPolygons > 0)
         note(out, report, file,
              n(out.nonConvexPolygons) +
@@ -317,6 +340,7 @@ std::optional<JointSet> convertSkin(const aiScene& scene, const NodeTable& nodes
     std::optional<internal::SkinBuild> build =
         internal::buildSkin(scene, nodes, gltf, options, cancelled, out, report, file);
     if (!build) return std::nullopt;
+    if (gltf) addGltfWeightFindings(path, out.weights);
     out.skinnedMeshTransformIgnored = gltf && out.bones > 0;
     JointSet joints = build->joints;
     result.character = makeCharacter(*build, path.stem().string(), report, file);
@@ -347,6 +371,12 @@ std::optional<ImportedScene> importScene(const std::filesystem::path& path,
         report.error(file, 0, "cannot open '" + path.string() + "': not a readable file");
         return std::nullopt;
     }
+    const std::string ext = lowerExtension(path);
+    if (ext == "gltf" || ext == "glb")
+        if (const std::string crash = internal::gltfAssimpCrash(path); !crash.empty()) {
+            report.error(file, 0, crash);
+            return std::nullopt;
+        }
     AssimpReader reader;
     reader.handler = std::make_unique<ProgressForwarder>(progress);
     reader.importer.SetProgressHandler(reader.handler.get());
@@ -361,8 +391,7 @@ std::optional<ImportedScene> importScene(const std::filesystem::path& path,
     };
     if (cancelled()) return cancelledError();
     if (!scene || !scene->mRootNode) {
-        report.error(file, 0,
-                     std::string("Assimp cannot read it: ") + reader.importer.GetErrorString());
+        report.error(file, 0, assimpFailure(path, reader.importer.GetErrorString()));
         return std::nullopt;
     }
     ImportedScene result;

@@ -252,7 +252,9 @@ std::optional<ImportedScene> runWorker(const std::filesystem::path& worker,
         report.error(file, 0, childFailure(child, w, request.memoryLimit, file, stderrFile));
         return std::nullopt;
     }
-    return readSceneArchive(request.output, file, report);
+    std::optional<ImportedScene> scene = readSceneArchive(request.output, file, report);
+    if (scene && scene->character) scene->character->file = file;  // not in the archive
+    return scene;
 }
 
 #endif  // SKIN_IMPORT_POSIX

@@ -12,7 +12,7 @@ namespace import {
 namespace {
 
 constexpr std::uint32_t kMagic = 0x53534b41;  // "AKSS"
-constexpr std::uint32_t kVersion = 3;         // 3: clips as channels, poses with scale
+constexpr std::uint32_t kVersion = 4;  // 3: clips as channels, poses with scale; 4: first problems
 
 class Writer {
 public:
@@ -117,6 +117,7 @@ void fields(A& a, WeightReport& w) {
     a(w.minWeightSum), a(w.maxWeightSum), a(w.unweightedVertices), a(w.zeroWeightsSkipped);
     a(w.invalidWeightsSkipped), a(w.invalidFacesSkipped), a(w.duplicateWeightsMerged);
     a(w.truncatedVertices), a(w.largestDroppedWeight), a(w.jointsWithoutInfluence);
+    a(w.firstInvalidWeight);
 }
 template <class A>
 void fields(A& a, ClipReport& c) {
@@ -124,7 +125,7 @@ void fields(A& a, ClipReport& c) {
     a(c.ticksPerSecondGuessed), a(c.durationSeconds), a(c.keyRate), a(c.keyRateFromKeys);
     a(c.keyCount), a(c.channels), a(c.channelsSkipped), a(c.keysReordered), a(c.nodes);
     a(c.stepChannels), a(c.cubicSplineChannels), a(c.channelsReadFromFile), a(c.scaledNodes);
-    a(c.firstScaledNode), a(c.nonUniformScale);
+    a(c.firstScaledNode), a(c.nonUniformScale), a(c.keysDropped), a(c.nonUnitRotationKeys);
 }
 template <class A>
 void fields(A& a, ImportReport& r) {
@@ -133,7 +134,7 @@ void fields(A& a, ImportReport& r) {
     a(r.singularOffsets), a(r.bonesWithoutNode), a(r.renamedJoints), a(r.weights);
     a(r.bindResidual), a(r.skinnedMeshTransformIgnored), a(r.ignored), a(r.clips);
     a(r.upAxis), a(r.upAxisSign), a(r.unitScaleFactor), a(r.texture), a(r.axisNote);
-    a(r.approximations), a(r.formatNotes);
+    a(r.approximations), a(r.formatNotes), a(r.firstSingularOffset), a(r.firstBoneWithoutNode);
 }
 template <class A>
 void fields(A& a, ImportedTexture& t) {

@@ -16,6 +16,7 @@
 // written as it is and any other clip (an imported one: its channels keep their own key
 // times) is sampled at its keyRate().
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/cli/commands.h"
@@ -33,6 +34,9 @@
 namespace cli {
 namespace {
 
+// The most joint poses (keys x joints) a converted clip may hold: 2.8 GB of poses.
+constexpr double kMaxConvertedPoses = 1e8;
+
 bool writeCharacter(const core::Character& c, const std::filesystem::path& out,
                     core::Report& report) {
     if (!core::io::writeBasemeshFile(out, c.mesh, report)) return false;
@@ -46,7 +50,23 @@ std::optional<core::Animation> seedClip(core::Animation clip, float rate,
                                         std::span<const int> parents, core::Report& report,
                                         const std::string& file) {
     if (clip.isSeedGrid() && (rate == 0.0f || rate == clip.keyRate())) return clip;
-    core::RawAnimation raw = core::resampleToWorldKeys(clip, rate > 0.0f ? rate : clip.keyRate());
+    const float every = rate > 0.0f ? rate : clip.keyRate();
+    // The key count comes from the file's duration and rate (and --rate): checked in double,
+    // before it becomes an integer or an allocation.
+    const double keys = core::resampledKeyCount(clip, every);
+    const double poses = keys * std::max(1, clip.jointCount());
+    if (!(poses <= kMaxConvertedPoses)) {
+        char numbers[160];
+        std::snprintf(numbers, sizeof numbers,
+                      "lasts %.4g s: at %.4g keys/s that is %.4g keys of %d joints, more than "
+                      "%.3g joint poses",
+                      clip.duration(false), double(every), keys, clip.jointCount(),
+                      kMaxConvertedPoses);
+        report.error(file, 0,
+                     "clip '" + clip.name() + "' " + numbers + "; convert it with a lower --rate");
+        return std::nullopt;
+    }
+    core::RawAnimation raw = core::resampleToWorldKeys(clip, every);
     return core::buildAnimation(std::move(raw), parents, report, file);
 }
 

@@ -38,6 +38,11 @@ constexpr const char* kUsage =
     "       [--interp local|world] [--blend CLIP2 [--blend-weight W]] [--allow-partial] --out "
     "frame.png\n";
 
+// --samples: MSAA samples (0 or 1: none); GL implementations offer 4 to 32.
+constexpr int kMaxSamples = 32;
+// --repeat: frames timed (a timing run; more is a mistyped number, not a measurement).
+constexpr int kMaxRepeats = 100000;
+
 int fail(const std::string& message) {
     std::fprintf(stderr, "skinspect-cli render: %s\n", message.c_str());
     return 2;
@@ -149,10 +154,13 @@ std::string readRenderOptions(const Options& o, const core::Skeleton& skeleton,
     }
     if (const auto s = o.value("size"); s && !parseSize(*s, r.size))
         return "--size: expected WxH, got '" + *s + "'";
-    r.yawDeg = static_cast<float>(o.number("yaw", error).value_or(r.yawDeg));
-    r.pitchDeg = static_cast<float>(o.number("pitch", error).value_or(r.pitchDeg));
-    r.samples = static_cast<int>(o.number("samples", error).value_or(r.samples));
-    r.repeat = static_cast<int>(o.number("repeat", error).value_or(1));
+    // Angles are turned into floats (any angle is one of -360..360 turned), samples and
+    // repeats into ints: each is range-checked before it is converted.
+    r.yawDeg = static_cast<float>(o.number("yaw", -1e6, 1e6, error).value_or(r.yawDeg));
+    if (error.empty())
+        r.pitchDeg = static_cast<float>(o.number("pitch", -1e6, 1e6, error).value_or(r.pitchDeg));
+    if (error.empty()) r.samples = o.integer("samples", 0, kMaxSamples, error).value_or(r.samples);
+    if (error.empty()) r.repeat = o.integer("repeat", 1, kMaxRepeats, error).value_or(1);
     return error;
 }
 

@@ -27,6 +27,13 @@ struct Options {
     std::optional<std::string> value(const std::string& name) const;
     // The value of --name parsed as a finite double; error set when malformed.
     std::optional<double> number(const std::string& name, std::string& error) const;
+    // The same, also refused (error set, naming the range) outside lo..hi: a number that
+    // goes on to a float or an integer must fit it (a float-to-integer conversion out of
+    // range is undefined behaviour, not a large value).
+    std::optional<double> number(const std::string& name, double lo, double hi,
+                                 std::string& error) const;
+    // The value of --name as a whole number in lo..hi ("2.5", "1e30" and "x" are errors).
+    std::optional<int> integer(const std::string& name, int lo, int hi, std::string& error) const;
 };
 
 // Parses args; `valued` lists the options that take a value, `switches` the flags.

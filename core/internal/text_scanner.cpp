@@ -2,9 +2,11 @@
 
 #include "core/io/atomic_file.h"
 
+#include <algorithm>
 #include <array>
 #include <cfloat>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -223,6 +225,30 @@ NumStatus TextScanner::readFloat(float& out) {
     return classifyFloatFailure(start, out);
 }
 
+// True when the decimal number `token` (from_chars float syntax, already known to be out of
+// range) is below 1 in magnitude, so it underflowed: the power of ten of its first non-zero
+// digit plus its exponent is negative. Counts digits rather than parsing, so any number of
+// zeros ("0." then 1000 zeros then "1") and any exponent are decided alike.
+static bool belowOne(std::string_view token) {
+    const size_t begin = !token.empty() && (token[0] == '-' || token[0] == '+') ? 1 : 0;
+    const size_t mantissaEnd = std::min(token.find_first_of("eE"), token.size());
+    const size_t point = std::min(token.find('.', begin), mantissaEnd);
+    const size_t first = token.find_first_not_of("0.", begin);  // first non-zero digit
+    if (first >= mantissaEnd) return true;                      // zero
+    const long long power = first < point ? static_cast<long long>(point - first) - 1
+                                          : -static_cast<long long>(first - point);
+    long long exponent = 0;
+    if (mantissaEnd < token.size()) {
+        const char* from = token.data() + mantissaEnd + 1;
+        const char* to = token.data() + token.size();
+        const bool negative = from != to && *from == '-';
+        if (from != to && *from == '+') ++from;
+        if (std::from_chars(from, to, exponent).ec == std::errc::result_out_of_range)
+            exponent = negative ? -LLONG_MAX / 4 : LLONG_MAX / 4;  // saturated; sums stay exact
+    }
+    return power + exponent < 0;
+}
+
 // The slow path: work out what kind of bad token this is (or accept an underflow).
 NumStatus TextScanner::classifyFloatFailure(const char* start, float& out) {
     const char* end = tokenEnd(m_p);
@@ -234,11 +260,14 @@ NumStatus TextScanner::classifyFloatFailure(const char* start, float& out) {
         // to (signed) zero or a denormal, so it is accepted. Decide with a double parse.
         double d = 0.0;
         const auto [dptr, dec] = std::from_chars(start, end, d);
-        const bool underflow =
-            dec == std::errc() ? std::fabs(d) <= FLT_MAX
-                               : token.find("e-") != token.npos || token.find("E-") != token.npos;
-        if (dptr != end || !underflow) return NumStatus::NotFinite;
-        out = static_cast<float>(d);
+        if (dptr != end) return NumStatus::NotFinite;
+        if (dec == std::errc()) {
+            if (!(std::fabs(d) <= FLT_MAX)) return NumStatus::NotFinite;
+            out = static_cast<float>(d);  // the correctly rounded denormal or zero
+        } else {  // beyond double's range as well: the digits tell which way
+            if (!belowOne(token)) return NumStatus::NotFinite;
+            out = token.front() == '-' ? -0.0f : 0.0f;
+        }
         m_p = end;
         return NumStatus::Ok;
     }

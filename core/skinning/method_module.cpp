@@ -24,7 +24,7 @@ const char* toString(SkinningMethod method) {
 
 bool bindPoseFitsSkeleton(const Character& character, const char* method, Report& report) {
     if (character.bindPose.jointCount() == character.skeleton.jointCount()) return true;
-    report.error(character.name, 0,
+    report.error(character.messageLabel(), 0,
                  std::string(method) + ": the bind pose has " +
                      std::to_string(character.bindPose.jointCount()) + " joints, the skeleton " +
                      std::to_string(character.skeleton.jointCount()));
@@ -59,7 +59,7 @@ bool acceptsClip(const MethodModule& module, const Character& character, const A
     char numbers[96];
     std::snprintf(numbers, sizeof numbers, "at %.4g s (key %d) by up to %.3g", s->time, s->key,
                   s->largest);
-    report.error(character.name, 0,
+    report.error(character.messageLabel(), 0,
                  std::string(module.label) + " assumes rigid joints, but clip '" + clip.name() +
                      "' scales joint '" + character.skeleton.name(s->joint) +
                      "' relative to its bind pose " + numbers +

@@ -119,7 +119,7 @@ bool acceptsBindPositionForm(const Character& character, const char* method, Rep
     std::snprintf(numbers, sizeof numbers, "per-influence bind residual %.3g m exceeds %.3g m",
                   residual, tolerance);
     report.error(
-        character.name, 0,
+        character.messageLabel(), 0,
         std::string(method) + ": " + numbers +
             " (the influences' local positions do not agree with one bind position per "
             "vertex, so skinning transforms pose * inverse(bind) cannot reproduce the seed "

@@ -44,7 +44,7 @@ bool rotateScene(ImportedScene& scene, const glm::dquat& r, core::Report& report
         core::Pose bind = c.bindPose;
         rotatePose(bind, r);
         std::optional<core::Character> rotated = core::buildCharacter(
-            c.name, std::move(c.skeleton), std::move(*mesh), std::move(bind), report);
+            c.name, std::move(c.skeleton), std::move(*mesh), std::move(bind), report, c.file);
         if (!rotated) return false;
         rotated->bindPoseSource = c.bindPoseSource;
         scene.character = std::move(rotated);

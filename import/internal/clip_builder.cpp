@@ -25,7 +25,8 @@ using RotChannel = core::Channel<glm::dquat>;
 // one is named in the clip's warning (glTF-Validator reports such keys one by one).
 struct DroppedKeys {
     int count = 0;
-    std::string first;  // "node 'x', rotation key 3"
+    std::string first;    // "node 'x', rotation key 3"
+    double length = 0.0;  // non-unit rotations: the first one's length
 };
 
 struct NodeChannels {
@@ -33,22 +34,33 @@ struct NodeChannels {
     VecChannel translation;
     RotChannel rotation;
     VecChannel scale;
-    // Keys cleaning dropped, per component (translation, rotation, scale): reported unless
-    // the file's own channel replaces the component (applyFileChannels()).
+    // Keys cleaning dropped, per component (translation, rotation, scale), and rotation
+    // keys it normalised: reported unless the file's own channel replaces the component
+    // (applyFileChannels()).
     DroppedKeys dropped[3];
+    DroppedKeys nonUnit;
 };
 
 glm::dvec3 toGlm(const aiVector3D& v) {
     return {v.x, v.y, v.z};
 }
-// A non-finite rotation stays NaN, so cleanKeys() drops (and counts) it. A zero one is the
-// identity: Assimp 5.2.5 hands zeros for glTF's normalised-integer rotations, which the
-// glTF sampler reader replaces afterwards (gltf_animation.h).
+// As stored: unitKey() normalises (and counts) rotations, cleanKeys() drops non-finite ones.
 glm::dquat toGlm(const aiQuaternion& q) {
-    const glm::dquat g(q.w, q.x, q.y, q.z);  // aiQuaternion and glm both take (w, x, y, z)
-    const double len = glm::length(g);
-    if (!std::isfinite(len)) return g;
-    return len > 1e-12 ? g / len : glm::dquat(1.0, 0.0, 0.0, 0.0);
+    return {q.w, q.x, q.y, q.z};  // aiQuaternion and glm both take (w, x, y, z)
+}
+
+// Rotation keys become unit; those further than kRotationUnitTolerance from it are counted
+// in `nonUnit`, the first named. A zero one is the identity: Assimp 5.2.5 hands zeros for
+// glTF's normalised-integer rotations, which the glTF sampler reader replaces afterwards
+// (gltf_animation.h), and with them these counts.
+void unitKey(glm::dvec3&, DroppedKeys&, const std::string&, unsigned) {}
+void unitKey(glm::dquat& q, DroppedKeys& nonUnit, const std::string& where, unsigned key) {
+    const double len = glm::length(q);
+    if (std::abs(len - 1.0) > kRotationUnitTolerance && nonUnit.count++ == 0) {
+        nonUnit.first = where + " key " + std::to_string(key);
+        nonUnit.length = len;
+    }
+    q = len > 1e-12 ? q / len : glm::dquat(1.0, 0.0, 0.0, 0.0);
 }
 bool finite(const glm::dvec3& v) {
     return std::isfinite(v.x + v.y + v.z);
@@ -67,16 +79,17 @@ void countNonPositiveScales(const VecChannel& scale, const std::string& where, D
     }
 }
 
-// Copies keys (times in ticks), dropping non-finite ones into
-// `dropped`; sorts them when times do not increase (bad-inputs 42), keeping the last of
-// equal times. True when it reordered.
+// Copies keys (times in ticks), dropping non-finite ones into `dropped` and normalising
+// rotations (unitKey()); sorts them when times do not increase (bad-inputs 42), keeping the
+// last of equal times. True when it reordered.
 template <class Key, class V>
 bool cleanKeys(const Key* keys, unsigned count, core::Channel<V>& out, DroppedKeys& dropped,
-               const std::string& where) {
+               DroppedKeys& nonUnit, const std::string& where) {
     std::vector<std::pair<double, V>> k;
     for (unsigned i = 0; keys && i < count; ++i) {
-        const V v = toGlm(keys[i].mValue);
+        V v = toGlm(keys[i].mValue);
         if (std::isfinite(keys[i].mTime) && finite(v)) {
+            unitKey(v, nonUnit, where, i);
             k.emplace_back(keys[i].mTime, v);
         } else if (dropped.count++ == 0) {
             dropped.first = where + " key " + std::to_string(i) +
@@ -121,12 +134,13 @@ std::vector<NodeChannels> channelsOf(const aiAnimation& anim, const NodeTable& n
         NodeChannels n;
         n.node = node;
         const std::string name = "node '" + core::boundedMessage(ch->mNodeName.C_Str()) + "', ";
+        DroppedKeys unused;  // translations and scales need no normalising
         bool reordered = cleanKeys(ch->mPositionKeys, ch->mNumPositionKeys, n.translation,
-                                   n.dropped[0], name + "translation");
+                                   n.dropped[0], unused, name + "translation");
         reordered |= cleanKeys(ch->mRotationKeys, ch->mNumRotationKeys, n.rotation, n.dropped[1],
-                               name + "rotation");
-        reordered |=
-            cleanKeys(ch->mScalingKeys, ch->mNumScalingKeys, n.scale, n.dropped[2], name + "scale");
+                               n.nonUnit, name + "rotation");
+        reordered |= cleanKeys(ch->mScalingKeys, ch->mNumScalingKeys, n.scale, n.dropped[2], unused,
+                               name + "scale");
         countNonPositiveScales(n.scale, name, nonPositive);
         clip.keysReordered += reordered ? 1 : 0;
         out.push_back(std::move(n));
@@ -167,37 +181,55 @@ void applyFileChannels(const std::vector<FileChannel>& fileChannels, const NodeT
         auto it = std::find_if(channels.begin(), channels.end(),
                                [&](const NodeChannels& n) { return n.node == node; });
         if (it == channels.end()) continue;  // Assimp skipped the node's channel: so do we
+        // What the reader found in the file's keys replaces what cleaning found in Assimp's.
+        const DroppedKeys dropped{f.droppedKeys, f.firstDropped, 0.0};
         switch (f.path) {
             case ChannelPath::Translation:
                 it->translation = f.vector;
-                it->dropped[0] = {};
+                it->dropped[0] = dropped;
                 break;
             case ChannelPath::Rotation:
                 it->rotation = f.rotation;
-                it->dropped[1] = {};
+                it->dropped[1] = dropped;
+                it->nonUnit = {f.nonUnitKeys, f.firstNonUnit, f.firstNonUnitLength};
                 break;
             case ChannelPath::Scale:
                 it->scale = f.vector;
-                it->dropped[2] = {};
+                it->dropped[2] = dropped;
                 break;
         }
         ++clip.channelsReadFromFile;
     }
 }
 
-// One warning for the keys cleaning dropped in the channels kept from Assimp.
-void warnDroppedKeys(const std::vector<NodeChannels>& channels, const ClipReport& clip,
+void addTo(DroppedKeys& all, const DroppedKeys& d) {
+    if (d.count > 0 && all.count == 0) {
+        all.first = d.first;
+        all.length = d.length;
+    }
+    all.count += d.count;
+}
+
+// One warning each for the keys dropped and the rotations normalised in the clip's
+// channels (Assimp's, or the file's where they replace them), counted in `clip`.
+void warnDroppedKeys(const std::vector<NodeChannels>& channels, ClipReport& clip,
                      core::Report& report, const std::string& file) {
-    DroppedKeys all;
-    for (const NodeChannels& n : channels)
-        for (const DroppedKeys& d : n.dropped) {
-            if (d.count > 0 && all.count == 0) all.first = d.first;
-            all.count += d.count;
-        }
+    DroppedKeys all, nonUnit;
+    for (const NodeChannels& n : channels) {
+        for (const DroppedKeys& d : n.dropped) addTo(all, d);
+        addTo(nonUnit, n.nonUnit);
+    }
+    clip.keysDropped = all.count;
+    clip.nonUnitRotationKeys = nonUnit.count;
+    const std::string at = "clip '" + clip.name + "': ";
     if (all.count > 0)
+        report.warning(
+            file, 0,
+            at + std::to_string(all.count) + " keys dropped (not finite); first: " + all.first);
+    if (nonUnit.count > 0)
         report.warning(file, 0,
-                       "clip '" + clip.name + "': " + std::to_string(all.count) +
-                           " keys dropped (not finite); first: " + all.first);
+                       at + std::to_string(nonUnit.count) + " rotation keys are not unit (length " +
+                           shortNumber(nonUnit.length) + "); normalised; first: " + nonUnit.first);
 }
 
 template <class F>

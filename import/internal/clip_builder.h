@@ -27,7 +27,20 @@ struct FileChannel {
     ChannelPath path = ChannelPath::Translation;
     core::Channel<glm::dvec3> vector;    // translation or scale
     core::Channel<glm::dquat> rotation;  // rotation
+    // Keys the reader left out (a value not finite) and rotations it normalised (length
+    // further than kRotationUnitTolerance from 1), with the first of each named as in
+    // clip warnings ("node 'n', rotation key 2") and the first length.
+    int droppedKeys = 0;
+    std::string firstDropped;
+    int nonUnitKeys = 0;
+    std::string firstNonUnit;
+    double firstNonUnitLength = 0.0;
 };
+
+// glTF-Validator's ROTATION_NON_UNIT tolerances on |length - 1| of a rotation key: float
+// values, and normalised integers (which are unit only to their quantisation).
+inline constexpr double kRotationUnitTolerance = 0.0005;
+inline constexpr double kQuantisedRotationUnitTolerance = 0.00769;
 
 // Builds the clip of `anim` for `joints`:
 //  - nodes: each joint's node and all its ancestors, parents first (the rest of the

@@ -69,8 +69,45 @@ bool readTimes(const gltf::Accessor& a, std::vector<double>& times, std::string&
     return true;
 }
 
+const char* pathName(ChannelPath p) {
+    return p == ChannelPath::Translation ? "translation"
+           : p == ChannelPath::Rotation  ? "rotation"
+                                         : "scale";
+}
+
+// A rotation key (not a tangent) becomes unit; one further than the tolerance from it is
+// counted, the first named, as clip_builder.cpp does for Assimp's keys (a zero one: the
+// identity).
+void unitRotation(glm::dquat& q, size_t key, bool quantised, FileChannel& out) {
+    const double len = glm::length(q);
+    const double tolerance = quantised ? kQuantisedRotationUnitTolerance : kRotationUnitTolerance;
+    if (std::abs(len - 1.0) > tolerance && out.nonUnitKeys++ == 0) {
+        out.firstNonUnit =
+            "node '" + core::boundedMessage(out.node) + "', rotation key " + std::to_string(key);
+        out.firstNonUnitLength = len;
+    }
+    q = len > 1e-12 ? q / len : glm::dquat(1.0, 0.0, 0.0, 0.0);
+}
+
+// Leaves out the keys marked in `bad` (times and their 1 or 3 values).
+template <class V>
+void dropKeys(core::Channel<V>& c, std::vector<double>& times, const std::vector<bool>& bad,
+              size_t per) {
+    size_t kept = 0;
+    for (size_t k = 0; k < bad.size(); ++k) {
+        if (bad[k]) continue;
+        times[kept] = times[k];
+        for (size_t i = 0; i < per; ++i) c.values[kept * per + i] = c.values[k * per + i];
+        ++kept;
+    }
+    times.resize(kept);
+    c.values.resize(kept * per);
+}
+
 // Output: VEC3 FLOAT for translation and scale; VEC4 FLOAT or normalised (u)byte / (u)short
-// for rotation (glTF 2.0 3.11.3). `count` values (keys, x3 for CUBICSPLINE), all finite.
+// for rotation (glTF 2.0 3.11.3). `count` values (keys, x3 for CUBICSPLINE). A key with a
+// value that is not finite is left out (counted and named in `out`, as cleaning does with
+// Assimp's keys); rotation keys are made unit (unitRotation()).
 bool readValues(const gltf::Accessor& a, size_t count, FileChannel& out, std::string& problem) {
     const bool rotation = out.path == ChannelPath::Rotation;
     const bool intRotation =
@@ -85,34 +122,44 @@ bool readValues(const gltf::Accessor& a, size_t count, FileChannel& out, std::st
             "output has " + std::to_string(a.count) + " values, expected " + std::to_string(count);
         return false;
     }
+    const size_t per = out.vector.interpolation == core::ChannelInterpolation::CubicSpline ? 3 : 1;
+    std::vector<bool> bad(a.count / per, false);
     for (size_t e = 0; e < a.count; ++e) {
         const double x = a.value(e, 0), y = a.value(e, 1), z = a.value(e, 2),
                      w = rotation ? a.value(e, 3) : 0.0;
-        if (!std::isfinite(x + y + z + w)) {
-            problem = "value " + std::to_string(e) + " is not finite";
-            return false;
+        if (!std::isfinite(x + y + z + w) && !bad[e / per]) {
+            bad[e / per] = true;
+            if (out.droppedKeys++ == 0)
+                out.firstDropped = "node '" + core::boundedMessage(out.node) + "', " +
+                                   pathName(out.path) + " key " + std::to_string(e / per) +
+                                   " (value)";
         }
         if (!rotation) {
             out.vector.values.emplace_back(x, y, z);
             continue;
         }
         glm::dquat q(w, x, y, z);  // glTF stores x, y, z, w
-        // Quantised unit quaternions are unit only to 1/32767: normalised, as readers do
-        // (cubic-spline tangents, every first and third value of a triple, are not rotations).
-        const bool tangent =
-            out.rotation.interpolation == core::ChannelInterpolation::CubicSpline && e % 3 != 1;
-        if (intRotation && !tangent && glm::length(q) > 0.0) q = glm::normalize(q);
+        // Cubic-spline tangents, every first and third value of a triple, are not rotations.
+        if (per == 1 || e % 3 == 1)
+            if (!bad[e / per]) unitRotation(q, e / per, intRotation, out);
         out.rotation.values.push_back(q);
+    }
+    if (out.droppedKeys > 0) {
+        if (rotation)
+            dropKeys(out.rotation, out.vector.times, bad, per);
+        else
+            dropKeys(out.vector, out.vector.times, bad, per);
     }
     return true;
 }
 
 // One channel when Assimp reads its sampler wrong (nullopt, no problem, when it reads it
 // right or the channel is not a node transform); nullopt with `problem` when it is broken.
+// `note` says what was substituted when the channel is read otherwise than it says.
 std::optional<FileChannel> readChannel(gltf::Document& doc, const Json& animation,
                                        const Json& channel, const std::vector<std::string>& names,
-                                       const std::map<std::string, int>& uses,
-                                       std::string& problem) {
+                                       const std::map<std::string, int>& uses, std::string& problem,
+                                       std::string& note) {
     const auto target = channel.find("target");
     if (target == channel.end() || !target->is_object()) return std::nullopt;
     const std::optional<ChannelPath> path = pathOf(*target);
@@ -146,10 +193,37 @@ std::optional<FileChannel> readChannel(gltf::Document& doc, const Json& animatio
     c.path = *path;
     if (!in || !readTimes(*in, c.vector.times, problem)) return std::nullopt;
     c.vector.interpolation = c.rotation.interpolation = *interpolation;
-    const size_t per = *interpolation == core::ChannelInterpolation::CubicSpline ? 3 : 1;
+    // CUBICSPLINE without tangents (one value per key, not three): Assimp 5.2.5 reads every
+    // third value from the second on, past the end. The values are the keys: read as LINEAR.
+    if (*interpolation == core::ChannelInterpolation::CubicSpline &&
+        out->count == c.vector.times.size()) {
+        c.vector.interpolation = c.rotation.interpolation = core::ChannelInterpolation::Linear;
+        note = "CUBICSPLINE output has " + std::to_string(out->count) + " values for " +
+               std::to_string(out->count) + " keys (" + std::to_string(3 * out->count) +
+               " needed: no tangents); read as LINEAR";
+    }
+    const size_t per = c.vector.interpolation == core::ChannelInterpolation::CubicSpline ? 3 : 1;
     if (!readValues(*out, c.vector.times.size() * per, c, problem)) return std::nullopt;
     if (c.path == ChannelPath::Rotation) c.rotation.times = std::move(c.vector.times);
     return c;
+}
+
+// "animation 0 'wave', channel 1 (node 'hip', rotation)": names and target where the file
+// has them.
+std::string channelLabel(const Json& animation, size_t a, const Json& channel, size_t k,
+                         const std::vector<std::string>& names) {
+    std::string s = "animation " + std::to_string(a);
+    const auto name = animation.find("name");
+    if (name != animation.end() && name->is_string())
+        s += " '" + core::boundedMessage(name->get<std::string>()) + "'";
+    s += ", channel " + std::to_string(k);
+    const auto target = channel.is_object() ? channel.find("target") : channel.end();
+    if (target == channel.end() || !target->is_object()) return s;
+    const std::optional<std::uint64_t> node = gltf::unsignedMember(*target, "node");
+    const std::optional<ChannelPath> path = pathOf(*target);
+    if (node && *node < names.size() && path)
+        s += " (node '" + core::boundedMessage(names[*node]) + "', " + pathName(*path) + ")";
+    return s;
 }
 
 }  // namespace
@@ -178,15 +252,19 @@ std::optional<std::vector<std::vector<FileChannel>>> readGltfChannels(
         if (channels == animation.end() || !channels->is_array()) continue;
         for (size_t k = 0; k < channels->size(); ++k) {
             problem.clear();
+            std::string note;
             const Json& channel = (*channels)[k];
             std::optional<FileChannel> c =
-                channel.is_object() ? readChannel(*doc, animation, channel, names, uses, problem)
-                                    : std::nullopt;
+                channel.is_object()
+                    ? readChannel(*doc, animation, channel, names, uses, problem, note)
+                    : std::nullopt;
             if (c) out.back().push_back(std::move(*c));
+            if (!note.empty())
+                report.warning(file, 0,
+                               channelLabel(animation, a, channel, k, names) + ": " + note);
             if (problem.empty()) continue;
             if (failed++ == 0)
-                first = "animation " + std::to_string(a) + ", channel " + std::to_string(k) + ": " +
-                        problem;
+                first = channelLabel(animation, a, channel, k, names) + ": " + problem;
         }
     }
     if (failed > 0)

@@ -20,8 +20,11 @@ namespace import::internal {
 // included). Buffers: data: URIs (base64), files beside the model, the GLB BIN chunk.
 // Everything is bounds-checked (a count against the bytes it needs, offsets against their
 // buffer view and buffer). A channel that fails a check is left out; the caller keeps
-// Assimp's keys for it (one warning naming the first problem). nullopt with a warning when
-// the file's JSON or GLB container cannot be read.
+// Assimp's keys for it (one warning naming the first problem: animation, channel, node,
+// path). A CUBICSPLINE output with one value per key (no tangents) is read as LINEAR (a
+// warning naming the channel). Keys with a non-finite value are left out and rotations made
+// unit, counted in FileChannel for the clip's warnings. nullopt with a warning when the
+// file's JSON or GLB container cannot be read.
 std::optional<std::vector<std::vector<FileChannel>>> readGltfChannels(
     const std::filesystem::path& path, core::Report& report, const std::string& file);
 

@@ -199,6 +199,15 @@ std::optional<Document> Document::read(const std::filesystem::path& path, std::s
         json.assign(bytes.begin(), bytes.end());
     }
     d.m_root = Json::parse(json, nullptr, /*allow_exceptions=*/false);
+    // Assimp's JSON parser (RapidJSON) does not check UTF-8 and nlohmann's does, so a byte
+    // that is not UTF-8 in a string would hide from us a document Assimp reads: read it
+    // again with every non-ASCII byte as '?' (JSON structure is ASCII; names, URIs change).
+    if (d.m_root.is_discarded()) {
+        std::replace_if(
+            json.begin(), json.end(), [](char c) { return static_cast<unsigned char>(c) >= 0x80; },
+            '?');
+        d.m_root = Json::parse(json, nullptr, /*allow_exceptions=*/false);
+    }
     if (d.m_root.is_discarded() || !d.m_root.is_object()) {
         problem = "the JSON cannot be parsed";
         return std::nullopt;

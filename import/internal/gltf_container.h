@@ -36,7 +36,8 @@ struct Accessor {
 class Document {
 public:
     // Reads the JSON (a .gltf file, or the JSON chunk of a .glb). nullopt with `problem` set
-    // when the container or its JSON is malformed.
+    // when the container or its JSON is malformed. JSON that is not UTF-8 is read as Assimp
+    // reads it, with its non-ASCII bytes as '?'.
     static std::optional<Document> read(const std::filesystem::path& path, std::string& problem);
 
     const Json& root() const { return m_root; }

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -65,8 +66,31 @@ std::vector<Instance> instances(const aiScene& scene, const NodeTable& nodes, Im
     return list;
 }
 
+// The last row is 0 0 0 1 (to float rounding): anything else is no rigid-with-scale
+// transform, and 0 0 0 0 (found by fuzz_import_gltf) has no inverse whatever the 3x3 part.
+bool affine(const glm::dmat4& m) {
+    return std::abs(m[0][3]) <= 1e-6 && std::abs(m[1][3]) <= 1e-6 && std::abs(m[2][3]) <= 1e-6 &&
+           std::abs(m[3][3] - 1.0) <= 1e-6;
+}
+
 bool invertible(const glm::dmat4& m) {
-    return isFinite(m) && std::abs(glm::determinant(glm::dmat3(m))) > 1e-18;
+    return isFinite(m) && affine(m) && std::abs(glm::determinant(glm::dmat3(m))) > 1e-18;
+}
+
+// Why invertible(m) is false, for the report: "not finite", "determinant 0" (of the 3x3
+// part) or "last row 0 0 0 0, not 0 0 0 1".
+std::string whyNotInvertible(const glm::dmat4& m) {
+    if (!isFinite(m)) return "not finite";
+    const double det = glm::determinant(glm::dmat3(m));
+    if (!(std::abs(det) > 1e-18)) return "determinant " + shortNumber(det);
+    return "last row " + shortNumber(m[0][3]) + " " + shortNumber(m[1][3]) + " " +
+           shortNumber(m[2][3]) + " " + shortNumber(m[3][3]) + ", not 0 0 0 1";
+}
+
+// "mesh 'name'", or "mesh N" (Assimp's index) when it has none: the start of a problem's place.
+std::string meshLabel(const aiMesh& mesh, unsigned index) {
+    return mesh.mName.length > 0 ? "mesh '" + core::boundedMessage(mesh.mName.C_Str()) + "'"
+                                 : "mesh " + std::to_string(index);
 }
 
 glm::dmat4 rigidInverse(const glm::dmat4& bind) {
@@ -98,13 +122,19 @@ public:
             const std::string name = bone->mName.C_Str();
             if (m_byName.count(name)) continue;
             const int node = m_nodes.find(name);
-            if (node < 0) ++m_out.bonesWithoutNode;
+            // The first of each problem is named in the report (describeJoints()).
+            const std::string where =
+                "joint '" + core::boundedMessage(name) + "' of " + meshLabel(mesh, in.mesh);
+            if (node < 0 && m_out.bonesWithoutNode++ == 0) m_out.firstBoneWithoutNode = where;
             const glm::dmat4 offset = toGlm(bone->mOffsetMatrix);
             glm::dmat4 bind;
             if (invertible(offset)) {
                 bind = M * glm::inverse(offset);
             } else {  // bad-inputs 33: fall back to the node's rest transform
-                ++m_out.singularOffsets;
+                if (m_out.singularOffsets++ == 0)
+                    m_out.firstSingularOffset =
+                        where + " (" + whyNotInvertible(offset) +
+                        (node < 0 ? "; no node: the mesh node's transform is used)" : ")");
                 bind = node >= 0 ? m_nodes.restWorld[static_cast<size_t>(node)] : M;
             }
             m_byName[name] = static_cast<int>(m_candidates.size());
@@ -189,6 +219,12 @@ void scanWeights(const aiMesh& mesh, std::vector<bool>& weighted) {
 
 }  // namespace
 
+std::string shortNumber(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
+
 int sanitizeNames(std::vector<std::string>& names) {
     int changed = 0;
     std::unordered_set<std::string> used;
@@ -224,6 +260,7 @@ public:
     }
 
     void add(const Instance& in, const glm::dmat4& M, const Builder& builder) {
+        m_mesh = meshLabel(*m_scene.mMeshes[in.mesh], in.mesh);
         const aiMesh& mesh = *m_scene.mMeshes[in.mesh];
         const std::uint32_t base = static_cast<std::uint32_t>(m_raw.positions.size());
         const std::uint32_t nv = mesh.mNumVertices;
@@ -337,6 +374,9 @@ private:
             const aiBone* bone = mesh.mBones[b];
             if (!bone) continue;
             if (bone->mNumWeights > 0 && !bone->mWeights) {  // bad-inputs 36
+                if (w.invalidWeightsSkipped == 0)
+                    w.firstInvalidWeight = place(*bone) + ": " + std::to_string(bone->mNumWeights) +
+                                           " weights without a weight array";
                 w.invalidWeightsSkipped += static_cast<int>(bone->mNumWeights);
                 continue;
             }
@@ -349,7 +389,7 @@ private:
                 const aiVertexWeight& vw = bone->mWeights[k];
                 if (vw.mVertexId >= mesh.mNumVertices || !std::isfinite(vw.mWeight) ||
                     vw.mWeight < 0) {
-                    ++w.invalidWeightsSkipped;
+                    if (w.invalidWeightsSkipped++ == 0) nameInvalid(*bone, k, mesh.mNumVertices);
                 } else if (vw.mWeight == 0) {
                     ++w.zeroWeightsSkipped;
                 } else {
@@ -358,6 +398,22 @@ private:
                 }
             }
         }
+    }
+
+    // "mesh 'tri', joint 'tip'": where a weight problem is (describeWeights() names the first).
+    std::string place(const aiBone& bone) const {
+        return m_mesh + ", joint '" + core::boundedMessage(bone.mName.C_Str()) + "'";
+    }
+    void nameInvalid(const aiBone& bone, unsigned k, unsigned vertices) {
+        const aiVertexWeight& vw = bone.mWeights[k];
+        m_out.weights.firstInvalidWeight =
+            vw.mVertexId >= vertices
+                ? place(bone) + ", weight " + std::to_string(k) + ": vertex " +
+                      std::to_string(vw.mVertexId) + " is out of range (" +
+                      std::to_string(vertices) + " vertices)"
+                : place(bone) + ", vertex " + std::to_string(vw.mVertexId) + ": weight " +
+                      shortNumber(vw.mWeight) +
+                      (std::isfinite(vw.mWeight) ? " is negative" : " is not finite");
     }
 
     void bindUnweighted(const Instance& in, const std::vector<glm::dvec3>& v, const glm::dmat4& M,
@@ -391,6 +447,7 @@ private:
     ImportReport& m_out;
     core::RawMesh m_raw;
     std::vector<std::vector<Entry>> m_entries;
+    std::string m_mesh;  // meshLabel() of the mesh add() is reading
 };
 
 }  // namespace

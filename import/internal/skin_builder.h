@@ -44,6 +44,9 @@ std::optional<SkinBuild> buildSkin(const aiScene& scene, const NodeTable& nodes,
 // all its descendants and ancestors (the root only when it is animated itself).
 JointSet animatedNodeJoints(const aiScene& scene, const NodeTable& nodes);
 
+// `v` as printf's %g writes it ("0.5", "-0.25", "nan"): numbers in import messages.
+std::string shortNumber(double v);
+
 // Makes node names valid joint names (no blanks or '#', non-empty, unique); returns the
 // number changed.
 int sanitizeNames(std::vector<std::string>& names);

@@ -65,6 +65,7 @@ private slots:
     void badPoseOptions();
     void convertRateResamples();
     void convertRateOfImportedClips();
+    void convertRateOfAnEndlessClipIsRefused();
     void seedBackendsRefuseScaledClips();
     void partialMappingNeedsAllowPartial();
     void clipNamesAreMadeUnique();
@@ -205,6 +206,25 @@ void TestCliClips::convertRateResamples() {
 }
 
 // Wuson_Walk runs over ticks 0..17280 at 4800/s (3.6 s): 37 frames at 10/s.
+// A key rate of 1e-30 keys/s in the file makes 2 keys last 1e30 s: resampled at 25/s that
+// is 2.5e31 keys, a count no integer holds. Refused before it becomes one, and nothing written.
+void TestCliClips::convertRateOfAnEndlessClipIsRefused() {
+    QTemporaryDir dir;
+    const QString in = dir.filePath("endless.animation");
+    QFile f(in);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("2 1 1e-30\n0 0 0 0 0 0 1\n1 0 0 0 0 0 1\n");
+    f.close();
+    const QString out = dir.filePath("out.animation");
+    const Result r = runCli({"convert", "--rate", "25", in, out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("endless.animation: clip 'endless' lasts 1e+30 s: at 25 keys/s that "
+                            "is 2.5e+31 keys of 1 joints, more than 1e+08 joint poses; convert it "
+                            "with a lower --rate"),
+             qPrintable(r.err));
+    QVERIFY(!QFile::exists(out));
+}
+
 void TestCliClips::convertRateOfImportedClips() {
 #if SKIN_HAVE_IMPORT
     const QString wuson = QString(SKIN_ASSIMP_MODELS_DIR) + "/X/Testwuson.X";

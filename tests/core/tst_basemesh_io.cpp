@@ -326,6 +326,16 @@ void TestBasemeshIo::numberSyntax_data() {
     QTest::newRow("plus-sign") << "+0.25 0.5" << 0.25f << "";
     QTest::newRow("underflow-is-zero") << "1e-50 0.5" << 0.0f << "";
     QTest::newRow("denormal") << "1e-40 0.5" << 1e-40f << "";
+    // Underflow past double's range too: still zero, whatever the number of digits, and
+    // overflow written out in digits is still an error.
+    const QString zeros(1000, '0');
+    QTest::newRow("underflow-1000-zeros") << "0." + zeros + "1 0.5" << 0.0f << "";
+    QTest::newRow("underflow-negative") << "-0." + zeros + "1 0.5" << -0.0f << "";
+    QTest::newRow("underflow-exponent") << "0.001e-99999999999999999999 0.5" << 0.0f << "";
+    QTest::newRow("underflow-digits-and-exponent") << "0.000" + zeros + "9e-400 0.5" << 0.0f << "";
+    QTest::newRow("overflow-1000-digits") << "1" + zeros + " 0.5" << 0.0f << "not a finite number";
+    QTest::newRow("overflow-despite-fraction")
+        << "0." + zeros + "1e2000 0.5" << 0.0f << "not a finite number";
     QTest::newRow("leading-point") << ".5 0.5" << 0.5f << "";
     QTest::newRow("comment-glued") << "0.5 0.5#uv" << 0.5f << "";
     QTest::newRow("double-sign") << "+-1 0.5" << 0.0f

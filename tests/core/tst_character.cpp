@@ -3,10 +3,13 @@
 
 #include <QtTest>
 
+#include <QTemporaryDir>
+#include <filesystem>
 #include <fstream>
 
 #include "core/animation.h"
 #include "core/io/animation_io.h"
+#include "core/skinning/method_module.h"
 #include "test_fixtures.h"
 
 using namespace core;
@@ -21,6 +24,7 @@ private slots:
     void bindPoseOfWrongSizeIsAnError();
     void animationJointCountMustMatch();
     void bindResidualMeasuresDisagreement();
+    void messagesNameTheFile();
 };
 
 void TestCharacter::skeletonPathIsBesideMesh() {
@@ -90,6 +94,36 @@ void TestCharacter::bindResidualMeasuresDisagreement() {
     Character arm = fixtures::loadArm();
     arm.bindPose.positions[0] += glm::vec3(0.01f, 0, 0);
     QVERIFY(std::abs(bindResidual(arm) - 0.01f) < 1e-5f);
+}
+
+void TestCharacter::messagesNameTheFile() {
+    // A skeleton without bind transforms (fitted from the mesh) with a joint no vertex
+    // weighs: the fit's warning is labelled with the mesh file, not the character's name.
+    QTemporaryDir dir;
+    const std::filesystem::path mesh = dir.filePath("lonely.basemesh").toStdString();
+    std::filesystem::copy_file(std::string(SKIN_TEST_DATA_DIR) + "/arm.basemesh", mesh);
+    std::ofstream(dir.filePath("lonely.skeleton").toStdString())
+        << "shoulder -1\nelbow 0\nwrist 1\nfinger 2\n";
+    Report report;
+    std::optional<Character> c = loadCharacter(mesh, report);
+    QVERIFY2(c, report.text().c_str());
+    QCOMPARE(QString::fromStdString(c->file), QString("lonely.basemesh"));
+    QCOMPARE(int(report.items().size()), 1);
+    QCOMPARE(QString::fromStdString(report.items()[0].text()),
+             QString("lonely.basemesh: warning: 1 joints influence no vertex: their bind "
+                     "transform is unknown (placed at their parent, unrotated)"));
+    // A backend's precondition names the file too.
+    c->bindPose = Pose(2);
+    Report refused;
+    QVERIFY(!bindPoseFitsSkeleton(*c, "cpu-lbs-palette", refused));
+    QCOMPARE(QString::fromStdString(refused.firstError()),
+             QString("lonely.basemesh: cpu-lbs-palette: the bind pose has 2 joints, the "
+                     "skeleton 4"));
+    // Made in code: labelled with the name.
+    c->file.clear();
+    Report named;
+    QVERIFY(!bindPoseFitsSkeleton(*c, "cpu-lbs-palette", named));
+    QVERIFY(named.firstError().rfind("lonely: ", 0) == 0);
 }
 
 QTEST_APPLESS_MAIN(TestCharacter)

@@ -110,6 +110,7 @@ private slots:
     void refusesInvalidClips_data();
     void refusesInvalidClips();
     void normalisesRotationsWithAWarning();
+    void zeroScaleWarningCountsKeysNotTangents();
     void stepHoldsEachKey();
     void linearAndSlerpBetweenKeys();
     void cubicSplineMatchesHermiteByHand();
@@ -184,6 +185,25 @@ void TestClipChannels::normalisesRotationsWithAWarning() {
     QVERIFY(a);
     QVERIFY(report.hasWarnings());
     QCOMPARE(a->nodes()[1].rotation.values[0], glm::dquat(1, 0, 0, 0));
+}
+
+// A cubic-spline scale channel's tangents of 0 are a flat curve, not a collapsed joint:
+// only its values count. Keys (1 1 1) and (0 2 2) with all-zero tangents: one zero scale.
+void TestClipChannels::zeroScaleWarningCountsKeysNotTangents() {
+    const glm::dvec3 flat{0, 0, 0};
+    RawClip raw = twoNodes();
+    raw.nodes[1].scale = vec3Channel(ChannelInterpolation::CubicSpline, {0, 1},
+                                     {flat, {1, 1, 1}, flat, flat, {2, 2, 2}, flat});
+    Report clean;
+    QVERIFY(buildClip(raw, clean));
+    QVERIFY2(!clean.hasWarnings(), clean.text().c_str());
+
+    raw.nodes[1].scale.values[4] = {0, 2, 2};
+    Report report;
+    QVERIFY(buildClip(std::move(raw), report));
+    QCOMPARE(report.items().size(), size_t(1));
+    QVERIFY2(QString::fromStdString(report.items()[0].message).contains("1 scale keys have a zero"),
+             report.text().c_str());
 }
 
 void TestClipChannels::stepHoldsEachKey() {

@@ -68,6 +68,11 @@ void TestSkeletonIo::rejectsBadInput_data() {
     row("zero-bind-quaternion", "zero_quaternion.skeleton",
         "zero_quaternion.skeleton:4: joint 2 'head': zero bind quaternion");
     row("utf16", "utf16.skeleton", "utf16.skeleton:1: UTF-16/binary text is not supported");
+    // Found by fuzz/fuzz_skeleton (see rejectsNameStartingWithBom).
+    row("fuzz-second-bom", "fuzz_second_bom.skeleton",
+        "fuzz_second_bom.skeleton:1: joint 0 '\uFEFFhand': the name starts with U+FEFF");
+    row("fuzz-bom-after-blank-lines", "fuzz_bom_after_blank_lines.skeleton",
+        "fuzz_bom_after_blank_lines.skeleton:3: joint 0 '\uFEFFhand': the name starts with U+FEFF");
 }
 
 void TestSkeletonIo::rejectsBadInput() {

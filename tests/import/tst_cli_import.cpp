@@ -5,6 +5,7 @@
 #include <QtTest>
 
 #include "import/import_scene.h"
+#include "scaled_gltf.h"
 #include "test_config.h"
 
 namespace {
@@ -48,6 +49,35 @@ private slots:
             runCli({"skin", "--mesh", modelPath("invalid/OutOfMemory.off"), "--out", "x.obj"});
         QCOMPARE(skin.exitCode, 2);
         QVERIFY2(skin.err.contains("ran out of memory"), qPrintable(skin.err));
+    }
+
+    // A skin joint that no scene holds (bone 'loose' names no node of Assimp's hierarchy):
+    // `check` prints the import's warning naming it and exits 1 (warnings only).
+    void checkNamesAJointOutsideTheSkeleton() {
+        QJsonObject gltf = QJsonDocument::fromJson(scaled_gltf::scaledTriangleGltf()).object();
+        QJsonArray nodes = gltf["nodes"].toArray();
+        nodes.append(QJsonObject{{"name", "loose"}});
+        gltf["nodes"] = nodes;
+        QJsonArray skins = gltf["skins"].toArray();
+        QJsonObject skin = skins[0].toObject();
+        skin["joints"] = QJsonArray{2};
+        skins[0] = skin;
+        gltf["skins"] = skins;
+        QJsonArray meshes = gltf["meshes"].toArray();
+        QJsonObject mesh = meshes[0].toObject();
+        mesh["name"] = "tri";
+        meshes[0] = mesh;
+        gltf["meshes"] = meshes;
+        gltf.remove("animations");
+        QTemporaryDir dir;
+        const QString path = dir.filePath("loose.gltf");
+        QVERIFY(scaled_gltf::writeFile(path, QJsonDocument(gltf).toJson()));
+        const Result r = runCli({"check", path});
+        QVERIFY2(r.out.contains(
+                     "loose.gltf: warning: 1 bones name no node; first: joint 'loose' of mesh "
+                     "'tri': kept as roots that stay in the bind pose"),
+                 qPrintable(r.out + r.err));
+        QCOMPARE(r.exitCode, 1);
     }
 
     void convertToGltf_data() {

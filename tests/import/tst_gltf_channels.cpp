@@ -331,7 +331,9 @@ void TestGltfChannels::brokenSamplerKeepsAssimpsKeys() {
     const auto s = import::importScene(writeEmbedded(dir, true).toStdString(), {}, report);
     QVERIFY2(s && s->character, report.text().c_str());
     QVERIFY2(QString::fromStdString(report.text())
-                 .contains("cannot be read from the file (first: animation 1, channel 0"),
+                 .contains("cannot be read from the file (first: animation 1 'cubic', "
+                           "channel 0 (node 'hip', translation): output has 5 values, "
+                           "expected 6)"),
              report.text().c_str());
     const core::Animation* clip = clipNamed(*s, "cubic");
     QVERIFY(clip);

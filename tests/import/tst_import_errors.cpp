@@ -6,6 +6,7 @@
 #include <atomic>
 
 #include "import/import_scene.h"
+#include "test_config.h"
 
 // Assimp 5.2.5's OpenGEX parser leaks when it fails (animation_example.ogex); the leak is
 // inside libassimp, so sanitizer builds (SKIN_SANITIZE) suppress it there and only there.
@@ -87,6 +88,9 @@ private slots:
     void brokenModelsFailCleanly();
     void malformedFilesFailCleanly_data();
     void malformedFilesFailCleanly();
+    void assimpCrashShapesAreRefused_data();
+    void assimpCrashShapesAreRefused();
+    void inverseBindNotAffine();
     void badSkins_data();
     void badSkins();
     void cancelled();
@@ -181,6 +185,57 @@ void TestImportErrors::malformedFilesFailCleanly() {
     core::Report directory;
     QVERIFY(!load(dir.path(), directory));
     QVERIFY(directory.hasErrors());
+}
+
+// Files of tests/data/bad/import/ (found by fuzz_import_gltf) whose shape Assimp 5.2.5
+// crashes on: refused before Assimp reads them, with an error naming the node and skin.
+void TestImportErrors::assimpCrashShapesAreRefused_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("skin-without-inverse-binds")
+        << "fuzz_skin_without_inverse_binds.gltf"
+        << "fuzz_skin_without_inverse_binds.gltf: node 0 'body': skin 0 has no "
+           "inverseBindMatrices, which Assimp 5.2.5 crashes on (assimp#3465); not imported";
+    // The same with the member's name broken by a byte that is not UTF-8 ("inverseBind\xdf
+    // atrices"): Assimp's JSON parser reads such files, so the check must too.
+    QTest::newRow("ill-formed-utf8")
+        << "fuzz_skin_ill_formed_utf8.gltf"
+        << "fuzz_skin_ill_formed_utf8.gltf: node 0 'body': skin 0 has no "
+           "inverseBindMatrices, which Assimp 5.2.5 crashes on (assimp#3465); not imported";
+    // WEIGHTS_0 and WEIGHTS_1 but only JOINTS_0 on the skinned quad.
+    QTest::newRow("weights-without-joints")
+        << "fuzz_weights_without_joints.gltf"
+        << "fuzz_weights_without_joints.gltf: mesh 0 'quad', primitive 0 has 2 WEIGHTS_n sets "
+           "and 1 JOINTS_n, which Assimp 5.2.5 crashes on in a skinned mesh; not imported";
+}
+
+void TestImportErrors::assimpCrashShapesAreRefused() {
+    QFETCH(QString, file);
+    QFETCH(QString, message);
+    core::Report report;
+    QVERIFY(!load(QStringLiteral(SKIN_TEST_DATA_DIR "/bad/import/") + file, report));
+    QCOMPARE(QString::fromStdString(report.firstError()), message);
+}
+
+// fuzz_import_gltf: joint 'hip' (node 1) has an inverse bind matrix whose last row is
+// 0 0 0 0. Its 3x3 part is the identity, but the matrix has no inverse: like a singular one
+// it is replaced by the node's rest transform (the origin), so the bind pose stays finite.
+void TestImportErrors::inverseBindNotAffine() {
+    core::Report report;
+    const auto s =
+        load(QStringLiteral(SKIN_TEST_DATA_DIR "/bad/import/fuzz_inverse_bind_last_row_zero.gltf"),
+             report);
+    QVERIFY2(s && s->character, report.text().c_str());
+    QCOMPARE(s->report.singularOffsets, 1);
+    QVERIFY2(QString::fromStdString(report.text())
+                 .contains("first: joint 'hip' of mesh 'meshes[0]' (last row 0 0 0 0, not 0 0 0 "
+                           "1): its node's rest transform is the bind pose"),
+             report.text().c_str());
+    const core::Pose& bind = s->character->bindPose;
+    const int hip = s->character->skeleton.findJoint("hip");
+    QVERIFY(hip >= 0);
+    QCOMPARE(bind.positions[size_t(hip)], glm::vec3(0.0f));
+    QCOMPARE(bind.orientations[size_t(hip)], glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
 }
 
 // Skins that are wrong in one way: a clean error or a complete, valid character with the

@@ -102,7 +102,9 @@ void TestImportInternals::badWeightsAreSkippedAndCounted() {
     auto build = buildSkin(
         *scene, *nodes, false, {}, [] { return false; }, out, report, "weights");
     QVERIFY2(build, report.text().c_str());
-    QCOMPARE(out.weights.invalidWeightsSkipped, 4);   // id 7, NaN, two behind a null array
+    QCOMPARE(out.weights.invalidWeightsSkipped, 4);  // id 7, NaN, two behind a null array
+    QCOMPARE(out.weights.firstInvalidWeight,         // the mesh has no name: its index
+             std::string("mesh 0, joint 'j', weight 2: vertex 7 is out of range (3 vertices)"));
     QCOMPARE(out.weights.duplicateWeightsMerged, 1);  // vertex 1: j 0.5 + j 0.5
     QCOMPARE(out.weights.unweightedVertices, 1);      // vertex 2 follows the mesh node 'root'
     QCOMPARE(out.joints, 2);

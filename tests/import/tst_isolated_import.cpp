@@ -19,10 +19,12 @@ QString modelPath(const QString& rel) {
     return QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/") + rel;
 }
 
-import::WorkerOptions workerOptions(){import::WorkerOptions w;
-w.worker = SKIN_IMPORT_WORKER;
-return w;
-}  // namespace
+// `::import`: clang-format 14 takes a line that starts with `import` for a C++20 import.
+::import::WorkerOptions workerOptions() {
+    import::WorkerOptions w;
+    w.worker = SKIN_IMPORT_WORKER;
+    return w;
+}
 
 void compareSkeletons(const core::Skeleton& a, const core::Skeleton& b) {
     QCOMPARE(a.jointCount(), b.jointCount());

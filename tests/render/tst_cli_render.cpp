@@ -94,6 +94,27 @@ private slots:
                                                 "warp",   "--out", "x.png"}
                                  << "unknown backend 'warp'";
         QTest::newRow("no-out") << QStringList{"--mesh", mesh} << "--mesh and --out are required";
+        // Numbers that become ints or floats are range-checked before the conversion (a
+        // float-to-int conversion out of range is undefined behaviour).
+        const auto with = [&](const char* option, const char* value) {
+            return QStringList{"--mesh", mesh, option, value, "--out", "x.png"};
+        };
+        QTest::newRow("samples-huge")
+            << with("--samples", "1e30")
+            << "--samples: expected a whole number from 0 to 32, got '1e30'";
+        QTest::newRow("samples-fraction")
+            << with("--samples", "2.5") << "--samples: expected a whole number from 0 to 32";
+        QTest::newRow("samples-negative")
+            << with("--samples", "-4") << "--samples: expected a whole number from 0 to 32";
+        QTest::newRow("repeat-zero")
+            << with("--repeat", "0")
+            << "--repeat: expected a whole number from 1 to 100000, got '0'";
+        QTest::newRow("repeat-huge") << with("--repeat", "4294967297")
+                                     << "--repeat: expected a whole number from 1 to 100000";
+        QTest::newRow("yaw-huge") << with("--yaw", "1e300")
+                                  << "--yaw: expected a number from -1e+06 to 1e+06, got '1e300'";
+        QTest::newRow("pitch-huge")
+            << with("--pitch", "-1e39") << "--pitch: expected a number from";
     }
 
     void renderErrors() {

@@ -14,6 +14,7 @@
 #include <QStandardItemModel>
 #include <QStyle>
 #include <QToolButton>
+#include <algorithm>
 #include <cmath>
 
 #include "ui/session.h"
@@ -23,6 +24,9 @@ namespace ui {
 namespace {
 
 constexpr int kMinTickSpacingPx = 6;
+// The slider's range is an int: a clip so long (a huge key count in its file) that
+// kStepsPerKey steps per key would not fit gets fewer steps per key.
+constexpr double kMaxSliderSteps = 1 << 30;
 
 QToolButton* toolButton(QAction* action) {
     auto* button = new QToolButton;
@@ -364,14 +368,22 @@ void TimelineDock::updateSliderRange() {
         return;
     }
     // Steps of 1 / (keyRate * kStepsPerKey) seconds over the duration (looping, a seed clip's
-    // slider also covers the blend from the last key back into the first).
-    const int keys = static_cast<int>(std::lround(m_session->duration() * a->keyRate()));
-    m_slider->setRange(0, keys * kStepsPerKey);
-    const int width = std::max(1, m_slider->width());
-    const int keysPerTick = std::max(1, (keys * kMinTickSpacingPx + width - 1) / width);
-    m_slider->setTickInterval(keysPerTick * kStepsPerKey);
-    m_slider->setSingleStep(kStepsPerKey / 10);
-    m_slider->setPageStep(kStepsPerKey);
+    // slider also covers the blend from the last key back into the first). The counts come
+    // from file data, so they are computed in double and bounded before becoming ints.
+    const double duration = m_session->duration();
+    const double keys = duration * a->keyRate();
+    const double steps = std::isfinite(keys) && keys > 0.0
+                             ? std::min(std::round(keys * kStepsPerKey), kMaxSliderSteps)
+                             : 0.0;
+    m_stepsPerSecond = steps > 0.0 ? steps / duration : 0.0;
+    const double stepsPerKey = steps > 0.0 ? steps / keys : 1.0;
+    m_slider->setRange(0, static_cast<int>(steps));
+    const double width = std::max(1, m_slider->width());
+    const double keysPerTick = std::max(1.0, std::ceil(keys * kMinTickSpacingPx / width));
+    m_slider->setTickInterval(
+        static_cast<int>(std::clamp(keysPerTick * stepsPerKey, 1.0, std::max(steps, 1.0))));
+    m_slider->setSingleStep(std::max(1, static_cast<int>(stepsPerKey / 10.0)));
+    m_slider->setPageStep(std::max(1, static_cast<int>(stepsPerKey)));
     onTimeChanged();
 }
 
@@ -385,7 +397,9 @@ void TimelineDock::onTimeChanged() {
     const double t = m_session->time();
     {
         const QSignalBlocker block(m_slider);
-        m_slider->setValue(static_cast<int>(std::lround(t * a->keyRate() * kStepsPerKey)));
+        const double step = std::round(t * m_stepsPerSecond);
+        m_slider->setValue(static_cast<int>(
+            std::isfinite(step) ? std::clamp(step, 0.0, double(m_slider->maximum())) : 0.0));
     }
     m_timeLabel->setText(tr("%1 / %2 s").arg(t, 6, 'f', 3).arg(m_session->duration(), 0, 'f', 3));
     const core::KeyInterval key = m_session->keyInterval();
@@ -408,7 +422,7 @@ void TimelineDock::onPlayingChanged() {
 void TimelineDock::onSliderMoved(int value) {
     const core::Animation* a = m_session ? m_session->currentAnimation() : nullptr;
     if (!a) return;
-    m_session->setTime(value / (static_cast<double>(kStepsPerKey) * a->keyRate()));
+    if (m_stepsPerSecond > 0.0) m_session->setTime(value / m_stepsPerSecond);
 }
 
 void TimelineDock::updateEnabled() {

@@ -68,6 +68,7 @@ private:
     QAction* m_last = nullptr;
     QComboBox* m_clips = nullptr;
     QSlider* m_slider = nullptr;
+    double m_stepsPerSecond = 0.0;  // slider steps per second of the current clip
     QDoubleSpinBox* m_speed = nullptr;
     QCheckBox* m_loop = nullptr;
     QComboBox* m_interpolation = nullptr;
