@@ -13,56 +13,14 @@
 #include "core/sampling.h"
 #include "core/skinning/seed_form.h"
 #include "core/skinning_backend.h"
+#include "gltf_buffer.h"
 #include "import/import_scene.h"
 #include "import/internal/gltf_animation.h"
 #include "import/isolated_import.h"
 
 namespace {
 
-// Buffer data and accessors, each accessor on its own 4-byte aligned buffer view.
-class Buffer {
-public:
-    int floats(std::initializer_list<float> values, const char* type, int count) {
-        QByteArray bytes;
-        for (float f : values) bytes.append(reinterpret_cast<const char*>(&f), 4);
-        return add(bytes, type, 5126, count, false);
-    }
-    int shorts(std::initializer_list<qint16> values, const char* type, int count) {
-        QByteArray bytes;
-        for (qint16 v : values) bytes.append(reinterpret_cast<const char*>(&v), 2);
-        return add(bytes, type, 5122, count, true);
-    }
-    int bytes(std::initializer_list<quint8> values, const char* type, int count) {
-        QByteArray b;
-        for (quint8 v : values) b.append(char(v));
-        return add(b, type, 5121, count, false);
-    }
-    QByteArray bin;
-    QString views, accessors;
-
-private:
-    int add(const QByteArray& data, const char* type, int componentType, int count,
-            bool normalized) {
-        const int view = m_count++;
-        views += QString("%1{\"buffer\": 0, \"byteOffset\": %2, \"byteLength\": %3}")
-                     .arg(view ? "," : "")
-                     .arg(bin.size())
-                     .arg(data.size());
-        accessors +=
-            QString(
-                "%1{\"bufferView\": %2, \"componentType\": %3, \"count\": %4, \"type\": \"%5\"%6}")
-                .arg(view ? "," : "")
-                .arg(view)
-                .arg(componentType)
-                .arg(count)
-                .arg(type)
-                .arg(normalized ? ", \"normalized\": true" : "");
-        bin.append(data);
-        while (bin.size() % 4) bin.append('\0');
-        return view;
-    }
-    int m_count = 0;
-};
+using gltf_test::Buffer;
 
 constexpr double kS = 0.70710678118654752;  // sin 45 degrees
 
@@ -122,7 +80,7 @@ QByteArray rigGltf(const QString& bufferJson, QByteArray& bin, bool brokenCubic 
         .arg(weights)
         .arg(ibm)
         .arg(animations, QString(bufferJson).replace("LENGTH", QString::number(bin.size())),
-             b.views, b.accessors)
+             b.views(), b.accessors())
         .toUtf8();
 }
 

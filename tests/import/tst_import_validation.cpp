@@ -11,49 +11,12 @@
 #include <cmath>
 
 #include "core/sampling.h"
+#include "gltf_buffer.h"
 #include "import/import_scene.h"
 
 namespace {
 
-// Buffer data and accessors, each accessor on its own 4-byte aligned buffer view.
-class Buffer {
-public:
-    int floats(const std::vector<float>& values, const char* type, int count) {
-        QByteArray bytes;
-        for (float f : values) bytes.append(reinterpret_cast<const char*>(&f), 4);
-        return add(bytes, type, 5126, count, false);
-    }
-    int shorts(const std::vector<qint16>& values, const char* type, int count) {
-        QByteArray bytes;
-        for (qint16 v : values) bytes.append(reinterpret_cast<const char*>(&v), 2);
-        return add(bytes, type, 5122, count, true);
-    }
-    int bytes(const std::vector<quint8>& values, const char* type, int count) {
-        QByteArray b;
-        for (quint8 v : values) b.append(char(v));
-        return add(b, type, 5121, count, false);
-    }
-    QByteArray bin;
-    QStringList views, accessors;
-
-private:
-    int add(const QByteArray& data, const char* type, int componentType, int count,
-            bool normalized) {
-        views << QString(R"({"buffer": 0, "byteOffset": %1, "byteLength": %2})")
-                     .arg(bin.size())
-                     .arg(data.size());
-        accessors << QString(
-                         R"({"bufferView": %1, "componentType": %2, "count": %3, "type": "%4"%5})")
-                         .arg(views.size() - 1)
-                         .arg(componentType)
-                         .arg(count)
-                         .arg(type)
-                         .arg(normalized ? R"(, "normalized": true)" : "");
-        bin.append(data);
-        while (bin.size() % 4) bin.append('\0');
-        return int(views.size()) - 1;
-    }
-};
+using gltf_test::Buffer;
 
 // What one file breaks.
 struct Rig {
@@ -100,7 +63,7 @@ QByteArray rigGltf(Rig rig) {
                .arg(uri)
                .toUtf8() +
            QString(R"( "bufferViews": [%1], "accessors": [%2]})")
-               .arg(b.views.join(", "), b.accessors.join(", "))
+               .arg(b.views(), b.accessors())
                .toUtf8();
 }
 

@@ -7,9 +7,12 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
+
 #include "core/sampling.h"
 #include "scaled_gltf.h"
 #include "test_config.h"
+#include "ui/docks/timeline_dock.h"
 #include "ui/session.h"
 
 namespace {
@@ -37,6 +40,7 @@ core::Pose sampled(const core::Animation& clip, double t, core::InterpolationSpa
 class TestSessionPlayback : public QObject {
     Q_OBJECT
 private slots:
+    void sliderStepsFitAnInt();
     void interpolationSpace();
     void blendByWeight();
     void blendEndsWithTheClipList();
@@ -46,6 +50,29 @@ private slots:
     void seedBackendFallsBackOnAScaledClip();
 #endif
 };
+
+// The Timeline's slider: 100 steps per key (10 keys over 0.4 s at 25 keys/s looping: 1000
+// steps), and for a clip whose key count times 100 would overflow an int (a file of 22
+// million keys, or 1e6 s at 240 keys/s), at most 2^30 steps over the same duration.
+void TestSessionPlayback::sliderStepsFitAnInt() {
+    using Scale = ui::TimelineDock::SliderScale;
+    const Scale arm = ui::TimelineDock::sliderScale(0.4, 25.0f);
+    QCOMPARE(arm.steps, 1000);
+    QCOMPARE(arm.stepsPerSecond, 2500.0);
+    QCOMPARE(arm.stepsPerKey, 100.0);
+    const Scale huge = ui::TimelineDock::sliderScale(1e6, 240.0f);
+    QCOMPARE(huge.steps, 1 << 30);
+    QCOMPARE(huge.stepsPerSecond, double(1 << 30) / 1e6);
+    QVERIFY(std::abs(huge.stepsPerKey - double(1 << 30) / 2.4e8) < 1e-12);
+    const Scale endless = ui::TimelineDock::sliderScale(1e300, 25.0f);
+    QCOMPARE(endless.steps, 1 << 30);
+    QVERIFY(endless.stepsPerSecond > 0.0);
+    for (double duration : {0.0, -1.0, std::nan(""), double(INFINITY)}) {
+        const Scale none = ui::TimelineDock::sliderScale(duration, 25.0f);
+        QCOMPARE(none.steps, 0);
+        QCOMPARE(none.stepsPerSecond, 0.0);
+    }
+}
 
 void TestSessionPlayback::interpolationSpace() {
     ui::Session session;

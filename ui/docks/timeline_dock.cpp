@@ -360,6 +360,19 @@ void TimelineDock::onCurrentClipChanged() {
     onTimeChanged();
 }
 
+TimelineDock::SliderScale TimelineDock::sliderScale(double duration, float keyRate) {
+    // The counts come from file data (a clip's duration and key rate), so they are computed
+    // in double and bounded before they become ints.
+    const double keys = duration * double(keyRate);
+    SliderScale s;
+    if (!(std::isfinite(keys) && keys > 0.0)) return s;
+    const double steps = std::min(std::round(keys * kStepsPerKey), kMaxSliderSteps);
+    s.steps = static_cast<int>(steps);
+    s.stepsPerSecond = steps / duration;
+    s.stepsPerKey = steps / keys;
+    return s;
+}
+
 void TimelineDock::updateSliderRange() {
     const core::Animation* a = m_session ? m_session->currentAnimation() : nullptr;
     const QSignalBlocker block(m_slider);
@@ -367,23 +380,16 @@ void TimelineDock::updateSliderRange() {
         m_slider->setRange(0, 0);
         return;
     }
-    // Steps of 1 / (keyRate * kStepsPerKey) seconds over the duration (looping, a seed clip's
-    // slider also covers the blend from the last key back into the first). The counts come
-    // from file data, so they are computed in double and bounded before becoming ints.
-    const double duration = m_session->duration();
-    const double keys = duration * a->keyRate();
-    const double steps = std::isfinite(keys) && keys > 0.0
-                             ? std::min(std::round(keys * kStepsPerKey), kMaxSliderSteps)
-                             : 0.0;
-    m_stepsPerSecond = steps > 0.0 ? steps / duration : 0.0;
-    const double stepsPerKey = steps > 0.0 ? steps / keys : 1.0;
-    m_slider->setRange(0, static_cast<int>(steps));
+    const SliderScale scale = sliderScale(m_session->duration(), a->keyRate());
+    m_stepsPerSecond = scale.stepsPerSecond;
+    m_slider->setRange(0, scale.steps);
+    const double keys = m_session->duration() * a->keyRate();
     const double width = std::max(1, m_slider->width());
     const double keysPerTick = std::max(1.0, std::ceil(keys * kMinTickSpacingPx / width));
-    m_slider->setTickInterval(
-        static_cast<int>(std::clamp(keysPerTick * stepsPerKey, 1.0, std::max(steps, 1.0))));
-    m_slider->setSingleStep(std::max(1, static_cast<int>(stepsPerKey / 10.0)));
-    m_slider->setPageStep(std::max(1, static_cast<int>(stepsPerKey)));
+    m_slider->setTickInterval(static_cast<int>(
+        std::clamp(keysPerTick * scale.stepsPerKey, 1.0, std::max(double(scale.steps), 1.0))));
+    m_slider->setSingleStep(std::max(1, static_cast<int>(scale.stepsPerKey / 10.0)));
+    m_slider->setPageStep(std::max(1, static_cast<int>(scale.stepsPerKey)));
     onTimeChanged();
 }
 

@@ -28,6 +28,17 @@ public:
     // Slider steps per key frame.
     static constexpr int kStepsPerKey = 100;
 
+    // The slider over a clip of `duration` seconds and `keyRate` keys per second (looping,
+    // a seed clip's duration includes the blend from its last key into its first):
+    // kStepsPerKey steps per key, fewer when the steps would pass 2^30 (a huge key count in
+    // a file: the slider's range is an int). No steps for a clip without duration.
+    struct SliderScale {
+        int steps = 0;
+        double stepsPerSecond = 0.0;
+        double stepsPerKey = 1.0;
+    };
+    static SliderScale sliderScale(double duration, float keyRate);
+
     explicit TimelineDock(QWidget* parent = nullptr);
 
     void setSession(Session* session);
