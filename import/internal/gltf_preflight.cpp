@@ -72,7 +72,10 @@ std::string skinnedNodeCrash(const Json& root, const Json& node, size_t i) {
 std::string gltfAssimpCrash(const std::filesystem::path& path) {
     std::string problem;
     const std::optional<gltf::Document> doc = gltf::Document::read(path, problem);
-    if (!doc) return {};
+    // Not glTF at all: Assimp's glTF importer declines it, and Assimp then hands the file to
+    // whichever other importer recognises its content; OpenGEX's parser reads past the end
+    // of a 32-byte "geometrynode{..." (found by fuzz_import_gltf). A .gltf / .glb must be one.
+    if (!doc) return "not a glTF 2.0 file (" + problem + "); not imported";
     const Json& root = doc->root();
     const auto nodes = root.find("nodes");
     if (nodes == root.end() || !nodes->is_array()) return {};

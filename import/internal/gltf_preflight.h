@@ -10,8 +10,10 @@
 namespace import::internal {
 
 // Why `path` (.gltf or .glb) must not be handed to Assimp, or "" when nothing known was
-// found (also when its container or JSON cannot be read: Assimp then refuses the file
-// itself). Known, for a node that shows a mesh with a skin:
+// found. A file whose container or JSON cannot be read is refused ("not a glTF 2.0 file (the
+// JSON cannot be parsed); not imported"): Assimp would give it to its other importers by
+// content, and OpenGEX's parser reads past the end of some such text. Known, for a node that
+// shows a mesh with a skin:
 //  - the skin has no inverseBindMatrices member (optional in glTF 2.0, 3.7.3: identity
 //    matrices); Assimp dereferences the absent accessor (assimp#3465). "node 0 'body':
 //    skin 0 has no inverseBindMatrices, which Assimp 5.2.5 crashes on (assimp#3465); not

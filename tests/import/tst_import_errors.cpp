@@ -207,6 +207,13 @@ void TestImportErrors::assimpCrashShapesAreRefused_data() {
         << "fuzz_weights_without_joints.gltf"
         << "fuzz_weights_without_joints.gltf: mesh 0 'quad', primitive 0 has 2 WEIGHTS_n sets "
            "and 1 JOINTS_n, which Assimp 5.2.5 crashes on in a skinned mesh; not imported";
+    // 32 bytes of OpenGEX text in a .gltf: Assimp's glTF importer declines it, its OpenGEX
+    // importer takes it by content and reads past the end of the buffer (ASan in libFuzzer's
+    // replay; a hang in the fuzzing run).
+    QTest::newRow("not-gltf-opengex-text")
+        << "fuzz_not_gltf_opengex.gltf"
+        << "fuzz_not_gltf_opengex.gltf: not a glTF 2.0 file (the JSON cannot be parsed); not "
+           "imported";
 }
 
 void TestImportErrors::assimpCrashShapesAreRefused() {
