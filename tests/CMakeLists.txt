@@ -128,7 +128,8 @@ if(TARGET skinspect_ui)
         endif()
     endforeach()
     if(TARGET skinspect_import)  # SKIN_HAVE_IMPORT comes with skinspect_ui
-        foreach(target tst_session tst_main_window tst_joint_mapping_dialog tst_compare_dock)
+        foreach(target tst_session tst_main_window tst_main_window_workbench tst_joint_mapping_dialog
+                       tst_compare_dock)
             target_compile_definitions(${target} PRIVATE SKIN_HAVE_IMPORT=1
                                        SKIN_ASSIMP_MODELS_DIR="/usr/share/assimp/models"
                                        SKIN_IMPORT_WORKER="$<TARGET_FILE:skinspect-import-worker>")

@@ -20,6 +20,7 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <utility>
 
 #include "render/gpu_backends.h"
@@ -34,6 +35,7 @@
 #include "ui/docks/weights_dock.h"
 #include "ui/internal/import_loading.h"
 #include "ui/internal/legend_content.h"
+#include "ui/preferences.h"
 #include "ui/recent_files.h"
 #include "ui/session.h"
 #include "ui/viewport_widget.h"
@@ -42,7 +44,8 @@ namespace ui {
 
 namespace {
 
-constexpr int kStateVersion = 3;  // bump when the dock set changes
+constexpr int kStateVersion = 4;     // bump when the dock set or the default layout changes
+constexpr int kBackendHeight = 170;  // px: the Backend dock's default height
 constexpr int kStatusMessageMs = 6000;
 constexpr int kErrorLinesShown = 8;
 
@@ -53,6 +56,13 @@ bool isCharacterFile(const QString& path) {
 
 bool isKnownFile(const QString& path) {
     return internal::isSeedFile(path) || internal::isImportFile(path);
+}
+
+// A display mode read back from the settings: Shaded for a value no mode has.
+Session::DisplayMode displayModeFromInt(int value) {
+    for (const auto& [mode, name] : displayModeNames())
+        if (int(mode) == value) return mode;
+    return Session::DisplayMode::Shaded;
 }
 
 }  // namespace
@@ -111,17 +121,17 @@ void MainWindow::placeDocks() {
         {Qt::BottomDockWidgetArea, m_timelineDock}};
     for (const auto& [area, dock] : placement) {
         removeDockWidget(dock);
-        dock->setFloating(false);
         addDockWidget(area, dock, Qt::Vertical);
+        dock->setFloating(false);  // after addDockWidget(): a floating dock stays floating
         dock->show();
     }
-    // The benchmark is occasional: under the timeline, closed until View ▸ Benchmark. (Not
-    // a tab beside the timeline: QMainWindow does not restore the height of a tab group
-    // with a closed tab.)
+    // The benchmark is occasional and wants room (a table and a chart): its own window,
+    // closed until View ▸ Benchmark, so that opening it leaves the viewport and the docks as
+    // they are. Docked in the bottom area first so that it can be docked back there.
     removeDockWidget(m_benchmarkDock);
-    m_benchmarkDock->setFloating(false);
     addDockWidget(Qt::BottomDockWidgetArea, m_benchmarkDock, Qt::Vertical);
     m_benchmarkDock->hide();
+    m_benchmarkDock->setFloating(true);
     // The picked vertex's derivation: a tab behind the weights (whose "Picked vertex" group
     // gives the quick look). The curves want the width under the viewport: like the
     // benchmark, closed until View ▸ Curves.
@@ -144,10 +154,24 @@ void MainWindow::placeDocks() {
 }
 
 void MainWindow::scheduleDefaultSizes() {
-    // The weights dock lists up to four influences of three lines each: give it the height.
-    // Applied once the window is laid out (resizeDocks() works in pixels).
+    // Every dock area gets its default size explicitly (not what the last layout left): the
+    // columns their docks' preferred widths, the timeline its preferred height, and the
+    // weights dock, which lists up to four influences of three lines each, the right
+    // column's height but the backend's. Applied once the window is laid out (resizeDocks()
+    // works in pixels).
     QTimer::singleShot(0, this, [this] {
-        resizeDocks({m_weightsDock, m_backendDock}, {height() - 170, 170}, Qt::Vertical);
+        layout()->activate();  // the docks placed since are laid out before they are sized
+        const int left =
+            std::max(m_skeletonDock->sizeHint().width(), m_inspectorDock->sizeHint().width());
+        const int right =
+            std::max(m_weightsDock->sizeHint().width(), m_backendDock->sizeHint().width());
+        resizeDocks({m_skeletonDock, m_weightsDock}, {left, right}, Qt::Horizontal);
+        resizeDocks({m_timelineDock}, {m_timelineDock->sizeHint().height()}, Qt::Vertical);
+        resizeDocks({m_skeletonDock, m_inspectorDock},
+                    {m_skeletonDock->sizeHint().height(), m_inspectorDock->sizeHint().height()},
+                    Qt::Vertical);
+        resizeDocks({m_weightsDock, m_backendDock}, {height() - kBackendHeight, kBackendHeight},
+                    Qt::Vertical);
     });
 }
 
@@ -171,6 +195,9 @@ void MainWindow::createFileMenu() {
             [this](const QString& path) { openFiles({path}); });
     m_reloadAction = menu->addAction(tr("Re&load"), m_session, &Session::reload);
     m_reloadAction->setShortcut(QKeySequence::Refresh);
+    m_importReportAction =
+        menu->addAction(tr("Import &Report…"), this, &MainWindow::showImportReport);
+    m_importReportAction->setEnabled(false);
     menu->addSeparator();
     m_exportAction = menu->addAction(tr("&Export Deformed Mesh…"), this, &MainWindow::exportDialog);
     m_exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
@@ -236,12 +263,15 @@ void MainWindow::createViewMenu() {
                 resizeDocks({m_curvesDock}, {300}, Qt::Vertical);
         });
     });
-    // Shown from the menu, the benchmark gets room for its table and chart.
+    // Shown from the menu, the benchmark gets room for its table and chart: its window
+    // centred over this one, or (docked back by the user) the height it needs.
     connect(m_benchmarkDock->toggleViewAction(), &QAction::triggered, this, [this](bool shown) {
         if (!shown) return;
         QTimer::singleShot(0, this, [this] {
             m_benchmarkDock->raise();  // to the front when the user made it a tab
-            if (!m_benchmarkDock->isFloating() && m_benchmarkDock->height() < 400)
+            if (m_benchmarkDock->isFloating())
+                placeBenchmarkWindow();
+            else if (m_benchmarkDock->height() < 400)
                 resizeDocks({m_benchmarkDock}, {460}, Qt::Vertical);
         });
     });
@@ -285,10 +315,18 @@ void MainWindow::createStatusBar() {
     m_progressTimer = new QTimer(this);
     m_progressTimer->setInterval(100);
     connect(m_progressTimer, &QTimer::timeout, this, &MainWindow::updateProgress);
+    m_reportButton = new QToolButton;
+    m_reportButton->setObjectName(QStringLiteral("showImportReportButton"));
+    m_reportButton->setText(tr("Import Report…"));
+    m_reportButton->setToolTip(tr("What the importer read, substituted and left out"));
+    m_reportButton->setAutoRaise(true);
+    m_reportButton->setVisible(false);
+    connect(m_reportButton, &QToolButton::clicked, this, &MainWindow::showImportReport);
     m_summary = new QLabel;
     m_summary->setObjectName(QStringLiteral("characterSummary"));
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancelButton);
+    statusBar()->addPermanentWidget(m_reportButton);
     statusBar()->addPermanentWidget(m_summary);
 }
 
@@ -307,7 +345,9 @@ void MainWindow::connectSession() {
         m_cancelButton->setEnabled(false);
         statusBar()->showMessage(tr("Cancelling…"));
     });
-    connect(m_session, &Session::importReportReady, this, &MainWindow::showImportReport);
+    // The import report is offered (status bar, File menu), never forced on the user.
+    connect(m_session, &Session::loadSucceeded, this, &MainWindow::offerImportReport);
+    connect(m_session, &Session::importReportReady, this, &MainWindow::offerImportReport);
     connect(m_session, &Session::loadStarted, this,
             [this](const QString& what) { statusBar()->showMessage(what); });
     connect(m_session, &Session::backendNoticeChanged, this, [this](const QString& notice) {
@@ -356,6 +396,15 @@ void MainWindow::updateActions() {
     if (m_exportGltfAction) m_exportGltfAction->setEnabled(has);
 }
 
+void MainWindow::placeBenchmarkWindow() {
+    const QSize wanted(960, 620);
+    if (m_benchmarkDock->width() >= 700 && m_benchmarkDock->height() >= 450) return;
+    const QRect frame = geometry();
+    QRect placed(QPoint(0, 0), wanted.boundedTo(frame.size() + QSize(200, 200)));
+    placed.moveCenter(frame.center());
+    m_benchmarkDock->setGeometry(placed);
+}
+
 void MainWindow::resetLayout() {
     placeDocks();
     scheduleDefaultSizes();
@@ -369,14 +418,11 @@ void MainWindow::restoreSettings() {
     if (!restoreState(settings.value(QStringLiteral("state")).toByteArray(), kStateVersion))
         scheduleDefaultSizes();
     settings.endGroup();
-    settings.beginGroup(QStringLiteral("view"));
-    m_session->setSkeletonVisible(settings.value(QStringLiteral("skeleton"), true).toBool());
-    m_session->setVsync(settings.value(QStringLiteral("vsync"), true).toBool());
-    m_session->setAntialiasing(
-        settings.value(QStringLiteral("antialiasing"), Session::kAutoAntialiasing).toInt());
-    m_session->setBackendName(
-        settings.value(QStringLiteral("backend"), m_session->backendName()).toString());
-    settings.endGroup();
+    m_session->setSkeletonVisible(prefs::read(prefs::kShowSkeleton));
+    m_session->setVsync(prefs::read(prefs::kVsync));
+    m_session->setAntialiasing(prefs::read(prefs::kAntialiasing));
+    m_session->setBackendName(prefs::read(prefs::kBackend));
+    m_session->setDisplayMode(displayModeFromInt(prefs::read(prefs::kDisplayMode)));
 }
 
 void MainWindow::saveSettings() const {
@@ -385,12 +431,11 @@ void MainWindow::saveSettings() const {
     settings.setValue(QStringLiteral("geometry"), saveGeometry());
     settings.setValue(QStringLiteral("state"), saveState(kStateVersion));
     settings.endGroup();
-    settings.beginGroup(QStringLiteral("view"));
-    settings.setValue(QStringLiteral("skeleton"), m_session->isSkeletonVisible());
-    settings.setValue(QStringLiteral("vsync"), m_session->vsync());
-    settings.setValue(QStringLiteral("antialiasing"), m_session->antialiasing());
-    settings.setValue(QStringLiteral("backend"), m_session->backendName());
-    settings.endGroup();
+    prefs::write(prefs::kShowSkeleton, m_session->isSkeletonVisible());
+    prefs::write(prefs::kVsync, m_session->vsync());
+    prefs::write(prefs::kAntialiasing, m_session->antialiasing());
+    prefs::write(prefs::kBackend, m_session->backendName());
+    prefs::write(prefs::kDisplayMode, int(m_session->displayMode()));
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -498,28 +543,47 @@ void MainWindow::updateProgress() {
     }
 }
 
-void MainWindow::showImportReport(const QString& report) {
+void MainWindow::offerImportReport() {
+    const QString report = m_session->lastImportReport();
+    const bool available = !report.isEmpty();
+    m_importReportAction->setEnabled(available);
+    m_reportButton->setVisible(available);
+    if (m_reportDialog) {
+        if (available)
+            m_reportText->setPlainText(report);  // an open report follows the new import
+        else
+            m_reportDialog->close();
+    }
+}
+
+void MainWindow::showImportReport() {
+    const QString report = m_session->lastImportReport();
+    if (report.isEmpty()) return;
     if (!m_reportDialog) {
         auto* dialog = new QDialog(this);
         dialog->setObjectName(QStringLiteral("importReportDialog"));
         dialog->setWindowTitle(tr("Import Report"));
         dialog->setAttribute(Qt::WA_DeleteOnClose);
         dialog->setModal(false);
+        dialog->setSizeGripEnabled(true);
         auto* layout = new QVBoxLayout(dialog);
         m_reportText = new QPlainTextEdit(dialog);
         m_reportText->setObjectName(QStringLiteral("importReportText"));
         m_reportText->setReadOnly(true);
-        m_reportText->setLineWrapMode(QPlainTextEdit::NoWrap);
+        // Long substitution messages wrap at the window's width, never cut off sideways.
+        m_reportText->setLineWrapMode(QPlainTextEdit::WidgetWidth);
+        m_reportText->setWordWrapMode(QTextOption::WrapAtWordBoundaryOrAnywhere);
         m_reportText->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
         layout->addWidget(m_reportText);
         auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
         connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::close);
         layout->addWidget(buttons);
-        dialog->resize(560, 480);
+        dialog->resize(640, 480);
         m_reportDialog = dialog;
     }
     m_reportText->setPlainText(report);
     m_reportDialog->show();
+    m_reportDialog->raise();
 }
 
 }  // namespace ui

@@ -6,12 +6,14 @@
 //
 // The window owns the Session; docks and viewport only talk to it. Errors while loading
 // are shown in a window-modal, non-blocking QMessageBox named "loadErrorDialog"; the report
-// of an imported file in a non-modal dialog named "importReportDialog". While loading, the
-// status bar shows a progress bar and a Cancel button ("cancelLoadButton").
+// of an imported file, on request, in a non-modal dialog named "importReportDialog". While
+// loading, the status bar shows a progress bar and a Cancel button ("cancelLoadButton").
 
 #include <QMainWindow>
 #include <QPointer>
 #include <QStringList>
+
+#include "ui/preferences.h"
 
 class QAction;
 class QActionGroup;
@@ -58,8 +60,11 @@ public:
     CompareDock* compareDock() const { return m_compareDock; }
     // The dialog of the last load error while it is open, else nullptr.
     QMessageBox* errorDialog() const { return m_errorDialog; }
-    // The import report dialog while it is open, else nullptr.
+    // The import report dialog while it is open, else nullptr. After an import with a
+    // report, File ▸ Import Report (importReportAction()) and the status bar's
+    // "showImportReportButton" open it; it is never opened by the import itself.
     QDialog* importReportDialog() const { return m_reportDialog; }
+    QAction* importReportAction() const { return m_importReportAction; }
 
     // Where the file dialogs start when no file was opened yet (the shipped data).
     void setDataDirectory(const QString& directory) { m_dataDirectory = directory; }
@@ -95,6 +100,7 @@ private:
     void createDocks();
     void placeDocks();
     void scheduleDefaultSizes();
+    void placeBenchmarkWindow();
     void createMenus();
     void createFileMenu();
     void createViewMenu();
@@ -113,13 +119,16 @@ private:
     void exportGltfDialog();
     void screenshotDialog();
     void showLoadError(const QString& file, const QString& message);
-    void showImportReport(const QString& report);
+    void offerImportReport();
+    void showImportReport();
     void updateProgress();
     void showAbout();
     void showControls();
     QString dialogDirectory() const;
     void rememberDirectory(const QString& file);
-    QString suggestedName(const QString& suffix) const;
+    // Where a save dialog of `kind` starts: its folder and a name from the character, clip
+    // and time.
+    QString suggestedName(prefs::SaveKind kind, const QString& suffix) const;
 
     Session* m_session;
     ViewportWidget* m_viewport;
@@ -135,6 +144,7 @@ private:
     RecentFiles* m_recent = nullptr;
 
     QAction* m_reloadAction = nullptr;
+    QAction* m_importReportAction = nullptr;
     QAction* m_openAnimationAction = nullptr;
     QAction* m_exportAction = nullptr;
     QAction* m_exportGltfAction = nullptr;  // only in builds with the import library
@@ -145,6 +155,7 @@ private:
     QLabel* m_summary = nullptr;
     QProgressBar* m_progress = nullptr;
     QToolButton* m_cancelButton = nullptr;
+    QToolButton* m_reportButton = nullptr;
     QTimer* m_progressTimer = nullptr;
     QPointer<QDialog> m_reportDialog;
     QPlainTextEdit* m_reportText = nullptr;

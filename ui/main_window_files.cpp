@@ -8,7 +8,6 @@
 #include <QImage>
 #include <QMessageBox>
 #include <QPainter>
-#include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
 
@@ -19,6 +18,7 @@
 #include "ui/internal/import_loading.h"
 #include "ui/internal/loading.h"
 #include "ui/main_window.h"
+#include "ui/preferences.h"
 
 #include "core/io/atomic_file.h"
 #include "render/offscreen.h"
@@ -29,8 +29,6 @@ namespace ui {
 
 namespace {
 
-const char* const kDirectoryKey = "lastDirectory";
-
 void setError(QString* error, const QString& text) {
     if (error) *error = text;
 }
@@ -38,17 +36,17 @@ void setError(QString* error, const QString& text) {
 }  // namespace
 
 QString MainWindow::dialogDirectory() const {
-    const QString last = QSettings().value(kDirectoryKey).toString();
+    const QString last = prefs::read(prefs::kOpenDirectory);
     if (!last.isEmpty() && QFileInfo(last).isDir()) return last;
     if (!m_dataDirectory.isEmpty()) return m_dataDirectory;
     return QStandardPaths::writableLocation(QStandardPaths::HomeLocation);
 }
 
 void MainWindow::rememberDirectory(const QString& file) {
-    QSettings().setValue(kDirectoryKey, QFileInfo(file).absolutePath());
+    prefs::write(prefs::kOpenDirectory, QFileInfo(file).absolutePath());
 }
 
-QString MainWindow::suggestedName(const QString& suffix) const {
+QString MainWindow::suggestedName(prefs::SaveKind kind, const QString& suffix) const {
     const auto character = m_session->character();
     QString name =
         character ? QString::fromStdString(character->name) : QStringLiteral("skinspect");
@@ -56,7 +54,7 @@ QString MainWindow::suggestedName(const QString& suffix) const {
         name += QStringLiteral("_%1_%2s")
                     .arg(QString::fromStdString(clip->name()))
                     .arg(m_session->time(), 0, 'f', 2);
-    return QDir(dialogDirectory()).filePath(name + suffix);
+    return QDir(prefs::saveDirectory(kind)).filePath(name + suffix);
 }
 
 void MainWindow::openCharacterDialog() {
@@ -73,9 +71,10 @@ void MainWindow::openAnimationDialog() {
 
 void MainWindow::exportDialog() {
     const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export Deformed Mesh"), suggestedName(".obj"), tr("Wavefront OBJ (*.obj)"));
+        this, tr("Export Deformed Mesh"), suggestedName(prefs::SaveKind::DeformedMesh, ".obj"),
+        tr("Wavefront OBJ (*.obj)"));
     if (path.isEmpty()) return;
-    rememberDirectory(path);
+    prefs::rememberSaveDirectory(prefs::SaveKind::DeformedMesh, path);
     QString error;
     if (exportDeformedMesh(path, &error))
         statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 6000);
@@ -88,10 +87,11 @@ void MainWindow::exportGltfDialog() {
     const QString name =
         character ? QString::fromStdString(character->name) : QStringLiteral("skinspect");
     const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export Character as glTF"), QDir(dialogDirectory()).filePath(name + ".glb"),
+        this, tr("Export Character as glTF"),
+        QDir(prefs::saveDirectory(prefs::SaveKind::Gltf)).filePath(name + ".glb"),
         tr("glTF 2.0 binary (*.glb);;glTF 2.0 (*.gltf)"));
     if (path.isEmpty()) return;
-    rememberDirectory(path);
+    prefs::rememberSaveDirectory(prefs::SaveKind::Gltf, path);
     QString error;
     if (exportCharacterGltf(path, &error))  // `error` then holds the warnings, if any
         statusBar()->showMessage(
@@ -102,9 +102,10 @@ void MainWindow::exportGltfDialog() {
 
 void MainWindow::screenshotDialog() {
     const QString path = QFileDialog::getSaveFileName(
-        this, tr("Save Screenshot"), suggestedName(".png"), tr("PNG images (*.png)"));
+        this, tr("Save Screenshot"), suggestedName(prefs::SaveKind::Screenshot, ".png"),
+        tr("PNG images (*.png)"));
     if (path.isEmpty()) return;
-    rememberDirectory(path);
+    prefs::rememberSaveDirectory(prefs::SaveKind::Screenshot, path);
     QString error;
     if (saveScreenshot(path, &error))
         statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 6000);

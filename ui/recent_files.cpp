@@ -3,16 +3,11 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QMenu>
-#include <QSettings>
 #include <algorithm>
 
+#include "ui/preferences.h"
+
 namespace ui {
-
-namespace {
-
-const char* const kKey = "recentFiles";
-
-}  // namespace
 
 RecentFiles::RecentFiles(QMenu* menu, QObject* parent) : QObject(parent), m_menu(menu) {
     connect(m_menu, &QMenu::aboutToShow, this, &RecentFiles::rebuildMenu);
@@ -20,11 +15,11 @@ RecentFiles::RecentFiles(QMenu* menu, QObject* parent) : QObject(parent), m_menu
 }
 
 QStringList RecentFiles::files() const {
-    return QSettings().value(kKey).toStringList();
+    return prefs::read(prefs::kRecentFiles);
 }
 
 void RecentFiles::store(const QStringList& files) const {
-    QSettings().setValue(kKey, files);
+    prefs::write(prefs::kRecentFiles, files);
 }
 
 void RecentFiles::add(const QString& path) {

@@ -186,7 +186,8 @@ bool Session::applyOutcome(LoadOutcome outcome, int characterRequest, bool cance
         emit loadFailed(outcome.failedFile, outcome.message);
         return false;
     }
-    const QString importReport = outcome.importReport;
+    // The report is this load's before anyone hears of the load (MainWindow offers it).
+    m_lastImportReport = outcome.importReport;
     if (outcome.character) {
         const QString description = describeCharacter(*outcome.character);
         applyCharacter(outcome);
@@ -197,8 +198,7 @@ bool Session::applyOutcome(LoadOutcome outcome, int characterRequest, bool cance
         emit loadSucceeded(tr("%1 loaded").arg(countOf(count, tr("clip"), tr("clips"))),
                            outcome.warnings);
     }
-    m_lastImportReport = importReport;
-    if (!importReport.isEmpty()) emit importReportReady(importReport);
+    if (!m_lastImportReport.isEmpty()) emit importReportReady(m_lastImportReport);
     return true;
 }
 

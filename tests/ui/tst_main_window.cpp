@@ -38,6 +38,7 @@
 #include "ui/internal/format.h"
 #include "ui/main_window.h"
 #include "ui/models/vertex_influence_model.h"
+#include "ui/preferences.h"
 #include "ui/session.h"
 #include "ui/viewport_widget.h"
 #include "ui/window_test_setup.h"
@@ -498,7 +499,7 @@ void TestMainWindow::dropFilesOpensThem() {
     QVERIFY(window->session()->hasCharacter());
     QCOMPARE(int(window->session()->clips().size()), 1);
     // Open Recent now lists the character's mesh.
-    const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    const QStringList recent = ui::prefs::read(ui::prefs::kRecentFiles);
     QCOMPARE(recent, QStringList{QFileInfo(data("arm.basemesh")).absoluteFilePath()});
     // Files Skinspect does not read are refused at the door.
     QMimeData text;
@@ -584,7 +585,7 @@ void TestMainWindow::importShowsReportAndCancels() {
     QCOMPARE(session.character(), arm);
     QVERIFY(!window->importReportDialog());
     window->errorDialog()->close();
-    // Dropped: accepted, opened with its clips, the report shown in a non-modal dialog.
+    // Dropped: accepted, opened with its clips, the report offered in a non-modal dialog.
     QMimeData mime;
     mime.setUrls({QUrl::fromLocalFile(wuson)});
     const QPoint at = window->rect().center();
@@ -596,6 +597,9 @@ void TestMainWindow::importShowsReportAndCancels() {
     QVERIFY(session.waitForIdle());
     QCOMPARE(session.character()->skeleton.jointCount(), 37);
     QCOMPARE(window->timelineDock()->clipCombo()->count(), 3);
+    // The report is offered, not forced (tst_main_window_workbench): open it from the menu.
+    QVERIFY(!window->importReportDialog());
+    window->importReportAction()->trigger();
     QTRY_VERIFY(window->importReportDialog() && window->importReportDialog()->isVisible());
     QVERIFY(!window->importReportDialog()->isModal());
     auto* text = window->importReportDialog()->findChild<QPlainTextEdit*>(

@@ -12,9 +12,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSaveFile>
-#include <QSettings>
 #include <QSpinBox>
-#include <QStandardPaths>
 #include <QThread>
 #include <algorithm>
 
@@ -23,6 +21,7 @@
 #include "ui/internal/benchmark_table_model.h"
 #include "ui/internal/benchmark_worker.h"
 #include "ui/internal/format.h"
+#include "ui/preferences.h"
 #include "ui/session.h"
 
 namespace ui {
@@ -202,9 +201,7 @@ bool BenchmarkDock::exportCsv(const QString& path, QString* error) const {
 
 void BenchmarkDock::exportDialog() {
     const auto character = m_session ? m_session->character() : nullptr;
-    QString directory = QSettings().value(QStringLiteral("lastDirectory")).toString();
-    if (directory.isEmpty() || !QFileInfo(directory).isDir())
-        directory = QStandardPaths::writableLocation(QStandardPaths::HomeLocation);
+    const QString directory = prefs::saveDirectory(prefs::SaveKind::BenchmarkCsv);
     const QString name =
         (character ? QString::fromStdString(character->name) : QStringLiteral("skinspect")) +
         QStringLiteral("_benchmark.csv");
@@ -215,6 +212,7 @@ void BenchmarkDock::exportDialog() {
     dialog->setDefaultSuffix(QStringLiteral("csv"));
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &QFileDialog::fileSelected, this, [this](const QString& path) {
+        prefs::rememberSaveDirectory(prefs::SaveKind::BenchmarkCsv, path);
         QString error;
         if (exportCsv(path, &error))
             m_status->setText(tr("Exported %1").arg(QDir::toNativeSeparators(path)));

@@ -1,0 +1,279 @@
+// The main window as a user lives in it (needs a display: xvfb-run in CI):
+// - View ▸ Benchmark opens the benchmark in its own window and leaves the layout alone;
+// - View ▸ Reset Layout puts every dock back at the default geometry, whatever was done;
+// - save dialogs start in the folder that kind of file was last saved to, never in the
+//   folder files were opened from;
+// - the display mode and the skeleton overlay come back after a restart;
+// - an import's report is offered (status bar, File menu), not forced on the user.
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QPlainTextEdit>
+#include <QScrollBar>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QToolButton>
+#include <QtTest>
+#include <map>
+
+#include "test_config.h"
+#include "ui/docks/backend_dock.h"
+#include "ui/docks/benchmark_dock.h"
+#include "ui/docks/joint_inspector_dock.h"
+#include "ui/docks/skeleton_dock.h"
+#include "ui/docks/timeline_dock.h"
+#include "ui/docks/weights_dock.h"
+#include "ui/main_window.h"
+#include "ui/preferences.h"
+#include "ui/session.h"
+#include "ui/viewport_widget.h"
+#include "ui/window_test_setup.h"
+
+namespace {
+
+QString data(const QString& file) {
+    return QStringLiteral(SKIN_TEST_DATA_DIR "/") + file;
+}
+
+// Where every visible dock and the viewport sit in the window.
+std::map<QString, QRect> layoutOf(ui::MainWindow& window) {
+    std::map<QString, QRect> out;
+    for (QDockWidget* dock : window.findChildren<QDockWidget*>())  // shown, not behind a tab
+        if (dock->isVisible() && !dock->isFloating() && !dock->visibleRegion().isEmpty())
+            out[dock->objectName()] = QRect(dock->mapTo(&window, QPoint(0, 0)), dock->size());
+    out[QStringLiteral("statusBar")] =
+        QRect(window.statusBar()->mapTo(&window, QPoint(0, 0)), window.statusBar()->size());
+    out[QStringLiteral("viewport")] =
+        QRect(window.viewport()->mapTo(&window, QPoint(0, 0)), window.viewport()->size());
+    return out;
+}
+
+QString describe(const std::map<QString, QRect>& layout) {
+    QStringList parts;
+    for (const auto& [name, r] : layout)
+        parts << QStringLiteral("%1 %2,%3 %4x%5")
+                     .arg(name)
+                     .arg(r.x())
+                     .arg(r.y())
+                     .arg(r.width())
+                     .arg(r.height());
+    return parts.join(QStringLiteral("; "));
+}
+
+}  // namespace
+
+class TestMainWindowWorkbench : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void init();
+    void benchmarkOpensInItsOwnWindow();
+    void resetLayoutRestoresTheDefaultGeometry();
+    void saveFoldersArePerKindAndNotTheOpenFolder();
+    void displayModeAndSkeletonSurviveRestart();
+#if SKIN_HAVE_IMPORT
+    void importReportIsOfferedNotForced();
+#endif
+
+private:
+    std::unique_ptr<ui::MainWindow> openWindow(const QStringList& files,
+                                               QSize size = QSize(1280, 800));
+    QTemporaryDir m_settingsDir;
+};
+
+void TestMainWindowWorkbench::initTestCase() {
+    QVERIFY(m_settingsDir.isValid());
+    isolateWindowSettings(m_settingsDir, QStringLiteral("tst_main_window_workbench"));
+    if (QGuiApplication::platformName() == QLatin1String("offscreen"))
+        QSKIP("needs a display with OpenGL 3.3: run under xvfb-run (as CI does)");
+}
+
+void TestMainWindowWorkbench::init() {
+    QSettings().clear();
+}
+
+std::unique_ptr<ui::MainWindow> TestMainWindowWorkbench::openWindow(const QStringList& files,
+                                                                    QSize size) {
+    auto window = std::make_unique<ui::MainWindow>();
+    if (size.isValid()) window->resize(size);
+    window->show();
+    if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
+    QApplication::setActiveWindow(window.get());
+    if (!files.isEmpty()) {
+        window->openFiles(files);
+        if (!window->session()->waitForIdle() || !window->session()->hasCharacter()) return nullptr;
+    }
+    QTest::qWait(50);  // the default sizes are applied once the window is laid out
+    return window;
+}
+
+// Seen: the benchmark docked under the timeline shrank the viewport to ~240 px, the left
+// column to ~180 px (joint names "…"), and grew the window past the screen.
+void TestMainWindowWorkbench::benchmarkOpensInItsOwnWindow() {
+    auto window = openWindow({data("arm.basemesh")});
+    QVERIFY(window);
+    const QSize windowSize = window->size();
+    const auto before = layoutOf(*window);
+    window->benchmarkDock()->toggleViewAction()->trigger();
+    QTRY_VERIFY(window->benchmarkDock()->isVisible());
+    QTest::qWait(50);
+    QVERIFY(window->benchmarkDock()->isFloating());
+    QVERIFY2(window->benchmarkDock()->width() >= 700 && window->benchmarkDock()->height() >= 450,
+             qPrintable(QStringLiteral("benchmark window %1 x %2")
+                            .arg(window->benchmarkDock()->width())
+                            .arg(window->benchmarkDock()->height())));
+    QCOMPARE(window->size(), windowSize);
+    const auto after = layoutOf(*window);
+    QVERIFY2(after == before, qPrintable(describe(before) + "\n-> " + describe(after)));
+    // Closing it leaves the layout as it was too.
+    window->benchmarkDock()->toggleViewAction()->trigger();
+    QTRY_VERIFY(!window->benchmarkDock()->isVisible());
+    QVERIFY(layoutOf(*window) == before);
+}
+
+// Seen: after the benchmark was docked and closed, the timeline stayed huge and Reset
+// Layout did not bring it back.
+void TestMainWindowWorkbench::resetLayoutRestoresTheDefaultGeometry() {
+    auto window = openWindow({data("arm.basemesh")});
+    QVERIFY(window);
+    const auto fresh = layoutOf(*window);
+    // What a user does: dock the benchmark under the timeline and give it room, move the
+    // weights to the left, float the skeleton, close the backend, then reset.
+    ui::BenchmarkDock* bench = window->benchmarkDock();
+    bench->setFloating(false);
+    window->addDockWidget(Qt::BottomDockWidgetArea, bench, Qt::Vertical);
+    bench->show();
+    window->resizeDocks({bench}, {460}, Qt::Vertical);
+    window->addDockWidget(Qt::LeftDockWidgetArea, window->weightsDock());
+    window->skeletonDock()->setFloating(true);
+    window->backendDock()->close();
+    QTest::qWait(50);
+    bench->close();
+    QTest::qWait(50);
+    QVERIFY(layoutOf(*window) != fresh);
+    window->resetLayout();
+    QTest::qWait(100);
+    const auto reset = layoutOf(*window);
+    // The docked benchmark and the two-dock left column may have grown the window past its
+    // minimum height; the reference is a fresh window of the size it has now.
+    auto reference = window->size() == QSize(1280, 800)
+                         ? nullptr
+                         : openWindow({data("arm.basemesh")}, window->size());
+    const auto expected = reference ? layoutOf(*reference) : fresh;
+    QVERIFY2(reset == expected, qPrintable(describe(expected) + "\n-> " + describe(reset)));
+    QVERIFY(!bench->isVisible());
+    QVERIFY(bench->isFloating());
+}
+
+// Seen: a CSV export offered the folder a model had been opened from (the system's model
+// folder). Each kind of file remembers its own folder; the default is the documents folder.
+void TestMainWindowWorkbench::saveFoldersArePerKindAndNotTheOpenFolder() {
+    using ui::prefs::SaveKind;
+    QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    if (!QFileInfo(documents).isDir())
+        documents = QStandardPaths::writableLocation(QStandardPaths::HomeLocation);
+    auto window = openWindow({data("arm.basemesh")});
+    QVERIFY(window);
+    const QString opened = QFileInfo(data("arm.basemesh")).absolutePath();
+    QCOMPARE(ui::prefs::read(ui::prefs::kOpenDirectory), opened);
+    for (SaveKind kind :
+         {SaveKind::Screenshot, SaveKind::DeformedMesh, SaveKind::Gltf, SaveKind::BenchmarkCsv})
+        QCOMPARE(ui::prefs::saveDirectory(kind), documents);
+    QTemporaryDir shots, meshes;
+    ui::prefs::rememberSaveDirectory(SaveKind::Screenshot, shots.filePath("a.png"));
+    ui::prefs::rememberSaveDirectory(SaveKind::DeformedMesh, meshes.filePath("a.obj"));
+    QCOMPARE(ui::prefs::saveDirectory(SaveKind::Screenshot),
+             QFileInfo(shots.path()).absoluteFilePath());
+    QCOMPARE(ui::prefs::saveDirectory(SaveKind::DeformedMesh),
+             QFileInfo(meshes.path()).absoluteFilePath());
+    QCOMPARE(ui::prefs::saveDirectory(SaveKind::BenchmarkCsv), documents);
+    // Opening another file moves the open folder only.
+    window->openFiles({data("arm_bend.animation")});
+    QVERIFY(window->session()->waitForIdle());
+    QCOMPARE(ui::prefs::saveDirectory(SaveKind::Screenshot),
+             QFileInfo(shots.path()).absoluteFilePath());
+    // A remembered folder that has gone falls back to the default.
+    const QString gone = shots.path();
+    shots.remove();
+    QVERIFY(!QFileInfo(gone).exists());
+    QCOMPARE(ui::prefs::saveDirectory(SaveKind::Screenshot), documents);
+}
+
+void TestMainWindowWorkbench::displayModeAndSkeletonSurviveRestart() {
+    {
+        auto window = openWindow({data("arm.basemesh")});
+        QVERIFY(window);
+        QCOMPARE(window->session()->displayMode(), ui::Session::DisplayMode::Shaded);
+        QComboBox* mode = window->weightsDock()->modeCombo();
+        mode->setCurrentIndex(mode->findData(int(ui::Session::DisplayMode::DominantJoint)));
+        QCOMPARE(window->session()->displayMode(), ui::Session::DisplayMode::DominantJoint);
+        window->session()->setSkeletonVisible(false);
+        window->close();
+    }
+    auto window = openWindow({data("arm.basemesh")});
+    QVERIFY(window);
+    QCOMPARE(window->session()->displayMode(), ui::Session::DisplayMode::DominantJoint);
+    QVERIFY(!window->session()->isSkeletonVisible());
+    QCOMPARE(window->weightsDock()->modeCombo()->currentData().toInt(),
+             int(ui::Session::DisplayMode::DominantJoint));
+    // A value no mode has (an older or newer build) falls back to Shaded.
+    window->close();
+    ui::prefs::write(ui::prefs::kDisplayMode, 999);
+    auto again = openWindow({});
+    QVERIFY(again);
+    QCOMPARE(again->session()->displayMode(), ui::Session::DisplayMode::Shaded);
+}
+
+#if SKIN_HAVE_IMPORT
+// Seen: a report window after every import, lines cut off sideways.
+void TestMainWindowWorkbench::importReportIsOfferedNotForced() {
+    auto window = openWindow({});
+    QVERIFY(window);
+    QVERIFY(!window->importReportAction()->isEnabled());
+    auto* button = window->findChild<QToolButton*>(QStringLiteral("showImportReportButton"));
+    QVERIFY(button);
+    QVERIFY(!button->isVisible());
+    window->openFiles({QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/X/Testwuson.X")});
+    QVERIFY(window->session()->waitForIdle());
+    QVERIFY(window->session()->hasCharacter());
+    QVERIFY(!window->session()->lastImportReport().isEmpty());
+    QTest::qWait(100);
+    QVERIFY(!window->importReportDialog());  // not forced on the user
+    QVERIFY(window->importReportAction()->isEnabled());
+    QVERIFY(button->isVisible());
+    QTest::mouseClick(button, Qt::LeftButton);
+    QTRY_VERIFY(window->importReportDialog() && window->importReportDialog()->isVisible());
+    QDialog* dialog = window->importReportDialog();
+    QVERIFY(!dialog->isModal());
+    QVERIFY(dialog->isSizeGripEnabled());
+    auto* text = dialog->findChild<QPlainTextEdit*>(QStringLiteral("importReportText"));
+    QVERIFY(text);
+    QCOMPARE(text->lineWrapMode(), QPlainTextEdit::WidgetWidth);
+    QCOMPARE(text->toPlainText(), window->session()->lastImportReport());
+    // Nothing is cut off sideways: no horizontal scroll range at any width.
+    dialog->resize(360, 400);
+    QTest::qWait(50);
+    QCOMPARE(text->horizontalScrollBar()->maximum(), 0);
+    dialog->close();
+    QTRY_VERIFY(!window->importReportDialog());
+    // A seed character has no report: the offer goes.
+    window->openFiles({data("arm.basemesh")});
+    QVERIFY(window->session()->waitForIdle());
+    QVERIFY(!window->importReportAction()->isEnabled());
+    QVERIFY(!button->isVisible());
+    // From the File menu after the next import.
+    window->openFiles({QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/X/Testwuson.X")});
+    QVERIFY(window->session()->waitForIdle());
+    window->importReportAction()->trigger();
+    QTRY_VERIFY(window->importReportDialog() && window->importReportDialog()->isVisible());
+}
+#endif
+
+SKIN_WINDOW_TEST_MAIN(TestMainWindowWorkbench)
+
+#include "tst_main_window_workbench.moc"
