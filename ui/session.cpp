@@ -216,6 +216,8 @@ void Session::applyCharacter(LoadOutcome& outcome) {
     m_selectedJoint = -1;
     m_selectedVertex = -1;
     m_heatmapJoint = 0;
+    const bool refused = !m_refusals.isEmpty();
+    m_refusals.clear();  // a backend refused for the old character may take the new one
     const bool wasPlaying = isPlaying();
     prepareCpuBackend();
     syncPlaybackClip();
@@ -223,6 +225,7 @@ void Session::applyCharacter(LoadOutcome& outcome) {
     checkBackendFitsClip();
     updatePose();
     emit characterChanged();
+    if (refused) emit backendRefusalsChanged();
     if (blended) emit blendChanged();
     emit clipsChanged();
     emit currentClipChanged(m_currentClip);
@@ -371,6 +374,32 @@ void Session::setBackendName(const QString& name) {
     prepareCpuBackend();
     emit backendNameChanged(name);
     checkBackendFitsClip();  // may switch on to the palette, and say so
+}
+
+void Session::refuseBackend(const QString& name, const QString& reason, const QString& running) {
+    m_refusals.insert(name, reason);
+    QString next = running;
+    if (next.isEmpty() || m_refusals.contains(next)) {
+        next.clear();
+        QStringList candidates = {QStringLiteral("gpu-lbs-seed"),
+                                  QStringLiteral("cpu-lbs-palette")};
+        for (const core::BackendInfo& info : backends().list())
+            candidates << QString::fromStdString(info.name);
+        for (const QString& candidate : candidates)
+            if (!m_refusals.contains(candidate) && backends().find(candidate.toStdString())) {
+                next = candidate;
+                break;
+            }
+    }
+    m_backendNotice = next.isEmpty() ? tr("%1 refused: %2").arg(name, reason)
+                                     : tr("%1 refused: %2 — running %3.").arg(name, reason, next);
+    emit backendRefusalsChanged();
+    if (!next.isEmpty() && next != m_backendName) {
+        m_backendName = next;
+        prepareCpuBackend();
+        emit backendNameChanged(next);
+    }
+    emit backendNoticeChanged(m_backendNotice);
 }
 
 void Session::setVsync(bool on) {

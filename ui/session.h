@@ -13,6 +13,7 @@
 
 #include <QElapsedTimer>
 #include <QFutureWatcher>
+#include <QHash>
 #include <QImage>
 #include <QObject>
 #include <QString>
@@ -175,6 +176,14 @@ public:
     // Why the backend was last replaced (a seed-formula backend refused a clip that scales
     // joints, and the matrix palette of the same device took over); empty when it was not.
     QString backendNotice() const { return m_backendNotice; }
+    // Why the renderer refused the backend `name` for this character (its context lacks
+    // what it needs, ...), or empty. Refusals last until the character changes.
+    QString backendRefusal(const QString& name) const { return m_refusals.value(name); }
+    // The viewport could not prepare the backend `name` and keeps running `running` (empty:
+    // none yet): `name` is marked refused with `reason`, the selection goes to `running`
+    // (else to the first backend not refused, preferring gpu-lbs-seed and cpu-lbs-palette)
+    // and the backend notice says what happened.
+    void refuseBackend(const QString& name, const QString& reason, const QString& running);
     bool vsync() const { return m_vsync; }
     // Viewport antialiasing: MSAA samples (0 off, 2, 4, 8), or kAutoAntialiasing for the
     // renderer's default (none on software rasterisers such as llvmpipe, else 4).
@@ -235,6 +244,7 @@ signals:
     void interpolationSpaceChanged(core::InterpolationSpace space);
     void blendChanged();  // blend clip or weight
     void backendNoticeChanged(const QString& notice);
+    void backendRefusalsChanged();
     void poseChanged();
     void selectedJointChanged(int joint);
     void selectedVertexChanged(int vertex);
@@ -311,6 +321,7 @@ private:
     bool m_skeletonVisible = true;
     QString m_backendName;
     QString m_backendNotice;
+    QHash<QString, QString> m_refusals;  // backend name -> why the renderer refused it
     bool m_vsync = true;
     int m_antialiasing = kAutoAntialiasing;
     FrameStats m_frameStats;

@@ -277,8 +277,14 @@ bool ViewportWidget::syncRenderer() {
     if (m_backendDirty && character) {
         m_backendDirty = false;
         const std::string name = m_session->backendName().toStdString();
-        if (!m_renderer->setBackend(m_session->backends().create(name), *character, &m_error))
-            return false;
+        QString reason;
+        if (!m_renderer->setBackend(m_session->backends().create(name), *character, &reason)) {
+            // The renderer keeps what it ran; the Session moves the selection back to it and
+            // the Backend dock says why (not a line at the foot of the viewport).
+            const QString running = QString::fromStdString(m_renderer->backendName());
+            m_session->refuseBackend(QString::fromStdString(name), reason, running);
+            return !running.isEmpty();
+        }
     }
     return true;
 }

@@ -6,6 +6,8 @@
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QRegularExpression>
+#include <QStandardItemModel>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <utility>
@@ -24,6 +26,13 @@ constexpr int kNameRole = Qt::UserRole + 1;
 QString ms(double value) {
     if (value <= 0.0) return QStringLiteral("–");
     return QStringLiteral("%1 ms").arg(value, 0, 'f', value < 1.0 ? 3 : (value < 10.0 ? 2 : 1));
+}
+
+// "llvmpipe (LLVM 15.0.6, 256 bits) (OpenGL 4.5)" -> "llvmpipe (OpenGL 4.5)": the driver's
+// details go to the tooltip, so that the header keeps the GL version in view.
+QString shortRendererName(const QString& info) {
+    static const QRegularExpression detail(QStringLiteral(R"( \((?!OpenGL )[^()]*\))"));
+    return QString(info).remove(detail);
 }
 
 }  // namespace
@@ -131,6 +140,7 @@ void BackendDock::setSession(Session* session) {
     if (m_session) {
         connect(m_session, &Session::backendNameChanged, this, &BackendDock::onBackendChanged);
         connect(m_session, &Session::backendNoticeChanged, this, &BackendDock::onNoticeChanged);
+        connect(m_session, &Session::backendRefusalsChanged, this, &BackendDock::onRefusalsChanged);
         connect(m_session, &Session::vsyncChanged, m_vsync, &QCheckBox::setChecked);
         connect(m_session, &Session::rendererInfoChanged, this, &BackendDock::onRendererChanged);
         m_vsync->setChecked(m_session->vsync());
@@ -170,15 +180,27 @@ void BackendDock::refreshBackends() {
     if (!m_session) return;
     for (const core::BackendInfo& info : m_session->backends().list()) {
         m_backends->addItem(QString::fromStdString(info.label));
-        const int row = m_backends->count() - 1;
-        m_backends->setItemData(row, QString::fromStdString(info.name), kNameRole);
-        m_backends->setItemData(
-            row,
-            QStringLiteral("%1: %2").arg(QString::fromStdString(info.name),
-                                         QString::fromStdString(info.description)),
-            Qt::ToolTipRole);
+        m_backends->setItemData(m_backends->count() - 1, QString::fromStdString(info.name),
+                                kNameRole);
     }
+    onRefusalsChanged();
     onBackendChanged();
+}
+
+void BackendDock::onRefusalsChanged() {
+    auto* model = qobject_cast<QStandardItemModel*>(m_backends->model());
+    if (!m_session || !model) return;
+    for (int row = 0; row < m_backends->count(); ++row) {
+        const QString name = m_backends->itemData(row, kNameRole).toString();
+        const core::BackendInfo* info = m_session->backends().find(name.toStdString());
+        const QString refusal = m_session->backendRefusal(name);
+        // A refused backend stays listed, greyed, with the renderer's reason as its tooltip.
+        model->item(row)->setEnabled(refusal.isEmpty());
+        model->item(row)->setToolTip(
+            refusal.isEmpty()
+                ? QStringLiteral("%1: %2").arg(name, QString::fromStdString(info->description))
+                : tr("%1 was refused here: %2").arg(name, refusal));
+    }
 }
 
 void BackendDock::onBackendChanged() {
@@ -200,8 +222,8 @@ void BackendDock::onAntialiasingChanged(int samples) {
 void BackendDock::onRendererChanged() {
     // The numbers only mean something with the device they were measured on.
     const QString info = m_session ? m_session->rendererInfo() : QString();
-    const QString title =
-        info.isEmpty() ? tr("Per frame, while playing") : tr("Per frame on %1").arg(info);
+    const QString title = info.isEmpty() ? tr("Per frame, while playing")
+                                         : tr("Per frame on %1").arg(shortRendererName(info));
     m_stats->setTitle(fontMetrics().elidedText(title, Qt::ElideRight, 300));
     m_stats->setToolTip(info);
     // Say what "Automatic" means on this renderer.

@@ -31,6 +31,7 @@ public:
 private:
     QGroupBox* createStats();
     void onBackendChanged();
+    void onRefusalsChanged();
     void onRendererChanged();
     void refreshStats();
     void onAntialiasingChanged(int samples);
