@@ -72,6 +72,10 @@ public:
     // library reads, with the animations; or animations (.animation, and BVH / .md5anim
     // while a character is loaded) for the current character. Asynchronous, like the menus.
     void openFiles(const QStringList& paths);
+    // File ▸ Open Character on `path`: a motion capture file (BVH, .md5anim) while a
+    // character is open asks (a window-modal QMessageBox "motionFileDialog") whether to open
+    // it as its own stick-figure character or add its motion to the current one.
+    void openCharacterFile(const QString& path);
     // The whole window as shown, viewport included (QWidget::grab() alone leaves out what
     // QPainter draws over the GL image).
     QImage grabWindow();

@@ -8,6 +8,7 @@
 #include <QImage>
 #include <QMessageBox>
 #include <QPainter>
+#include <QPushButton>
 #include <QStandardPaths>
 #include <QStatusBar>
 
@@ -60,7 +61,43 @@ QString MainWindow::suggestedName(prefs::SaveKind kind, const QString& suffix) c
 void MainWindow::openCharacterDialog() {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open Character"), dialogDirectory(),
                                                       internal::characterFileFilter());
-    if (!path.isEmpty()) openFiles({path});
+    if (!path.isEmpty()) openCharacterFile(path);
+}
+
+void MainWindow::openCharacterFile(const QString& path) {
+    if (!internal::isMotionFile(path) || !m_session->hasCharacter()) return openFiles({path});
+    // Motion capture has a skeleton and its motion but no mesh: as a character it is a stick
+    // figure; it can also drive the character already open. Ask, rather than pick silently.
+    const QString name = QFileInfo(path).fileName();
+    const QString current = QString::fromStdString(m_session->character()->name);
+    auto* box =
+        new QMessageBox(QMessageBox::Question, tr("Open %1").arg(name),
+                        tr("%1 is motion capture: a skeleton and its motion, no mesh.").arg(name),
+                        QMessageBox::NoButton, this);
+    box->setObjectName(QStringLiteral("motionFileDialog"));
+    box->setInformativeText(
+        tr("Open it as its own character (a stick figure), or add its motion to %1 as a clip "
+           "(joints matched by name)?")
+            .arg(current));
+    QPushButton* own = box->addButton(tr("Open as Character"), QMessageBox::AcceptRole);
+    own->setObjectName(QStringLiteral("openAsCharacterButton"));
+    QPushButton* add = box->addButton(tr("Add to %1").arg(current), QMessageBox::ActionRole);
+    add->setObjectName(QStringLiteral("addAsClipButton"));
+    box->addButton(QMessageBox::Cancel);
+    box->setDefaultButton(own);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setWindowModality(Qt::WindowModal);
+    connect(box, &QMessageBox::buttonClicked, this, [this, path, own, add](QAbstractButton* b) {
+        rememberDirectory(path);
+        m_pendingRecent = {path};
+        if (b == own)
+            m_session->openCharacter(path, {});
+        else if (b == add)
+            m_session->openAnimations({path});
+        else
+            m_pendingRecent.clear();
+    });
+    box->open();
 }
 
 void MainWindow::openAnimationDialog() {

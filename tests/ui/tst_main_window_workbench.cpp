@@ -10,7 +10,9 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QPushButton>
 #include <QScrollBar>
 #include <QSettings>
 #include <QStandardPaths>
@@ -78,6 +80,7 @@ private slots:
     void displayModeAndSkeletonSurviveRestart();
 #if SKIN_HAVE_IMPORT
     void importReportIsOfferedNotForced();
+    void openCharacterOnMotionCaptureAsks();
 #endif
 
 private:
@@ -271,6 +274,48 @@ void TestMainWindowWorkbench::importReportIsOfferedNotForced() {
     QVERIFY(window->session()->waitForIdle());
     window->importReportAction()->trigger();
     QTRY_VERIFY(window->importReportDialog() && window->importReportDialog()->isVisible());
+}
+
+// Seen: File ▸ Open Character on a BVH file silently added its motion to the open character.
+void TestMainWindowWorkbench::openCharacterOnMotionCaptureAsks() {
+    const QString bvh = QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/BVH/01_01.bvh");
+    auto window = openWindow({data("arm.basemesh")});
+    QVERIFY(window);
+    ui::Session& session = *window->session();
+    const auto arm = session.character();
+    const int clips = int(session.clips().size());
+    const auto question = [&] {
+        return window->findChild<QMessageBox*>(QStringLiteral("motionFileDialog"));
+    };
+    // Cancel: nothing changes.
+    window->openCharacterFile(bvh);
+    QTRY_VERIFY(question() && question()->isVisible());
+    QVERIFY(question()->text().contains(QStringLiteral("01_01.bvh")));
+    question()->button(QMessageBox::Cancel)->click();
+    QTRY_VERIFY(!question());
+    QVERIFY(session.waitForIdle());
+    QCOMPARE(session.character(), arm);
+    QCOMPARE(int(session.clips().size()), clips);
+    // Add to the current character: one more clip on the same character.
+    window->openCharacterFile(bvh);
+    QTRY_VERIFY(question());
+    auto* add = question()->findChild<QPushButton*>(QStringLiteral("addAsClipButton"));
+    QVERIFY(add && add->text().contains(QString::fromStdString(arm->name)));
+    add->click();
+    QVERIFY(session.waitForIdle());
+    // (The arm's joints share no name with the BVH's: the session asks about the mapping,
+    // or refuses; either way the arm stays the character.)
+    QCOMPARE(session.character(), arm);
+    for (QWidget* w : QApplication::topLevelWidgets())
+        if (auto* box = qobject_cast<QDialog*>(w); box && box->isVisible()) box->close();
+    // Open as its own character: the stick figure replaces the arm.
+    window->openCharacterFile(bvh);
+    QTRY_VERIFY(question());
+    question()->findChild<QPushButton*>(QStringLiteral("openAsCharacterButton"))->click();
+    QVERIFY(session.waitForIdle());
+    QVERIFY(session.character() != arm);
+    QVERIFY(session.character()->skeleton.jointCount() > 20);  // the CMU skeleton: 31 joints
+    QCOMPARE(int(session.clips().size()), 1);
 }
 #endif
 
