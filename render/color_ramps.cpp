@@ -63,7 +63,9 @@ glm::vec3 viridis(float t) {
 }
 
 glm::vec3 weightColor(float weight) {
-    return weight <= 0.0f ? kZeroWeightColor : viridis(weight);
+    if (weight <= 0.0f) return kZeroWeightColor;
+    const float t = std::clamp(weight / kWeightFadeBand, 0.0f, 1.0f);
+    return glm::mix(kZeroWeightColor, viridis(weight), t * t * (3.0f - 2.0f * t));  // smoothstep
 }
 
 glm::vec3 jointColor(int joint) {

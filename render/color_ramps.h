@@ -9,14 +9,20 @@
 namespace render {
 
 // Colour of a zero weight in the heatmap: a neutral mid grey, clearly apart from the
-// ramp's dark purple start, so "no influence" never reads as "a little influence".
+// ramp's dark purple start (weights from kWeightFadeBand up).
 inline constexpr glm::vec3 kZeroWeightColor{0.42f, 0.42f, 0.44f};
 
 // Viridis (Smith & van der Walt, matplotlib 2015): perceptually uniform, readable in grey
 // and by colour-blind viewers. 11 stops, linear in between; t clamped to [0, 1].
 glm::vec3 viridis(float t);
 
-// Heatmap colour of a weight: kZeroWeightColor for w <= 0, else viridis(w).
+// The weights over which the heatmap fades from viridis into kZeroWeightColor.
+inline constexpr float kWeightFadeBand = 0.05f;
+
+// Heatmap colour of a weight: viridis(w), faded into kZeroWeightColor below kWeightFadeBand
+// (smoothstep; kZeroWeightColor at w <= 0). The fade makes the colour continuous at w = 0:
+// the weight is interpolated across each triangle, and a step to grey where it reaches 0
+// drew the influence's edge as jagged triangle facets. shaders/skinner.frag mirrors it.
 glm::vec3 weightColor(float weight);
 
 // Distinct colour per joint for the dominant-joint mode (golden-ratio hue steps).

@@ -1,6 +1,6 @@
 // Shading of the skinned mesh. Variants (#defines prepended by render::ShaderProgram):
 //   (none)             textured, directional + ambient light
-//   MODE_WEIGHTS       heatmap of u_joint's weight: viridis, zero weight neutral grey
+//   MODE_WEIGHTS       heatmap of u_joint's weight: viridis fading into a neutral grey at 0
 //   MODE_DOMINANT      colour of the largest-weight joint
 //   MODE_INFLUENCES    number of non-zero weights (1 blue .. 4 red)
 //   MODE_WEIGHT_ERROR  |sum of weights - 1|, grey (exact) to red (>= 1e-2)
@@ -77,8 +77,9 @@ vec3 scalarColor(float v) {
 
 vec3 baseColor() {
 #if defined(MODE_WEIGHTS)
-    // Interpolated weights are exactly 0 only inside all-zero triangles.
-    return v_weight <= 0.0 ? vec3(0.42, 0.42, 0.44) : viridis(v_weight);
+    // render::weightColor(): viridis faded into the zero-weight grey below 0.05
+    // (kWeightFadeBand), continuous where the interpolated weight reaches 0.
+    return mix(vec3(0.42, 0.42, 0.44), viridis(v_weight), smoothstep(0.0, 0.05, v_weight));
 #elif defined(MODE_DOMINANT) || defined(MODE_INFLUENCES)
     return v_color;
 #elif defined(MODE_SCALAR)

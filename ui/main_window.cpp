@@ -406,8 +406,19 @@ void MainWindow::placeBenchmarkWindow() {
 }
 
 void MainWindow::resetLayout() {
+    // Without the docking animation: an animated move ends after the default sizes are
+    // applied and puts the old sizes back (seen: the timeline kept a closed benchmark's
+    // height).
+    const bool animated = isAnimated();
+    setAnimated(false);
+    // Every dock out first: an emptied area forgets its size, so the areas come back at
+    // their docks' preferred sizes as in a fresh window (resizeDocks() alone did not take
+    // on an area that had held a closed dock).
+    for (QDockWidget* dock : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly))
+        removeDockWidget(dock);
     placeDocks();
     scheduleDefaultSizes();
+    QTimer::singleShot(0, this, [this, animated] { setAnimated(animated); });
 }
 
 void MainWindow::restoreSettings() {

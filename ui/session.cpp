@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/analysis/vertex_derivation.h"
 #include "render/gpu_backends.h"
 #include "ui/comparison.h"
 #include "ui/internal/deformation_probe.h"
@@ -296,7 +297,24 @@ void Session::prepareCpuBackend() {
         }
     m_cpuBackend = backends().create(name);
     core::Report report;
-    if (m_cpuBackend && !m_cpuBackend->prepare(*m_character, report)) m_cpuBackend.reset();
+    if (m_cpuBackend && !m_cpuBackend->prepare(*m_character, report)) {
+        m_cpuBackend.reset();
+        // Said, not swallowed: picking by ray and export fall back to the bind pose.
+        m_backendNotice =
+            tr("Picking and export use the bind pose: %1 refused this character "
+               "(%2)")
+                .arg(QString::fromStdString(name), QString::fromStdString(report.text()).trimmed());
+        emit backendNoticeChanged(m_backendNotice);
+    }
+}
+
+glm::vec3 Session::deformedVertex(int vertex) const {
+    if (!m_character || vertex < 0 || vertex >= m_character->mesh.vertexCount()) return {};
+    const core::BackendInfo* chosen = backends().find(m_backendName.toStdString());
+    const glm::vec3 bind = m_character->mesh.positions()[static_cast<size_t>(vertex)];
+    if (!chosen || !chosen->module || m_pose.jointCount() != m_character->skeleton.jointCount())
+        return bind;
+    return glm::vec3(core::deriveVertex(*m_character, m_pose, *chosen->module, vertex).position);
 }
 
 void Session::ensureDeformed() {
@@ -308,6 +326,7 @@ void Session::ensureDeformed() {
         return;
     }
     const auto n = static_cast<size_t>(m_character->mesh.vertexCount());
+    ++m_wholeMeshSkins;
     m_deformedPositions.resize(n);
     m_deformedNormals.resize(n);
     if (!m_cpuBackend || !m_cpuBackend->skin(m_pose, m_deformedPositions, m_deformedNormals)) {

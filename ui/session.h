@@ -152,8 +152,19 @@ public:
     // use after a change by the CPU backend of the chosen backend's method module
     // (cpu-lbs-seed for gpu-lbs-seed, cpu-dqs for gpu-dqs), so export, picking and the weights
     // panel match the image without a GL context. Empty without a character.
+    // (Skinning the whole mesh: for what needs every vertex, picking by ray and export.)
+    // When that CPU backend refuses the character they hold the bind pose, and the backend
+    // notice says so.
     std::span<const glm::vec3> deformedPositions();
     std::span<const glm::vec3> deformedNormals();
+    // One vertex at the current pose, by the chosen backend's method (its double-precision
+    // formula, core::deriveVertex): what the viewport's marker and the weights panel follow
+    // while playing, without skinning the mesh every frame. The bind position for an
+    // index out of range or without a character.
+    glm::vec3 deformedVertex(int vertex) const;
+    // How many times the whole mesh was skinned on the CPU for deformedPositions() (tests:
+    // playing with a vertex selected must not do it every frame).
+    int wholeMeshSkinCount() const { return m_wholeMeshSkins; }
 
     // --- Selection and display ------------------------------------------------------
     int selectedJoint() const { return m_selectedJoint; }    // -1 for none
@@ -311,6 +322,7 @@ private:
     std::unique_ptr<internal::DeformationProbe> m_probe;  // made on first use
     Comparison* m_comparison = nullptr;                   // child QObject
     std::vector<glm::vec3> m_deformedPositions;
+    int m_wholeMeshSkins = 0;
     std::vector<glm::vec3> m_deformedNormals;
     bool m_deformedDirty = true;
 

@@ -459,10 +459,10 @@ QPointF ViewportWidget::jointPosition(int joint) const {
 
 QPointF ViewportWidget::vertexPosition(int vertex) const {
     if (!m_session || !m_session->character()) return {-1, -1};
-    const std::span<const glm::vec3> positions = m_session->deformedPositions();
-    if (vertex < 0 || vertex >= static_cast<int>(positions.size())) return {-1, -1};
+    if (vertex < 0 || vertex >= m_session->character()->mesh.vertexCount()) return {-1, -1};
+    // The one vertex (the marker follows it every frame): not the whole mesh on the CPU.
     const glm::vec3 p =
-        m_camera.project(positions[static_cast<size_t>(vertex)], deviceWidth(), deviceHeight());
+        m_camera.project(m_session->deformedVertex(vertex), deviceWidth(), deviceHeight());
     const double dpr = devicePixelRatioF();
     return {p.x / dpr, p.y / dpr};
 }

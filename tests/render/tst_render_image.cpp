@@ -209,11 +209,23 @@ private slots:
         }
     }
 
-    void zeroWeightIsDistinct() {
-        // The zero colour is far from the ramp's low end, so "no influence" never reads as
-        // "a little influence".
-        QVERIFY(channelDiff(toRgb(render::weightColor(0.0f)), toRgb(render::weightColor(0.001f))) >
-                40);
+    void zeroWeightFadesContinuously() {
+        // From the fade band up the ramp is viridis, whose dark start is far from the
+        // zero grey; below it the colour fades into the grey without a step (a step drew
+        // the influence's edge as triangle facets).
+        const glm::vec3 grey = render::kZeroWeightColor;
+        QVERIFY(channelDiff(toRgb(grey), toRgb(render::viridis(0.0f))) > 40);
+        QCOMPARE(toRgb(render::weightColor(render::kWeightFadeBand)),
+                 toRgb(render::viridis(render::kWeightFadeBand)));
+        QVERIFY(channelDiff(toRgb(render::weightColor(1e-4f)), toRgb(grey)) <= 1);
+        int previous = 0;
+        for (int i = 1; i <= 100; ++i) {  // the distance from grey grows steadily
+            const float w = render::kWeightFadeBand * float(i) / 100.0f;
+            const int d = channelDiff(toRgb(render::weightColor(w)), toRgb(grey));
+            QVERIFY2(d >= previous - 1 && d - previous <= 4,
+                     qPrintable(QStringLiteral("w %1: %2 after %3").arg(w).arg(d).arg(previous)));
+            previous = d;
+        }
     }
 
     void skeletonShowsThroughMesh() {

@@ -10,9 +10,11 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
 #include <QStandardPaths>
@@ -20,8 +22,12 @@
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QToolButton>
+#include <QTreeView>
 #include <QtTest>
 #include <map>
+#include <set>
+
+#include <glm/geometric.hpp>
 
 #include "test_config.h"
 #include "ui/docks/backend_dock.h"
@@ -30,6 +36,7 @@
 #include "ui/docks/skeleton_dock.h"
 #include "ui/docks/timeline_dock.h"
 #include "ui/docks/weights_dock.h"
+#include "ui/internal/color_legend.h"
 #include "ui/main_window.h"
 #include "ui/preferences.h"
 #include "ui/session.h"
@@ -40,6 +47,10 @@ namespace {
 
 QString data(const QString& file) {
     return QStringLiteral(SKIN_TEST_DATA_DIR "/") + file;
+}
+
+QString shipped(const char* file) {
+    return QStringLiteral(SKIN_SHIPPED_DATA_DIR "/") + QLatin1String(file);
 }
 
 // Where every visible dock and the viewport sit in the window.
@@ -78,6 +89,9 @@ private slots:
     void resetLayoutRestoresTheDefaultGeometry();
     void saveFoldersArePerKindAndNotTheOpenFolder();
     void displayModeAndSkeletonSurviveRestart();
+    void filteringKeepsTheSelectedJoint();
+    void dominantLegendListsEveryJoint();
+    void playingWithAVertexSelectedSkinsOneVertex();
 #if SKIN_HAVE_IMPORT
     void importReportIsOfferedNotForced();
     void openCharacterOnMotionCaptureAsks();
@@ -161,14 +175,15 @@ void TestMainWindowWorkbench::resetLayoutRestoresTheDefaultGeometry() {
     QVERIFY(layoutOf(*window) != fresh);
     window->resetLayout();
     QTest::qWait(100);
-    const auto reset = layoutOf(*window);
     // The docked benchmark and the two-dock left column may have grown the window past its
-    // minimum height; the reference is a fresh window of the size it has now.
+    // minimum height; the reference is then a fresh window of the size it has now.
     auto reference = window->size() == QSize(1280, 800)
                          ? nullptr
                          : openWindow({data("arm.basemesh")}, window->size());
     const auto expected = reference ? layoutOf(*reference) : fresh;
-    QVERIFY2(reset == expected, qPrintable(describe(expected) + "\n-> " + describe(reset)));
+    QTRY_VERIFY2_WITH_TIMEOUT(
+        layoutOf(*window) == expected,
+        qPrintable(describe(expected) + "\n-> " + describe(layoutOf(*window))), 3000);
     QVERIFY(!bench->isVisible());
     QVERIFY(bench->isFloating());
 }
@@ -230,6 +245,76 @@ void TestMainWindowWorkbench::displayModeAndSkeletonSurviveRestart() {
     auto again = openWindow({});
     QVERIFY(again);
     QCOMPARE(again->session()->displayMode(), ui::Session::DisplayMode::Shaded);
+}
+
+// Seen: typing in the Skeleton filter changed the selected joint (the tree's current row
+// moved as rows were filtered out).
+void TestMainWindowWorkbench::filteringKeepsTheSelectedJoint() {
+    auto window = openWindow({shipped("mesh/body.basemesh")});
+    QVERIFY(window);
+    ui::Session& session = *window->session();
+    const int hand = session.character()->skeleton.findJoint("hand_l");
+    QVERIFY(hand > 0);
+    session.setSelectedJoint(hand);
+    auto* filter = window->skeletonDock()->findChild<QLineEdit*>(QStringLiteral("jointFilter"));
+    QVERIFY(filter);
+    filter->setFocus();
+    QTest::keyClicks(filter, QStringLiteral("spine"));  // hides hand_l
+    QCOMPARE(session.selectedJoint(), hand);
+    QTest::keyClicks(filter, QStringLiteral("_0"));
+    QCOMPARE(session.selectedJoint(), hand);
+    filter->clear();  // the clear button's effect
+    QCOMPARE(session.selectedJoint(), hand);
+    QTreeView* tree = window->skeletonDock()->treeView();
+    QCOMPARE(tree->currentIndex().data().toString(), QStringLiteral("hand_l"));
+    // A filter that keeps the joint keeps it current in the tree.
+    QTest::keyClicks(filter, QStringLiteral("hand"));
+    QCOMPARE(session.selectedJoint(), hand);
+    QCOMPARE(tree->currentIndex().data().toString(), QStringLiteral("hand_l"));
+}
+
+// Seen: the dominant-joint legend listed 5 of the body's 60 dominating joints.
+void TestMainWindowWorkbench::dominantLegendListsEveryJoint() {
+    auto window = openWindow({shipped("mesh/body.basemesh")});
+    QVERIFY(window);
+    window->session()->setDisplayMode(ui::Session::DisplayMode::DominantJoint);
+    auto* legend = window->findChild<ui::ColorLegend*>(QStringLiteral("colorLegend"));
+    QVERIFY(legend);
+    const core::Character& c = *window->session()->character();
+    std::set<std::uint32_t> dominating;  // counted here from the mesh itself
+    for (int v = 0; v < c.mesh.vertexCount(); ++v)
+        dominating.insert(c.mesh.influences(v)[size_t(c.mesh.dominantSlot(v))].joint);
+    QCOMPARE(legend->labels().size(), qsizetype(dominating.size()));
+    for (std::uint32_t j : dominating) {
+        const QString name = QString::fromStdString(c.skeleton.name(int(j)));
+        QVERIFY2(legend->labels().join('\n').contains(name + QStringLiteral(":")),
+                 qPrintable(name));
+    }
+    // It scrolls rather than pushing the dock's other contents away.
+    auto* scroll = window->findChild<QScrollArea*>(QStringLiteral("legendScroll"));
+    QVERIFY(scroll && scroll->isVisible());
+    QVERIFY(scroll->height() < legend->sizeHint().height());
+    QVERIFY(scroll->verticalScrollBar()->maximum() > 0);
+}
+
+// Seen: with a vertex selected, the Session's CPU twin skinned the whole mesh every frame
+// to place the viewport's marker.
+void TestMainWindowWorkbench::playingWithAVertexSelectedSkinsOneVertex() {
+    auto window = openWindow({shipped("mesh/body.basemesh"), shipped("anim/walk.animation")});
+    QVERIFY(window);
+    ui::Session& session = *window->session();
+    session.setSelectedVertex(1000);
+    session.setPlaying(true);
+    QTest::qWait(100);
+    const int before = session.wholeMeshSkinCount();
+    const double start = session.time();
+    QTest::qWait(600);
+    QVERIFY(session.time() != start);  // it played
+    QCOMPARE(session.wholeMeshSkinCount(), before);
+    // The marker's vertex is the method's own: the seed formula, here in double.
+    const glm::vec3 v = session.deformedVertex(1000);
+    const glm::vec3 all = session.deformedPositions()[1000];
+    QVERIFY(glm::length(v - all) < 1e-5f);
 }
 
 #if SKIN_HAVE_IMPORT

@@ -4,6 +4,7 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
+#include <QScopedValueRollback>
 #include <QTreeView>
 #include <QVBoxLayout>
 
@@ -109,12 +110,21 @@ void SkeletonDock::onSelectedJointChanged(int joint) {
 }
 
 void SkeletonDock::onCurrentRowChanged(const QModelIndex& current) {
+    if (m_filtering) return;  // rows hidden by the filter move the current row, not the user
     const int joint = JointTreeModel::jointOf(m_proxy->mapToSource(current));
     if (m_session && joint >= 0) m_session->setSelectedJoint(joint);
 }
 
 void SkeletonDock::onFilterChanged(const QString& text) {
-    m_proxy->setFilterText(text);
+    {
+        const QScopedValueRollback filtering(m_filtering, true);
+        m_proxy->setFilterText(text);
+        // The selected joint may be filtered out: the tree shows no current row then, and
+        // the selection itself (the Session's) stays.
+        if (m_session &&
+            !m_proxy->mapFromSource(m_model->indexOfJoint(m_session->selectedJoint())).isValid())
+            m_tree->selectionModel()->clear();
+    }
     m_tree->expandAll();
     updateSummary();
     if (m_session) onSelectedJointChanged(m_session->selectedJoint());

@@ -37,6 +37,7 @@ private:
     QLineEdit* m_filter;
     QTreeView* m_tree;
     QLabel* m_summary;
+    bool m_filtering = false;  // the filter is changing the rows
 };
 
 }  // namespace ui

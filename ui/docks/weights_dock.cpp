@@ -6,8 +6,10 @@
 #include <QGroupBox>
 #include <QHeaderView>
 #include <QLabel>
+#include <QScrollArea>
 #include <QTableView>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "core/mesh_stats.h"
 #include "ui/comparison.h"
@@ -23,6 +25,7 @@ namespace ui {
 namespace {
 
 using Mode = Session::DisplayMode;
+constexpr int kLegendMaxHeight = 170;  // px: about eight joints, then the legend scrolls
 
 QLabel* monoLabel(const QString& name) {
     auto* label = new QLabel(QStringLiteral("–"));
@@ -62,7 +65,14 @@ QWidget* WeightsDock::createDisplayGroup() {
     m_legendNote->setWordWrap(true);
     form->addRow(tr("Mode"), m_mode);
     form->addRow(tr("Joint"), m_joint);
-    form->addRow(m_legend);
+    // Every joint of the dominant-joint map is listed: past a few rows the legend scrolls.
+    m_legendScroll = new QScrollArea;
+    m_legendScroll->setObjectName(QStringLiteral("legendScroll"));
+    m_legendScroll->setWidget(m_legend);
+    m_legendScroll->setWidgetResizable(true);
+    m_legendScroll->setFrameShape(QFrame::NoFrame);
+    m_legendScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    form->addRow(m_legendScroll);
     form->addRow(m_legendNote);
 
     connect(m_mode, &QComboBox::currentIndexChanged, this, [this] {
@@ -191,7 +201,10 @@ void WeightsDock::updateLegend() {
                           std::move(content.swatches));
     else
         m_legend->setSwatches(std::move(content.swatches));
-    m_legend->setVisible(content.ramp || !m_legend->labels().isEmpty());
+    const bool shown = content.ramp || !m_legend->labels().isEmpty();
+    m_legend->setVisible(shown);
+    m_legendScroll->setVisible(shown);
+    m_legendScroll->setFixedHeight(std::min(m_legend->sizeHint().height(), kLegendMaxHeight));
     m_legendNote->setText(content.note);
 }
 
@@ -226,8 +239,7 @@ void WeightsDock::updateVertexPositions() {
     }
     const auto v = static_cast<size_t>(vertex);
     m_vertexBind->setText(formatVec(m_session->character()->mesh.positions()[v]));
-    const std::span<const glm::vec3> deformed = m_session->deformedPositions();
-    m_vertexDeformed->setText(v < deformed.size() ? formatVec(deformed[v]) : QStringLiteral("–"));
+    m_vertexDeformed->setText(formatVec(m_session->deformedVertex(vertex)));
     m_vertexBlend->setText(formatVec(m_influences->blendedPosition()));
 }
 

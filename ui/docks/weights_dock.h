@@ -11,6 +11,7 @@
 class QComboBox;
 class QFormLayout;
 class QLabel;
+class QScrollArea;
 class QTableView;
 
 namespace ui {
@@ -48,6 +49,7 @@ private:
     QComboBox* m_mode = nullptr;
     QComboBox* m_joint = nullptr;
     ColorLegend* m_legend = nullptr;
+    QScrollArea* m_legendScroll = nullptr;  // the legend, scrolling past kLegendMaxHeight
     QLabel* m_legendNote = nullptr;
     QLabel* m_vertexTitle = nullptr;
     QLabel* m_vertexBind = nullptr;

@@ -15,7 +15,6 @@ namespace ui {
 namespace {
 
 using Mode = Session::DisplayMode;
-constexpr int kDominantListed = 5;
 constexpr float kErrorLogMin = -6.0f;  // weightErrorColor's ramp spans 1e-6 .. 1e-2
 constexpr float kErrorLogSpan = 4.0f;
 
@@ -32,9 +31,11 @@ QColor toQColor(const glm::vec3& c) {
 
 LegendContent heatmap(const core::Character& c, int joint) {
     LegendContent out;
-    out.ramp = [](float t) { return toQColor(render::viridis(t)); };
+    out.ramp = [](float t) { return toQColor(render::weightColor(t)); };
     for (int i = 0; i <= 4; ++i) out.ticks.push_back({i / 4.0f, QString::number(i / 4.0, 'f', 2)});
-    out.swatches.push_back({toQColor(render::kZeroWeightColor), tr("weight 0: not influenced")});
+    out.swatches.push_back({toQColor(render::kZeroWeightColor),
+                            tr("weight 0: not influenced (below %1 the ramp fades into it)")
+                                .arg(double(render::kWeightFadeBand))});
     const std::vector<core::JointWeightStats> stats =
         core::jointWeightStats(c.mesh, c.skeleton.jointCount());
     const core::JointWeightStats s = joint < static_cast<int>(stats.size())
@@ -60,17 +61,16 @@ LegendContent dominant(const core::Character& c, int chosen, const std::vector<i
         if ((a == chosen) != (b == chosen)) return a == chosen;
         return counts[static_cast<size_t>(a)] > counts[static_cast<size_t>(b)];
     });
-    for (size_t i = 0; i < joints.size() && i < kDominantListed; ++i) {
+    for (size_t i = 0; i < joints.size(); ++i) {
         const int j = joints[i];
         out.swatches.push_back(
             {toQColor(render::jointColor(j)),
              QStringLiteral("%1: %2").arg(jointName(c.skeleton, j),
                                           vertices(counts[static_cast<size_t>(j)]))});
     }
-    const int more = dominating - kDominantListed;
-    out.note = tr("Each vertex in its largest-weight joint's colour (%1).")
+    out.note = tr("Each vertex in its largest-weight joint's colour (%1; the selected one "
+                  "first, then by vertices).")
                    .arg(countOf(dominating, tr("joint"), tr("joints")));
-    if (more > 0) out.note += ' ' + tr("Listed: the selected one, then the largest.");
     return out;
 }
 
