@@ -1,9 +1,15 @@
+# Command lines are parsed by CLI11 (header-only; command_line.cpp), --json is written with
+# nlohmann-json (json.h).
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
 add_library(skinspect_cli_commands STATIC
-    cli/options.cpp cli/json.cpp cli/loaded_files.cpp
+    cli/options.cpp cli/command_line.cpp cli/suggest.cpp cli/text_layout.cpp cli/commands.cpp
+    cli/json.cpp cli/loaded_files.cpp
     cli/cmd_info.cpp cli/cmd_check.cpp cli/cmd_skin.cpp cli/cmd_convert.cpp cli/scene_loading.cpp
     cli/cmd_bench.cpp cli/bench_output.cpp
     cli/cmd_compare.cpp cli/backend_set.cpp cli/info_joint.cpp cli/clip_analysis.cpp)
-target_link_libraries(skinspect_cli_commands PUBLIC skinspect_core)
+target_link_libraries(skinspect_cli_commands PUBLIC skinspect_core nlohmann_json::nlohmann_json
+                                             PRIVATE CLI11::CLI11)
 set_target_properties(skinspect_cli_commands PROPERTIES AUTOMOC OFF)
 # `bench` falls back to the source tree's data_skinning/ when none is beside the executable.
 target_compile_definitions(skinspect_cli_commands PRIVATE SKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -29,6 +35,8 @@ endif()
 
 add_executable(skinspect-cli cli_main.cpp)
 target_link_libraries(skinspect-cli PRIVATE skinspect_cli_commands)
+# `skinspect-cli --version`: the project's version, from project() above.
+target_compile_definitions(skinspect-cli PRIVATE SKIN_VERSION="${PROJECT_VERSION}")
 set_target_properties(skinspect-cli PROPERTIES AUTOMOC OFF)
 if(TARGET skinspect-import-worker)
   add_dependencies(skinspect-cli skinspect-import-worker)

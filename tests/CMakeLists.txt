@@ -48,6 +48,19 @@ if(TARGET skinspect_import)
     target_compile_definitions(tst_cli_compare PRIVATE SKIN_HAVE_IMPORT=1)
 endif()
 
+# skinspect-cli --help / -h of every command, --version, "did you mean", the formats in the
+# top-level help, aligned tables.
+skin_add_test(app ${CMAKE_CURRENT_SOURCE_DIR}/app/tst_cli_help.cpp Qt6::Core)
+target_compile_definitions(tst_cli_help PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>"
+                           SKIN_EXPECTED_VERSION="${PROJECT_VERSION}")
+add_dependencies(tst_cli_help skinspect-cli)
+if(TARGET skinspect_import)
+    target_compile_definitions(tst_cli_help PRIVATE SKIN_HAVE_IMPORT=1)
+endif()
+if(TARGET skinspect_render)
+    target_compile_definitions(tst_cli_help PRIVATE SKIN_HAVE_RENDER=1)
+endif()
+
 # skinspect-cli bench end to end; with render/ it also runs a GPU backend (label gl).
 skin_add_test(app ${CMAKE_CURRENT_SOURCE_DIR}/app/tst_cli_bench.cpp Qt6::Core)
 target_compile_definitions(tst_cli_bench PRIVATE SKIN_CLI_PATH="$<TARGET_FILE:skinspect-cli>")

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/cli/json.h"
+#include "app/cli/text_layout.h"
 
 namespace cli {
 namespace {
@@ -89,103 +90,125 @@ void printHeader(const BenchReport& r) {
     std::printf("\n");
 }
 
+// One row of the table: the case, then its figures or its error.
+std::vector<std::string> tableRow(const core::BenchResult& r) {
+    std::vector<std::string> row{r.backend, r.simdTarget.empty() ? "-" : r.simdTarget,
+                                 std::to_string(r.vertices), std::to_string(r.threads)};
+    if (!r.error.empty()) {
+        row.push_back("error: " + r.error);  // runs on past the figures' columns
+        return row;
+    }
+    row.push_back(formatMs(r.msPerFrame) + " [" + formatMs(r.msPerFrameMin) + "-" +
+                  formatMs(r.msPerFrameMax) + "]");
+    row.push_back(
+        formatted(r.verticesPerSecond < 1e7 ? "%.2f" : "%.1f", r.verticesPerSecond / 1e6));
+    row.push_back(r.ratioToBaseline > 0 ? formatted("%.2fx", r.ratioToBaseline) : "-");
+    row.push_back(r.ratioToBound > 0 ? formatted("%.1f%%", 100 * r.ratioToBound) : "-");
+    return row;
+}
+
 void printTable(const BenchReport& report) {
     printHeader(report);
-    std::printf("%-20s %-7s %9s %7s  %-28s %9s %10s %8s\n", "backend", "SIMD", "vertices",
-                "threads", "ms/frame median [min-max]", "Mvert/s", "x baseline", "% bound");
-    for (const core::BenchResult& r : report.results) {
-        const std::string simd = r.simdTarget.empty() ? "-" : r.simdTarget;
-        std::printf("%-20s %-7s %9zu %7d  ", r.backend.c_str(), simd.c_str(), r.vertices,
-                    r.threads);
-        if (!r.error.empty()) {
-            std::printf("error: %s\n", r.error.c_str());
-            continue;
-        }
-        const std::string ms = formatMs(r.msPerFrame) + " [" + formatMs(r.msPerFrameMin) + "-" +
-                               formatMs(r.msPerFrameMax) + "]";
-        const std::string rate =
-            formatted(r.verticesPerSecond < 1e7 ? "%.2f" : "%.1f", r.verticesPerSecond / 1e6);
-        const std::string ratio =
-            r.ratioToBaseline > 0 ? formatted("%.2fx", r.ratioToBaseline) : "-";
-        const std::string bound =
-            r.ratioToBound > 0 ? formatted("%.1f%%", 100 * r.ratioToBound) : "-";
-        std::printf("%-28s %9s %10s %8s\n", ms.c_str(), rate.c_str(), ratio.c_str(), bound.c_str());
+    using Align = TextTable::Align;
+    TextTable table({{Align::Left},
+                     {Align::Left},
+                     {Align::Right},
+                     {Align::Right},
+                     {Align::Left, 2},
+                     {Align::Right, 2},
+                     {Align::Right},
+                     {Align::Right}});
+    table.addRow({"backend", "SIMD", "vertices", "threads", "ms/frame median [min-max]", "Mvert/s",
+                  "x baseline", "% bound"});
+    for (const core::BenchResult& r : report.results) table.addRow(tableRow(r));
+    std::fputs(table.text().c_str(), stdout);
+}
+
+Json resultJson(const core::BenchResult& r) {
+    Json j;
+    j["backend"] = r.backend;
+    j["device"] = core::toString(r.device);
+    j["simdTarget"] = r.simdTarget;
+    j["vertices"] = r.vertices;
+    j["threads"] = r.threads;
+    j["normals"] = r.normals;
+    j["normalLength"] = core::toString(r.normalLength);
+    j["runs"] = r.runs;
+    j["frames"] = r.frames;
+    j["msPerFrame"] = r.msPerFrame;
+    j["msPerFrameMin"] = r.msPerFrameMin;
+    j["msPerFrameMax"] = r.msPerFrameMax;
+    j["verticesPerSecond"] = r.verticesPerSecond;
+    j["ratioToBaseline"] = r.ratioToBaseline;
+    j["copyBytesPerSecond"] = r.copyBytesPerSecond;
+    j["boundVerticesPerSecond"] = r.boundVerticesPerSecond;
+    j["ratioToBound"] = r.ratioToBound;
+    j["error"] = r.error;
+    return j;
+}
+
+Json machineJson(const core::BenchMachine& m) {
+    Json j;
+    j["cpuModel"] = m.cpuModel;
+    j["hardwareThreads"] = m.hardwareThreads;
+    j["copyBytesPerSecond"] = m.copyBytesPerSecond;
+    j["simdTarget"] = m.simdTarget;
+    j["simdForced"] = m.simdForced;
+    j["loadAverageStart"] = m.loadAverageStart;
+    j["loadAverageEnd"] = m.loadAverageEnd;
+    j["copyBandwidths"] = Json::array();
+    for (const core::CopyBandwidth& b : m.copyBandwidths) {
+        Json bandwidth;
+        bandwidth["threads"] = b.threads;
+        bandwidth["bytesPerSecond"] = b.bytesPerSecond;
+        j["copyBandwidths"].push_back(std::move(bandwidth));
     }
+    return j;
 }
 
-void writeResult(JsonWriter& j, const core::BenchResult& r) {
-    j.beginObject()
-        .value("backend", r.backend)
-        .value("device", core::toString(r.device))
-        .value("simdTarget", r.simdTarget)
-        .value("vertices", static_cast<double>(r.vertices))
-        .value("threads", r.threads)
-        .value("normals", r.normals)
-        .value("normalLength", core::toString(r.normalLength))
-        .value("runs", r.runs)
-        .value("frames", r.frames)
-        .value("msPerFrame", r.msPerFrame)
-        .value("msPerFrameMin", r.msPerFrameMin)
-        .value("msPerFrameMax", r.msPerFrameMax)
-        .value("verticesPerSecond", r.verticesPerSecond)
-        .value("ratioToBaseline", r.ratioToBaseline)
-        .value("copyBytesPerSecond", r.copyBytesPerSecond)
-        .value("boundVerticesPerSecond", r.boundVerticesPerSecond)
-        .value("ratioToBound", r.ratioToBound)
-        .value("error", r.error)
-        .endObject();
+Json characterJson(const BenchReport& r) {
+    Json j;
+    j["name"] = r.character->name;
+    j["vertices"] = r.character->mesh.vertexCount();
+    j["joints"] = r.character->skeleton.jointCount();
+    j["meanInfluences"] = meanInfluences(r.character->mesh);
+    j["clip"] = r.clip ? r.clip->name() : std::string();
+    j["poses"] = r.config.poseCount;
+    return j;
 }
 
-void printJson(const BenchReport& r) {
-    JsonWriter j;
-    j.beginObject();
-    j.beginObject("machine")
-        .value("cpuModel", r.machine.cpuModel)
-        .value("hardwareThreads", r.machine.hardwareThreads)
-        .value("copyBytesPerSecond", r.machine.copyBytesPerSecond)
-        .value("simdTarget", r.machine.simdTarget)
-        .value("simdForced", r.machine.simdForced)
-        .value("loadAverageStart", r.machine.loadAverageStart)
-        .value("loadAverageEnd", r.machine.loadAverageEnd);
-    j.beginArray("copyBandwidths");
-    for (const core::CopyBandwidth& b : r.machine.copyBandwidths)
-        j.beginObject()
-            .value("threads", b.threads)
-            .value("bytesPerSecond", b.bytesPerSecond)
-            .endObject();
-    j.endArray().endObject();
-    j.beginObject("character")
-        .value("name", r.character->name)
-        .value("vertices", r.character->mesh.vertexCount())
-        .value("joints", r.character->skeleton.jointCount())
-        .value("meanInfluences", meanInfluences(r.character->mesh))
-        .value("clip", r.clip ? r.clip->name() : std::string())
-        .value("poses", r.config.poseCount)
-        .endObject();
-    j.beginObject("config")
-        .value("warmupFrames", r.config.warmupFrames)
-        .value("runs", r.config.runs)
-        .value("frames", r.config.frames)
-        .value("normals", r.config.normals)
-        .value("normalLength", core::toString(r.config.normalLength))
-        .value("influences", r.influences);
-    j.beginArray("vertexCounts");
-    for (const std::size_t count : r.config.vertexCounts)
-        j.value(nullptr, static_cast<double>(count));
-    j.endArray().beginArray("threads");
-    for (const int threads : r.threadCounts) j.value(nullptr, threads);
-    j.endArray().beginArray("backends");
-    for (const std::string& name : r.config.backends) j.value(nullptr, name);
-    j.endArray().endObject();
-    j.value("baseline", core::kBaselineBackend).value("baselineAvailable", r.baselineAvailable);
-    j.value("openGl", r.glDescription);
-    j.beginArray("skipped");
-    for (const SkippedBackend& s : r.skipped)
-        j.beginObject().value("backend", s.backend).value("reason", s.reason).endObject();
-    j.endArray().beginArray("results");
-    for (const core::BenchResult& result : r.results) writeResult(j, result);
-    j.endArray().endObject();
-    std::printf("%s\n", j.text().c_str());
+Json configJson(const BenchReport& r) {
+    Json j;
+    j["warmupFrames"] = r.config.warmupFrames;
+    j["runs"] = r.config.runs;
+    j["frames"] = r.config.frames;
+    j["normals"] = r.config.normals;
+    j["normalLength"] = core::toString(r.config.normalLength);
+    j["influences"] = r.influences;
+    j["vertexCounts"] = r.config.vertexCounts;
+    j["threads"] = r.threadCounts;
+    j["backends"] = r.config.backends;
+    return j;
+}
+
+void printReportJson(const BenchReport& r) {
+    Json j;
+    j["machine"] = machineJson(r.machine);
+    j["character"] = characterJson(r);
+    j["config"] = configJson(r);
+    j["baseline"] = core::kBaselineBackend;
+    j["baselineAvailable"] = r.baselineAvailable;
+    j["openGl"] = r.glDescription;
+    j["skipped"] = Json::array();
+    for (const SkippedBackend& s : r.skipped) {
+        Json skipped;
+        skipped["backend"] = s.backend;
+        skipped["reason"] = s.reason;
+        j["skipped"].push_back(std::move(skipped));
+    }
+    j["results"] = Json::array();
+    for (const core::BenchResult& result : r.results) j["results"].push_back(resultJson(result));
+    printJson(j);
 }
 
 }  // namespace
@@ -200,7 +223,7 @@ void printBenchReport(const BenchReport& report, BenchFormat format) {
             printTable(report);
             break;
         case BenchFormat::Json:
-            printJson(report);
+            printReportJson(report);
             break;
         case BenchFormat::Csv:
             for (const std::string& note : notes(report))

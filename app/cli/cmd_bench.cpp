@@ -18,9 +18,10 @@
 #include <memory>
 
 #include "app/cli/bench_output.h"
+#include "app/cli/command_line.h"
 #include "app/cli/commands.h"
-#include "app/cli/options.h"
 #include "app/cli/scene_loading.h"
+#include "app/cli/shared_options.h"
 #include "core/benchmark_runner.h"
 #include "core/influence_spread.h"
 #include "core/simd/kernel_target.h"
@@ -33,21 +34,6 @@
 
 namespace cli {
 namespace {
-
-constexpr const char* kUsage =
-    "usage: skinspect-cli bench [--mesh M] [--anim FILE] [--clip NAME|INDEX] [--vertices N,...]\n"
-    "       [--backends A,B,...] [--frames F] [--runs R] [--warmup W] [--threads T,...]\n"
-    "       [--bandwidth GBPS] [--positions-only] [--unit-normals] [--simd TARGET]\n"
-    "       [--influences K] [--allow-partial] [--json | --csv]\n"
-    "  N: a count with an optional k or M suffix (10k, 1.5M), or 'mesh' for the character as\n"
-    "     loaded (default: mesh,10k,100k,1M,4M). T: threads, 0 = every hardware thread.\n"
-    "  GBPS: memory copy bandwidth (GB/s, read + written) for the bound, for every thread\n"
-    "     count, instead of measuring it.\n"
-    "  --unit-normals: renormalised normals (default: unnormalised, as a renderer draws).\n"
-    "  TARGET: the SIMD target the kernels run (AVX3, AVX2, SSE4, SSSE3, SCALAR, as this CPU\n"
-    "     supports; default: SKINSPECT_SIMD, else the best).\n"
-    "  K: 1..8, every vertex gets exactly K non-zero influences (synthetic: its largest ones,\n"
-    "     then the nearest joints with small weights).\n";
 
 int fail(const std::string& message) {
     std::fprintf(stderr, "skinspect-cli bench: %s\n", message.c_str());
@@ -281,15 +267,62 @@ void runAllCases(core::BenchConfig config, const std::vector<int>& threadCounts,
 
 }  // namespace
 
+const CommandSpec& benchCommand() {
+    static const CommandSpec spec{
+        "bench",
+        "time the skinning backends: ms per frame, vertices/s, x the scalar baseline, % of "
+        "the memory-bandwidth bound",
+        "skinspect-cli bench [--mesh M] [--anim FILE] [--clip NAME|INDEX] [--vertices N,...]\n"
+        "                    [--backends A,B,...] [--frames F] [--runs R] [--warmup W] "
+        "[--threads T,...]\n"
+        "                    [--bandwidth GBPS] [--positions-only] [--unit-normals] "
+        "[--simd TARGET]\n"
+        "                    [--influences K] [--allow-partial] [--json | --csv]",
+        "",
+        "",
+        {{"mesh", "M", "The character (default: the shipped one, data_skinning/)."},
+         {"anim", "FILE",
+          "The clip whose poses each frame cycles through (default: the mesh's own, or the "
+          "shipped walk with the shipped character; else the bind pose)."},
+         kClipOption,
+         {"vertices", "N,...",
+          "Vertex counts: the character replicated to each. A count with an optional k or M "
+          "suffix (10k, 1.5M), or 'mesh' for the character as loaded (default: "
+          "mesh,10k,100k,1M,4M)."},
+         {"backends", "A,B,...",
+          "Backends to time (skinspect-cli backends; default: every one, GPU ones skipped "
+          "without a display)."},
+         {"frames", "F", "Frames per timed run (>= 1)."},
+         {"runs", "R", "Timed runs; the median is reported with the min and max (>= 1)."},
+         {"warmup", "W", "Untimed frames before the runs (>= 0)."},
+         {"threads", "T,...",
+          "Thread counts, one pass each; 0 = every hardware thread (default 1)."},
+         {"bandwidth", "GBPS",
+          "Memory copy bandwidth (GB/s, read + written) for the bound, for every thread "
+          "count, instead of measuring it."},
+         {"positions-only", nullptr, "Skin positions only, no normals."},
+         {"unit-normals", nullptr,
+          "Renormalise the normals (default: unnormalised, as a renderer draws them)."},
+         {"simd", "TARGET",
+          "The SIMD target the CPU kernels run: AVX3, AVX2, SSE4, SSSE3 or SCALAR, as this CPU "
+          "supports (default: SKINSPECT_SIMD, else the best)."},
+         {"influences", "K",
+          "1..8: every vertex gets exactly K non-zero influences (synthetic: its largest ones, "
+          "then the nearest joints with small weights)."},
+         kAllowPartialOption,
+         {"json", nullptr, "Print the machine, the settings and every result as one JSON object."},
+         {"csv", nullptr, "Print the results as CSV (the notes go to stderr)."}},
+        "Progress goes to stderr, one line per case. Exit code 0; 1 when a case failed; 2 for "
+        "bad arguments or files."};
+    return spec;
+}
+
 int runBench(const std::vector<std::string>& args) {
-    const Options o =
-        parseOptions(args,
-                     {"mesh", "anim", "clip", "vertices", "backends", "frames", "runs", "warmup",
-                      "threads", "bandwidth", "simd", "influences"},
-                     {"positions-only", "unit-normals", "json", "csv", "allow-partial"});
-    if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
+    Options o;
+    if (const std::optional<int> handled = parseCommandLine(benchCommand(), args, o))
+        return *handled;
     if (!o.positional.empty())
-        return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
+        return usageError(benchCommand(), "unexpected argument '" + o.positional.front() + "'");
     BenchRequest request;
     if (const std::string error = parseRequest(o, request); !error.empty()) return fail(error);
 

@@ -1,7 +1,8 @@
 // skinspect-cli check FILE… [--anim A [--clip C] [--backend NAME] [--allow-partial]] [--json]:
-// the validation report. Exit code 0 when clean, 1 with warnings only, 2 with any error
-// (and 2 for usage errors). --anim A is read for the first character among FILE like
-// `skin --anim` (its diagnostics count like any file's), and each of its clips (or the one
+// the validation report (its options: checkCommand()). Exit code 0 when clean, 1 with warnings
+// only, 2 with any error (and 2 for usage errors). --anim A is read for the first character among
+// FILE like `skin --anim` (its diagnostics count like any file's), and each of its clips (or the
+// one
 // --clip names) gets the notes of clip_analysis.h: collapse findings under linear blend
 // (or --backend) and curve warnings. The notes never change the exit code.
 
@@ -9,11 +10,12 @@
 #include <filesystem>
 
 #include "app/cli/clip_analysis.h"
+#include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/json.h"
 #include "app/cli/loaded_files.h"
-#include "app/cli/options.h"
 #include "app/cli/scene_loading.h"
+#include "app/cli/shared_options.h"
 
 namespace cli {
 namespace {
@@ -38,49 +40,53 @@ float addCharacterChecks(LoadedFile& f) {
     return residual;
 }
 
-void writeAnalysisJson(JsonWriter& j, const std::vector<ClipAnalysis>& analyses) {
-    j.beginArray("clipNotes");
+Json analysisJson(const std::vector<ClipAnalysis>& analyses) {
+    Json notes = Json::array();
     for (const ClipAnalysis& a : analyses) {
-        j.beginObject().value("clip", a.clip).value("backend", a.backend).value("method", a.method);
-        j.value("scanTimes", a.scanTimes);
-        if (!a.notRun.empty()) j.value("collapseNotRun", a.notRun);
-        j.beginArray("collapse");
-        for (const std::string& text : a.findingTexts) j.value(nullptr, text);
-        j.endArray().beginArray("curveWarnings");
-        for (const std::string& text : a.curveWarnings) j.value(nullptr, text);
-        j.endArray().endObject();
+        Json note;
+        note["clip"] = a.clip;
+        note["backend"] = a.backend;
+        note["method"] = a.method;
+        note["scanTimes"] = a.scanTimes;
+        if (!a.notRun.empty()) note["collapseNotRun"] = a.notRun;
+        note["collapse"] = a.findingTexts;
+        note["curveWarnings"] = a.curveWarnings;
+        notes.push_back(std::move(note));
     }
-    j.endArray();
+    return notes;
+}
+
+Json fileJson(const LoadedFile& f, float residual) {
+    Json file;
+    file["file"] = f.path;
+    file["kind"] = toString(f.kind);
+    file["loaded"] = f.ok();
+    if (residual >= 0.0f) file["bindResidual"] = residual;
+    if (!f.importReport.empty()) file["importReport"] = f.importReport;
+    Json diagnostics = Json::array();
+    for (const core::Diagnostic& d : f.report.items()) {
+        Json diagnostic;
+        diagnostic["severity"] = d.severity == core::Severity::Error ? "error" : "warning";
+        diagnostic["line"] = d.line;
+        diagnostic["message"] = d.message;
+        diagnostic["text"] = d.text();
+        diagnostics.push_back(std::move(diagnostic));
+    }
+    file["diagnostics"] = std::move(diagnostics);
+    return file;
 }
 
 void writeJson(const std::vector<LoadedFile>& files, const std::vector<float>& residuals,
                const std::vector<ClipAnalysis>& analyses, int errors, int warnings, int exitCode) {
-    JsonWriter j;
-    j.beginObject().beginArray("files");
-    for (size_t i = 0; i < files.size(); ++i) {
-        const LoadedFile& f = files[i];
-        j.beginObject()
-            .value("file", f.path)
-            .value("kind", toString(f.kind))
-            .value("loaded", f.ok());
-        if (residuals[i] >= 0.0f) j.value("bindResidual", static_cast<double>(residuals[i]));
-        if (!f.importReport.empty()) j.value("importReport", f.importReport);
-        j.beginArray("diagnostics");
-        for (const core::Diagnostic& d : f.report.items()) {
-            j.beginObject()
-                .value("severity", d.severity == core::Severity::Error ? "error" : "warning")
-                .value("line", d.line)
-                .value("message", d.message)
-                .value("text", d.text())
-                .endObject();
-        }
-        j.endArray().endObject();
-    }
-    j.endArray();
-    writeAnalysisJson(j, analyses);
-    j.value("errors", errors).value("warnings", warnings).value("exitCode", exitCode);
-    j.endObject();
-    std::printf("%s\n", j.text().c_str());
+    Json root;
+    root["files"] = Json::array();
+    for (size_t i = 0; i < files.size(); ++i)
+        root["files"].push_back(fileJson(files[i], residuals[i]));
+    root["clipNotes"] = analysisJson(analyses);
+    root["errors"] = errors;
+    root["warnings"] = warnings;
+    root["exitCode"] = exitCode;
+    printJson(root);
 }
 
 // The file of --anim, read for the first character among `files` (an error entry when
@@ -125,21 +131,40 @@ void printAnalysis(const ClipAnalysis& a) {
     for (const std::string& text : a.curveWarnings) std::printf("    %s\n", text.c_str());
 }
 
-int usage(const std::string& error) {
-    std::fprintf(stderr,
-                 "usage: skinspect-cli check [--json] FILE... [--anim A [--clip C] [--backend "
-                 "NAME] [--allow-partial]]\n%s\n",
-                 error.c_str());
-    return 2;
-}
-
 }  // namespace
 
+const CommandSpec& checkCommand() {
+    static const CommandSpec spec{
+        "check",
+        "the validation report of the files; exit 0 when clean, 1 with warnings, 2 with errors",
+        "skinspect-cli check [--json] FILE...\n"
+        "skinspect-cli check [--json] FILE... --anim A [--clip C] [--backend NAME] "
+        "[--allow-partial]",
+        "FILE",
+        "Files to validate: seed files (.basemesh, .skeleton, .animation) or imported models.",
+        {kJsonOption,
+         {"anim", "A",
+          "Also notes per clip of A, read for the first character among FILE like skin --anim "
+          "(its diagnostics count like any file's): collapse findings under linear blend (or "
+          "--backend) and curve warnings (quaternion sign flips, speed jumps)."},
+         {"clip", "NAME|INDEX", "Only this clip of --anim, by name or index."},
+         {"backend", "NAME",
+          "The backend whose method the collapse check runs (skinspect-cli backends lists "
+          "them; default: linear blend, cpu-lbs-seed where its seed formula is exact, else "
+          "cpu-lbs-palette)."},
+         kAllowPartialOption},
+        "The clip notes never change the exit code: 0 when the files are clean, 1 with "
+        "warnings only, 2 with any error (and for usage errors)."};
+    return spec;
+}
+
 int runCheck(const std::vector<std::string>& args) {
-    const Options o = parseOptions(args, {"anim", "clip", "backend"}, {"json", "allow-partial"});
-    if (!o.error.empty() || o.positional.empty()) return usage(o.error);
+    Options o;
+    if (const std::optional<int> handled = parseCommandLine(checkCommand(), args, o))
+        return *handled;
+    if (o.positional.empty()) return usageError(checkCommand(), "no FILE given");
     if (!o.value("anim") && (o.value("clip") || o.value("backend") || o.has("allow-partial")))
-        return usage("--clip, --backend and --allow-partial need --anim");
+        return usageError(checkCommand(), "--clip, --backend and --allow-partial need --anim");
     std::vector<LoadedFile> files = loadFiles(o.positional);
     if (o.value("anim")) loadAnim(o, files);
     int errors = 0, warnings = 0;

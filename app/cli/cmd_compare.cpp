@@ -15,23 +15,17 @@
 #include <cstdio>
 
 #include "app/cli/backend_set.h"
+#include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/json.h"
-#include "app/cli/options.h"
 #include "app/cli/scene_loading.h"
+#include "app/cli/shared_options.h"
 #include "core/analysis/clip_scan.h"
 #include "core/analysis/collapse_check.h"
 #include "core/analysis/deformation_difference.h"
 
 namespace cli {
 namespace {
-
-constexpr const char* kUsage =
-    "usage: skinspect-cli compare --mesh M [--anim A] [--clip NAME|INDEX] --a BACKEND --b "
-    "BACKEND\n"
-    "       [--interp local|world] [--a-space local|world] [--b-space local|world] [--nearest]\n"
-    "       [--once]\n"
-    "       [--time T | --scan] [--threshold MM] [--allow-partial] [--json]\n";
 
 void printError(std::string message) {
     while (!message.empty() && message.back() == '\n') message.pop_back();  // Report::text()'s
@@ -74,12 +68,8 @@ bool readSpace(const Options& o, const char* name, Side& side, std::string& erro
     return true;
 }
 
-// Everything that comes from the flags alone.
+// Everything that comes from the flags alone (--mesh, --a and --b are given).
 bool readFlags(const Options& o, Setup& s, std::string& error) {
-    if (!o.value("mesh") || !o.value("a") || !o.value("b")) {
-        error = std::string("--mesh, --a and --b are required\n") + kUsage;
-        return false;
-    }
     if (o.has("scan") && o.value("time")) {
         error = "--time and --scan exclude each other";
         return false;
@@ -135,35 +125,37 @@ void printStats(const Setup& s, double time, const core::DifferenceStats& d) {
         d.vertexCount, s.thresholdMm);
 }
 
-void jsonStats(JsonWriter& j, const Setup& s, double time, const core::DifferenceStats& d) {
-    j.value("time", time)
-        .value("maxMm", toMm(d.maxDistance))
-        .value("rmsMm", toMm(d.rmsDistance))
-        .value("percentOfSize", percentOfSize(s.loaded->character, d.maxDistance))
-        .value("worstVertex", d.worstVertex)
-        .value("aboveThreshold", d.aboveThreshold);
+void addStats(Json& j, const Setup& s, double time, const core::DifferenceStats& d) {
+    j["time"] = time;
+    j["maxMm"] = toMm(d.maxDistance);
+    j["rmsMm"] = toMm(d.rmsDistance);
+    j["percentOfSize"] = percentOfSize(s.loaded->character, d.maxDistance);
+    j["worstVertex"] = d.worstVertex;
+    j["aboveThreshold"] = d.aboveThreshold;
 }
 
-void jsonSide(JsonWriter& j, const char* key, const Side& side) {
-    j.beginObject(key)
-        .value("backend", side.info->name)
-        .value("method", side.info->module->id)
-        .value("device", core::toString(side.info->device))
-        .value("space", side.space)
-        .endObject();
+Json sideJson(const Side& side) {
+    Json j;
+    j["backend"] = side.info->name;
+    j["method"] = side.info->module->id;
+    j["device"] = core::toString(side.info->device);
+    j["space"] = side.space;
+    return j;
 }
 
-void jsonHeader(JsonWriter& j, const Setup& s) {
+Json headerJson(const Setup& s) {
     const core::Character& c = s.loaded->character;
-    j.value("character", c.name)
-        .value("vertices", c.mesh.vertexCount())
-        .value("modelSize", static_cast<double>(c.mesh.size()))
-        .value("clip", s.clip ? s.clip->name() : std::string())
-        .value("interpolation", s.interpolation)
-        .value("looping", s.a.scan.options.looping)
-        .value("thresholdMm", s.thresholdMm);
-    jsonSide(j, "a", s.a);
-    jsonSide(j, "b", s.b);
+    Json j;
+    j["character"] = c.name;
+    j["vertices"] = c.mesh.vertexCount();
+    j["modelSize"] = c.mesh.size();
+    j["clip"] = s.clip ? s.clip->name() : std::string();
+    j["interpolation"] = s.interpolation;
+    j["looping"] = s.a.scan.options.looping;
+    j["thresholdMm"] = s.thresholdMm;
+    j["a"] = sideJson(s.a);
+    j["b"] = sideJson(s.b);
+    return j;
 }
 
 int runAt(Setup& s, bool json) {
@@ -179,12 +171,9 @@ int runAt(Setup& s, bool json) {
         printStats(s, s.clip ? s.time : 0.0, stats);
         return 0;
     }
-    JsonWriter j;
-    j.beginObject();
-    jsonHeader(j, s);
-    jsonStats(j, s, s.clip ? s.time : 0.0, stats);
-    j.endObject();
-    std::printf("%s\n", j.text().c_str());
+    Json j = headerJson(s);
+    addStats(j, s, s.clip ? s.time : 0.0, stats);
+    printJson(j);
     return 0;
 }
 
@@ -235,48 +224,43 @@ const char* kindText(core::CollapseKind kind) {
     return kind == core::CollapseKind::Twist ? "twist" : "volume";
 }
 
-void jsonFindings(JsonWriter& j, const char* key, const core::Character& c,
-                  const std::vector<core::CollapseFinding>& findings) {
-    j.beginArray(key);
+Json findingsJson(const core::Character& c, const std::vector<core::CollapseFinding>& findings) {
+    Json list = Json::array();
     for (const core::CollapseFinding& f : findings) {
-        j.beginObject()
-            .value("joint", c.skeleton.name(f.joint))
-            .value("jointIndex", f.joint)
-            .value("kind", kindText(f.kind))
-            .value("time", f.time)
-            .value("twistDegrees", f.twistDegrees)
-            .value("volumeLoss", f.volumeLoss)
-            .value("otherJoint", f.otherJoint >= 0 ? c.skeleton.name(f.otherJoint) : std::string())
-            .value("text", core::formatFinding(c, f))
-            .endObject();
+        Json j;
+        j["joint"] = c.skeleton.name(f.joint);
+        j["jointIndex"] = f.joint;
+        j["kind"] = kindText(f.kind);
+        j["time"] = f.time;
+        j["twistDegrees"] = f.twistDegrees;
+        j["volumeLoss"] = f.volumeLoss;
+        j["otherJoint"] = f.otherJoint >= 0 ? c.skeleton.name(f.otherJoint) : std::string();
+        j["text"] = core::formatFinding(c, f);
+        list.push_back(std::move(j));
     }
-    j.endArray();
+    return list;
 }
 
 void writeScanJson(const Setup& s, const core::ScanResult& r) {
-    JsonWriter j;
-    j.beginObject();
-    jsonHeader(j, s);
-    j.beginArray("times");
+    Json j = headerJson(s);
+    j["times"] = Json::array();
     for (const core::ScanPoint& p : r.points) {
-        j.beginObject();
-        jsonStats(j, s, p.time, p.stats);
-        j.endObject();
+        Json point;
+        addStats(point, s, p.time, p.stats);
+        j["times"].push_back(std::move(point));
     }
-    j.endArray();
     const Summary sum = summarize(r);
-    j.beginObject("summary")
-        .value("maxMm", toMm(sum.worst.stats.maxDistance))
-        .value("time", sum.worst.time)
-        .value("worstVertex", sum.worst.stats.worstVertex)
-        .value("percentOfSize", percentOfSize(s.loaded->character, sum.worst.stats.maxDistance))
-        .value("rmsMm", toMm(sum.rmsDistance))
-        .value("times", static_cast<int>(r.points.size()))
-        .endObject();
-    jsonFindings(j, "collapseA", s.loaded->character, r.collapseA);
-    jsonFindings(j, "collapseB", s.loaded->character, r.collapseB);
-    j.endObject();
-    std::printf("%s\n", j.text().c_str());
+    Json summary;
+    summary["maxMm"] = toMm(sum.worst.stats.maxDistance);
+    summary["time"] = sum.worst.time;
+    summary["worstVertex"] = sum.worst.stats.worstVertex;
+    summary["percentOfSize"] = percentOfSize(s.loaded->character, sum.worst.stats.maxDistance);
+    summary["rmsMm"] = toMm(sum.rmsDistance);
+    summary["times"] = r.points.size();
+    j["summary"] = std::move(summary);
+    j["collapseA"] = findingsJson(s.loaded->character, r.collapseA);
+    j["collapseB"] = findingsJson(s.loaded->character, r.collapseB);
+    printJson(j);
 }
 
 int runScan(Setup& s, bool json) {
@@ -303,14 +287,51 @@ int runScan(Setup& s, bool json) {
 
 }  // namespace
 
+const CommandSpec& compareCommand() {
+    static const CommandSpec spec{
+        "compare",
+        "how far two backends' deformations of a character are apart (mm): max, RMS, % of the "
+        "model size, worst vertex; with --scan at every key and mid-key of the clip",
+        "skinspect-cli compare --mesh M [--anim A] [--clip NAME|INDEX] --a BACKEND --b BACKEND\n"
+        "                      [--interp local|world] [--a-space local|world] "
+        "[--b-space local|world]\n"
+        "                      [--nearest] [--once] [--time T | --scan] [--threshold MM]\n"
+        "                      [--allow-partial] [--json]",
+        "",
+        "",
+        {kMeshOption,
+         {"a", "BACKEND", "Side A: a backend of skinspect-cli backends (CPU or GPU)."},
+         {"b", "BACKEND", "Side B, likewise."},
+         kAnimOption,
+         kClipOption,
+         {"time", "T", "Seconds from the clip's start (default 0; the bind pose without a clip)."},
+         {"scan", nullptr,
+          "Compare at every scan time of the clip (each key and mid-key) and list each side's "
+          "collapse findings; excludes --time."},
+         {"interp", "local|world",
+          "Between keys, both sides: each joint's local channels (default) or the keys' world "
+          "poses blended."},
+         {"a-space", "local|world", "Side A's interpolation space (default: --interp's)."},
+         {"b-space", "local|world", "Side B's interpolation space (default: --interp's)."},
+         kNearestOption,
+         kOnceOption,
+         {"threshold", "MM",
+          "Count the vertices further apart than this many millimetres (default 1)."},
+         kAllowPartialOption,
+         kJsonOption},
+        "Exit code 0; 2 for usage errors, files that do not load, unknown backends and "
+        "backends that refuse the character or clip; 1 when a backend fails while comparing."};
+    return spec;
+}
+
 int runCompare(const std::vector<std::string>& args) {
-    const Options o = parseOptions(
-        args,
-        {"mesh", "anim", "clip", "a", "b", "a-space", "b-space", "interp", "time", "threshold"},
-        {"scan", "json", "once", "nearest", "allow-partial"});
-    if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
+    Options o;
+    if (const std::optional<int> handled = parseCommandLine(compareCommand(), args, o))
+        return *handled;
     if (!o.positional.empty())
-        return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
+        return usageError(compareCommand(), "unexpected argument '" + o.positional.front() + "'");
+    if (!o.value("mesh") || !o.value("a") || !o.value("b"))
+        return usageError(compareCommand(), "--mesh, --a and --b are required");
     Setup s;
     std::string error;
     if (!readFlags(o, s, error)) return fail(error);

@@ -19,9 +19,9 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/loaded_files.h"
-#include "app/cli/options.h"
 #include "core/io/animation_io.h"
 #include "core/io/basemesh_io.h"
 #include "core/io/character_io.h"
@@ -141,10 +141,6 @@ int exportGltf(const std::vector<std::string>& inputs, const std::string& out) {
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: skinspect-cli convert [--rate R] IN OUT\n"
-    "       skinspect-cli convert IN [ANIM.animation...] OUT.gltf|OUT.glb\n";
-
 // --rate: a finite number > 0, or 0 when not given. False with `error` set.
 bool readRate(const Options& o, float& rate, std::string& error) {
     const std::optional<double> value = o.number("rate", error);
@@ -198,9 +194,43 @@ int fail(const std::string& message) {
 
 }  // namespace
 
+const CommandSpec& convertCommand() {
+    static const CommandSpec spec {
+        "convert",
+            "rewrite a seed file normalised, or export a character with its clips to the seed "
+            "formats"
+#if SKIN_HAVE_IMPORT
+            " or to glTF 2.0"
+#endif
+            ,
+            "skinspect-cli convert [--rate R] IN OUT"
+#if SKIN_HAVE_IMPORT
+            "\nskinspect-cli convert IN [ANIM.animation...] OUT.gltf|OUT.glb"
+#endif
+            ,
+            "FILE",
+            "IN, then OUT. IN and OUT of one seed format (.basemesh, .skeleton, .animation): IN "
+            "read with full validation and written normalised (weights renormalised, quaternions "
+            "unit, shortest float form). An imported IN with OUT.basemesh: the mesh, its .skeleton "
+            "and one .animation per clip beside OUT."
+#if SKIN_HAVE_IMPORT
+            " OUT.gltf or OUT.glb: the character (a .basemesh or an imported model) with its own "
+            "clips and the ANIM files as glTF 2.0."
+#endif
+            ,
+            {{"rate", "R",
+              "Clips written as .animation hold their world poses every 1/R s (R key frames per "
+              "second, > 0). Default: a seed clip as it is, another at its own key rate."}},
+            "OUT is never one of the inputs (nor the .skeleton beside a .basemesh input)."
+    };
+    return spec;
+}
+
 int runConvert(const std::vector<std::string>& args) {
-    const Options o = parseOptions(args, {"rate"}, {});
-    if (!o.error.empty() || o.positional.size() < 2) return fail(o.error + "\n" + kUsage);
+    Options o;
+    if (const std::optional<int> handled = parseCommandLine(convertCommand(), args, o))
+        return *handled;
+    if (o.positional.size() < 2) return usageError(convertCommand(), "expected IN and OUT");
     if (const std::string clash = outputClash(o); !clash.empty()) return fail(clash);
     float rate = 0.0f;
     std::string error;
@@ -218,7 +248,7 @@ int runConvert(const std::vector<std::string>& args) {
         return exportGltf({o.positional.begin(), o.positional.end() - 1}, out);
     }
 #endif
-    if (o.positional.size() != 2) return fail(std::string("expected IN and OUT\n") + kUsage);
+    if (o.positional.size() != 2) return usageError(convertCommand(), "expected IN and OUT");
     if (rate > 0.0f && !writesClips)
         return fail("--rate: only clips written as .animation are resampled; " + out +
                     " holds none");

@@ -5,10 +5,11 @@
 #include <cstdio>
 #include <functional>
 
+#include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/info_joint.h"
 #include "app/cli/loaded_files.h"
-#include "app/cli/options.h"
+#include "app/cli/shared_options.h"
 #include "core/mesh_stats.h"
 
 namespace cli {
@@ -89,18 +90,42 @@ void printSkeleton(const LoadedFile& f) {
 
 }  // namespace
 
+const CommandSpec& infoCommand() {
+    static const CommandSpec spec{
+        "info",
+        "counts, joint tree, frames and duration, weights and bind residual of each file; "
+        "with --joint, one joint's matrix chain and twist instead",
+        "skinspect-cli info FILE...\n"
+        "skinspect-cli info FILE... --joint NAME|INDEX [--anim A] [--clip C] [--time T] "
+        "[--dqs]\n"
+        "                   [--once] [--nearest] [--interp local|world] [--allow-partial]",
+        "FILE",
+        "Seed files (.basemesh, .skeleton, .animation) or imported models.",
+        {{"joint", "NAME|INDEX",
+          "Instead of the summaries: this joint's matrix chain at --time (local TRS, parent "
+          "world, world, inverse bind, skinning matrix, determinant) and its twist about the "
+          "bone axis. The character is the first among FILE."},
+         {"dqs", nullptr, "With --joint: also the skinning transform's unit dual quaternion."},
+         kAnimOption,
+         {"clip", "NAME|INDEX",
+          "Which clip, of --anim or of FILE, by name or index (default: the first)."},
+         kTimeOption,
+         kOnceOption,
+         kNearestOption,
+         kInterpOption,
+         kAllowPartialOption},
+        "The options other than --joint go with --joint only."};
+    return spec;
+}
+
 int runInfo(const std::vector<std::string>& args) {
-    const Options o = parseOptions(args, kJointValuedOptions, kJointSwitches);
+    Options o;
+    if (const std::optional<int> handled = parseCommandLine(infoCommand(), args, o))
+        return *handled;
+    if (o.positional.empty()) return usageError(infoCommand(), "no FILE given");
     const bool poseOptions = !o.values.empty() || !o.flags.empty();
-    if (!o.error.empty() || o.positional.empty() || (poseOptions && !o.value("joint"))) {
-        std::fprintf(
-            stderr,
-            "usage: skinspect-cli info FILE... [--joint NAME|INDEX [--anim A] [--clip C] "
-            "[--time T] [--dqs]\n"
-            "       [--once] [--nearest] [--interp local|world] [--allow-partial]]\n%s\n",
-            o.error.empty() && poseOptions ? "the pose options need --joint" : o.error.c_str());
-        return 2;
-    }
+    if (poseOptions && !o.value("joint"))
+        return usageError(infoCommand(), "the pose options need --joint");
     if (o.value("joint")) return runInfoJoint(o);
     int exitCode = 0;
     for (const LoadedFile& f : loadFiles(o.positional)) {

@@ -18,25 +18,16 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/gl_session.h"
-#include "app/cli/options.h"
 #include "app/cli/scene_loading.h"
+#include "app/cli/shared_options.h"
 #include "render/gpu_backends.h"
 #include "render/offscreen.h"
 
 namespace cli {
 namespace {
-
-constexpr const char* kUsage =
-    "usage: skinspect-cli render --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend "
-    "NAME]\n"
-    "       [--mode shaded|wireframe|weights:JOINT|dominant|influences|weight-error]\n"
-    "       [--skeleton] [--select JOINT] [--size WxH] [--texture PNG] [--yaw DEG] [--pitch DEG]\n"
-    "       [--samples N] [--repeat N] [--timings] [--unlit] [--once] [--nearest] [--frame "
-    "clip|pose]\n"
-    "       [--interp local|world] [--blend CLIP2 [--blend-weight W]] [--allow-partial] --out "
-    "frame.png\n";
 
 // --samples: MSAA samples (0 or 1: none); GL implementations offer 4 to 32.
 constexpr int kMaxSamples = 32;
@@ -174,17 +165,66 @@ void printTimings(const render::FrameStats& s, const render::OffscreenContext& c
 
 }  // namespace
 
+const CommandSpec& renderCommand() {
+    static const CommandSpec spec{
+        "render",
+        "an offscreen OpenGL image of the character at a clip time",
+        "skinspect-cli render --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend NAME]\n"
+        "                     [--mode MODE] [--skeleton] [--select JOINT] [--size WxH]\n"
+        "                     [--texture PNG] [--yaw DEG] [--pitch DEG] [--samples N] [--repeat "
+        "N]\n"
+        "                     [--timings] [--unlit] [--frame clip|pose] [--once] [--nearest]\n"
+        "                     [--interp local|world] [--blend CLIP2 [--blend-weight W]]\n"
+        "                     [--allow-partial] --out FRAME.png",
+        "",
+        "",
+        {kMeshOption,
+         {"out", "FRAME.png", "The image to write (never one of the inputs)."},
+         kAnimOption,
+         kClipOption,
+         kTimeOption,
+         {"backend", "NAME",
+          "The skinning backend (skinspect-cli backends lists them; default gpu-lbs-seed)."},
+         {"mode", "MODE",
+          "shaded (default), wireframe, weights:JOINT (one joint's weights; JOINT a name or "
+          "index), dominant, influences or weight-error."},
+         {"skeleton", nullptr, "Draw the skeleton over the mesh."},
+         {"select", "JOINT", "Highlight this joint (name or index) on the skeleton."},
+         {"size", "WxH", "The image size in pixels, each side 1..8192 (default 960x720)."},
+         {"texture", "PNG",
+          "The texture (default: an imported file's own, else data_skinning's texture/, else a "
+          "texture.png beside the mesh, else a generated checker)."},
+         {"yaw", "DEG", "The camera's turn about the vertical axis, in degrees (default 30)."},
+         {"pitch", "DEG", "The camera's tilt, in degrees (default 15)."},
+         {"samples", "N", "MSAA samples, 0..32 (0 or 1: none; default 4)."},
+         {"repeat", "N",
+          "Render N frames (1..100000; default 1): --timings averages them, the image is the "
+          "last."},
+         {"timings", nullptr, "Print the frame's skin, upload, draw and GPU times."},
+         {"unlit", nullptr, "The overlay modes unlit: the exact colours of their ramps."},
+         {"frame", "clip|pose",
+          "Frame the camera on the mesh over the whole clip (default: the same view at every "
+          "--time) or on the rendered pose only."},
+         kOnceOption,
+         kNearestOption,
+         kInterpOption,
+         kBlendOption,
+         kBlendWeightOption,
+         kAllowPartialOption},
+        "Needs a display for its OpenGL context; on a headless machine run it under xvfb-run "
+        "-a. The seed-formula backends (the default gpu-lbs-seed) refuse clips that scale "
+        "joints."};
+    return spec;
+}
+
 int runRender(const std::vector<std::string>& args) {
-    const Options o = parseOptions(
-        args,
-        {"mesh", "anim", "clip", "time", "backend", "mode", "select", "size", "out", "texture",
-         "yaw", "pitch", "samples", "repeat", "frame", "interp", "blend", "blend-weight"},
-        {"skeleton", "timings", "unlit", "once", "nearest", "allow-partial"});
-    if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
+    Options o;
+    if (const std::optional<int> handled = parseCommandLine(renderCommand(), args, o))
+        return *handled;
     if (!o.value("mesh") || !o.value("out"))
-        return fail(std::string("--mesh and --out are required\n") + kUsage);
+        return usageError(renderCommand(), "--mesh and --out are required");
     if (!o.positional.empty())
-        return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
+        return usageError(renderCommand(), "unexpected argument '" + o.positional.front() + "'");
     std::vector<std::filesystem::path> inputs{*o.value("mesh")};
     for (const char* name : {"anim", "texture", "blend"})
         if (const auto file = o.value(name)) inputs.push_back(*file);
@@ -208,6 +248,7 @@ int runRender(const std::vector<std::string>& args) {
     if (!choosePose(o, *loaded, pose, what, error, frame == "clip" ? &clipBounds : nullptr,
                     backend->module))
         return fail(error);
+    warnIfTimeUnused(o, what, "render", "rendering");
     if (clipBounds) {
         render::OrbitCamera camera;
         camera.yawDeg = options.yawDeg;

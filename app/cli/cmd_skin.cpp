@@ -8,10 +8,12 @@
 
 #include <cstdio>
 
+#include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/loaded_files.h"
-#include "app/cli/options.h"
 #include "app/cli/scene_loading.h"
+#include "app/cli/shared_options.h"
+#include "app/cli/text_layout.h"
 #include "core/io/obj_writer.h"
 #include "core/skinning_backend.h"
 #if SKIN_HAVE_RENDER
@@ -22,12 +24,6 @@
 
 namespace cli {
 namespace {
-
-constexpr const char* kUsage =
-    "usage: skinspect-cli skin --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend "
-    "NAME]\n"
-    "       [--once] [--nearest] [--interp local|world] [--blend CLIP2 [--blend-weight W]]\n"
-    "       [--allow-partial] --out OUT.obj\n";
 
 int fail(const std::string& message) {
     std::fprintf(stderr, "skinspect-cli skin: %s\n", message.c_str());
@@ -49,15 +45,42 @@ const core::BackendRegistry& backendRegistry() {
 #endif
 }
 
+const CommandSpec& skinCommand() {
+    static const CommandSpec spec{
+        "skin",
+        "the mesh deformed at a clip time, written as OBJ with normals",
+        "skinspect-cli skin --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend NAME]\n"
+        "                   [--once] [--nearest] [--interp local|world]\n"
+        "                   [--blend CLIP2 [--blend-weight W]] [--allow-partial] --out OUT.obj",
+        "",
+        "",
+        {kMeshOption,
+         {"out", "OUT.obj", "The OBJ file to write (never one of the inputs)."},
+         kAnimOption,
+         kClipOption,
+         kTimeOption,
+         {"backend", "NAME",
+          "The skinning backend (skinspect-cli backends lists them; default cpu-lbs-seed). A "
+          "GPU one skins in an offscreen OpenGL context."},
+         kOnceOption,
+         kNearestOption,
+         kInterpOption,
+         kBlendOption,
+         kBlendWeightOption,
+         kAllowPartialOption},
+        "Without a clip (no --anim, and none in the mesh file) the bind pose is written. The "
+        "seed-formula backends (cpu-rigid, cpu-lbs-seed) refuse clips that scale joints."};
+    return spec;
+}
+
 int runSkin(const std::vector<std::string>& args) {
-    const Options o = parseOptions(
-        args, {"mesh", "anim", "clip", "time", "backend", "out", "interp", "blend", "blend-weight"},
-        {"once", "nearest", "allow-partial"});
-    if (!o.error.empty()) return fail(o.error + "\n" + kUsage);
+    Options o;
+    if (const std::optional<int> handled = parseCommandLine(skinCommand(), args, o))
+        return *handled;
     if (!o.value("mesh") || !o.value("out"))
-        return fail(std::string("--mesh and --out are required\n") + kUsage);
+        return usageError(skinCommand(), "--mesh and --out are required");
     if (!o.positional.empty())
-        return fail("unexpected argument '" + o.positional.front() + "'\n" + kUsage);
+        return usageError(skinCommand(), "unexpected argument '" + o.positional.front() + "'");
     std::vector<std::filesystem::path> inputs{*o.value("mesh")};
     for (const char* name : {"anim", "blend"})  // --blend may name a clip rather than a file
         if (const auto file = o.value(name)) inputs.push_back(*file);
@@ -80,6 +103,7 @@ int runSkin(const std::vector<std::string>& args) {
     core::Pose pose;
     std::string what;
     if (!choosePose(o, *loaded, pose, what, error, nullptr, info->module)) return fail(error);
+    warnIfTimeUnused(o, what, "skin", "writing");
 
 #if SKIN_HAVE_RENDER
     // GPU backends skin in the current OpenGL context: make one first (it must outlive the
@@ -111,11 +135,30 @@ int runSkin(const std::vector<std::string>& args) {
     return 0;
 }
 
-int runBackends(const std::vector<std::string>&) {
-    const core::BackendRegistry& registry = backendRegistry();
-    for (const core::BackendInfo& info : registry.list())
-        std::printf("%-16s %-4s %-16s %s\n", info.name.c_str(), core::toString(info.device),
-                    core::toString(info.method()), info.description.c_str());
+const CommandSpec& backendsCommand() {
+    static const CommandSpec spec{
+        "backends",
+        "the skinning backends: name, device, method and what each does",
+        "skinspect-cli backends",
+        "",
+        "",
+        {},
+        "The names are what skin --backend, compare --a / --b, check --backend, bench "
+        "--backends and render --backend take."};
+    return spec;
+}
+
+int runBackends(const std::vector<std::string>& args) {
+    Options o;
+    if (const std::optional<int> handled = parseCommandLine(backendsCommand(), args, o))
+        return *handled;
+    if (!o.positional.empty())
+        return usageError(backendsCommand(), "unexpected argument '" + o.positional.front() + "'");
+    TextTable table({{}, {}, {}, {}});
+    for (const core::BackendInfo& info : backendRegistry().list())
+        table.addRow({info.name, core::toString(info.device), core::toString(info.method()),
+                      info.description});
+    std::fputs(table.text().c_str(), stdout);
     return 0;
 }
 

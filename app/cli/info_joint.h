@@ -8,10 +8,6 @@
 
 namespace cli {
 
-// The options info takes with --joint (valued, then switches).
-inline const std::set<std::string> kJointValuedOptions{"joint", "anim", "clip", "time", "interp"};
-inline const std::set<std::string> kJointSwitches{"dqs", "once", "nearest", "allow-partial"};
-
 // The character is the first one among `o.positional`; the clip is --anim's (read like
 // `skin --anim`), else one of the clips of the files (--clip picks, default the first;
 // clips of another skeleton are left out), else the bind pose. Exit code: 0; 2 for files

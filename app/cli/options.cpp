@@ -65,34 +65,4 @@ std::optional<int> Options::integer(const std::string& name, int lo, int hi,
     return result;
 }
 
-Options parseOptions(const std::vector<std::string>& args, const std::set<std::string>& valued,
-                     const std::set<std::string>& switches) {
-    Options o;
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        if (a.size() < 3 || a.rfind("--", 0) != 0) {
-            o.positional.push_back(a);
-            continue;
-        }
-        const std::string name = a.substr(2);
-        if (switches.count(name)) {
-            o.flags.insert(name);
-        } else if (valued.count(name)) {
-            if (i + 1 >= args.size()) {
-                o.error = "option " + a + " needs a value";
-                return o;
-            }
-            if (o.values.count(name)) {  // the last one silently winning would hide a mistake
-                o.error = "option " + a + " given twice";
-                return o;
-            }
-            o.values[name] = args[++i];
-        } else {
-            o.error = "unknown option " + a;
-            return o;
-        }
-    }
-    return o;
-}
-
 }  // namespace cli

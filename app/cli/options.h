@@ -1,6 +1,8 @@
 #pragma once
-// Minimal command-line parsing for skinspect-cli: `--name value` options, `--flag`
-// switches and positional arguments, with errors reported instead of thrown.
+// What skinspect-cli's commands take on their command line (OptionSpec, CommandSpec: CLI11
+// parses against them and prints them as the command's --help, command_line.h) and what
+// a parse gives the command (Options: the values as given, read through range-checked
+// accessors).
 
 #include <filesystem>
 #include <map>
@@ -11,17 +13,37 @@
 
 namespace cli {
 
+// One option of a command: `--name VALUE` when valueName is set, else a switch `--name`.
+struct OptionSpec {
+    const char* name;       // without the dashes: "time"
+    const char* valueName;  // how --help shows the value ("T", "local|world"); null: a switch
+    const char* help;       // one or more sentences; --help wraps them
+};
+
+// A command's command line, once: what it is parsed against and what its --help prints.
+struct CommandSpec {
+    std::string name;        // "info"
+    std::string summary;     // one line, also in the top-level help
+    std::string usage;       // the usage lines, each "skinspect-cli NAME ...": how options combine
+    std::string positional;  // what --help calls the positional arguments ("FILE"); empty: none
+    std::string positionalHelp;
+    std::vector<OptionSpec> options;
+    std::string notes;  // printed after the options (details, exit codes); may be empty
+};
+
 // The error when the command writes `outputs` and one of them is one of `inputs` (the same
 // file, also through a link); for a .basemesh input the .skeleton beside it counts too.
 // Empty when none is.
 std::string overwritesAnInput(const std::vector<std::filesystem::path>& outputs,
                               const std::vector<std::filesystem::path>& inputs);
 
+// A parsed command line. The values stay text as given: what a number must be (its range,
+// whole or not) depends on the command, and the accessors below check it with messages
+// that name the option and the value.
 struct Options {
     std::vector<std::string> positional;
     std::map<std::string, std::string> values;  // --name value
     std::set<std::string> flags;                // --flag
-    std::string error;                          // non-empty when parsing failed
 
     bool has(const std::string& flag) const { return flags.count(flag) != 0; }
     std::optional<std::string> value(const std::string& name) const;
@@ -35,10 +57,5 @@ struct Options {
     // The value of --name as a whole number in lo..hi ("2.5", "1e30" and "x" are errors).
     std::optional<int> integer(const std::string& name, int lo, int hi, std::string& error) const;
 };
-
-// Parses args; `valued` lists the options that take a value, `switches` the flags.
-// Unknown options, missing values and a valued option given twice set Options::error.
-Options parseOptions(const std::vector<std::string>& args, const std::set<std::string>& valued,
-                     const std::set<std::string>& switches);
 
 }  // namespace cli

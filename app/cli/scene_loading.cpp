@@ -1,6 +1,7 @@
 #include "app/cli/scene_loading.h"
 
 #include <charconv>
+#include <cstdio>
 #include <filesystem>
 #include <initializer_list>
 
@@ -245,7 +246,7 @@ bool choosePose(const Options& o, LoadedCharacter& loaded, core::Pose& pose, std
                 std::string& error, std::optional<core::Bounds>* clipBounds,
                 const core::MethodModule* method) {
     pose = loaded.character.bindPose;
-    what = "bind pose";
+    what = kBindPoseText;
     const double time = o.number("time", error).value_or(0.0);
     core::SampleOptions options;
     if (!error.empty() || !readSampleOptions(o, options, error)) return false;
@@ -274,6 +275,15 @@ bool choosePose(const Options& o, LoadedCharacter& loaded, core::Pose& pose, std
             *clipBounds = united(**clipBounds, core::clipBounds(loaded.character, *blend.clip));
     }
     return true;
+}
+
+void warnIfTimeUnused(const Options& o, const std::string& what, const char* command,
+                      const char* verbing) {
+    if (!o.value("time") || what != kBindPoseText) return;
+    const std::string why = o.value("anim") ? *o.value("anim") + " holds no clip"
+                                            : "no --anim, and the mesh file has no clip of its own";
+    std::fprintf(stderr, "skinspect-cli %s: warning: --time %s is unused: %s; %s the bind pose\n",
+                 command, o.value("time")->c_str(), why.c_str(), verbing);
 }
 
 bool chooseClip(const Options& o, LoadedCharacter& loaded, std::vector<core::Animation>& storage,

@@ -59,6 +59,15 @@ bool choosePose(const Options& options, LoadedCharacter& loaded, core::Pose& pos
                 std::optional<core::Bounds>* clipBounds = nullptr,
                 const core::MethodModule* method = nullptr);
 
+// What choosePose() says in `what` when it gives the bind pose.
+inline constexpr const char* kBindPoseText = "bind pose";
+
+// A warning on stderr when --time was given but choosePose() gave the bind pose (`what`):
+// there was no clip for the time to sample. "skinspect-cli COMMAND: warning: --time T is
+// unused: ...; VERBING the bind pose" ("writing", "rendering"). Nothing else changes.
+void warnIfTimeUnused(const Options& options, const std::string& what, const char* command,
+                      const char* verbing);
+
 // The whole clip --anim / --clip select, as choosePose() picks it, for commands that cycle
 // through a clip (bench): `clip` is null when there is none (bind pose). Clips read from
 // --anim are kept in `storage`, which must outlive `clip`. False with `error` set.
