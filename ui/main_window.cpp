@@ -397,8 +397,10 @@ void MainWindow::updateActions() {
 }
 
 void MainWindow::placeBenchmarkWindow() {
+    // Once per layout (a restored layout has its own place): centred over this window.
+    if (m_benchmarkPlaced) return;
+    m_benchmarkPlaced = true;
     const QSize wanted(960, 620);
-    if (m_benchmarkDock->width() >= 700 && m_benchmarkDock->height() >= 450) return;
     const QRect frame = geometry();
     QRect placed(QPoint(0, 0), wanted.boundedTo(frame.size() + QSize(200, 200)));
     placed.moveCenter(frame.center());
@@ -411,6 +413,7 @@ void MainWindow::resetLayout() {
     // height).
     const bool animated = isAnimated();
     setAnimated(false);
+    m_benchmarkPlaced = false;
     // Every dock out first: an emptied area forgets its size, so the areas come back at
     // their docks' preferred sizes as in a fresh window (resizeDocks() alone did not take
     // on an area that had held a closed dock).
@@ -426,7 +429,9 @@ void MainWindow::restoreSettings() {
     settings.beginGroup(QStringLiteral("mainWindow"));
     if (!restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray()))
         resize(1280, 800);
-    if (!restoreState(settings.value(QStringLiteral("state")).toByteArray(), kStateVersion))
+    if (restoreState(settings.value(QStringLiteral("state")).toByteArray(), kStateVersion))
+        m_benchmarkPlaced = true;  // where the user left it
+    else
         scheduleDefaultSizes();
     settings.endGroup();
     m_session->setSkeletonVisible(prefs::read(prefs::kShowSkeleton));

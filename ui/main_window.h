@@ -165,7 +165,9 @@ private:
     QPlainTextEdit* m_reportText = nullptr;
     QPointer<QMessageBox> m_errorDialog;
     QString m_dataDirectory;
-    QStringList m_pendingRecent;  // added to Open Recent when the load succeeds
+    QStringList m_pendingRecent;
+    bool m_benchmarkPlaced = false;  // the benchmark window has its place in this layout  // added
+                                     // to Open Recent when the load succeeds
 };
 
 }  // namespace ui

@@ -25,7 +25,7 @@ namespace ui {
 namespace {
 
 using Mode = Session::DisplayMode;
-constexpr int kLegendMaxHeight = 170;  // px: about eight joints, then the legend scrolls
+constexpr int kLegendMaxHeight = 110;  // px: about six joints, then the legend scrolls
 
 QLabel* monoLabel(const QString& name) {
     auto* label = new QLabel(QStringLiteral("–"));

@@ -61,7 +61,7 @@ BenchmarkChart::BenchmarkChart(QWidget* parent)
     chart->addSeries(m_series);
     m_sizes->setTitleText(tr("vertices"));
     m_rates->setTitleText(tr("M vertices/s"));
-    m_rates->setLabelFormat(QStringLiteral("%.0f"));
+    m_rates->setLabelFormat(QStringLiteral("%g"));  // 0 0.25 .. 1 while empty, not 0 0 1 1 1
     m_rates->setRange(0, 1);
     for (QAbstractAxis* axis :
          {static_cast<QAbstractAxis*>(m_sizes), static_cast<QAbstractAxis*>(m_rates)}) {

@@ -33,17 +33,17 @@ LegendContent heatmap(const core::Character& c, int joint) {
     LegendContent out;
     out.ramp = [](float t) { return toQColor(render::weightColor(t)); };
     for (int i = 0; i <= 4; ++i) out.ticks.push_back({i / 4.0f, QString::number(i / 4.0, 'f', 2)});
-    out.swatches.push_back({toQColor(render::kZeroWeightColor),
-                            tr("weight 0: not influenced (below %1 the ramp fades into it)")
-                                .arg(double(render::kWeightFadeBand))});
+    out.swatches.push_back({toQColor(render::kZeroWeightColor), tr("weight 0: not influenced")});
     const std::vector<core::JointWeightStats> stats =
         core::jointWeightStats(c.mesh, c.skeleton.jointCount());
     const core::JointWeightStats s = joint < static_cast<int>(stats.size())
                                          ? stats[static_cast<size_t>(joint)]
                                          : core::JointWeightStats{};
-    out.note = tr("%1 influences %2, largest weight %3.")
+    out.note = tr("%1 influences %2, largest weight %3. Below %4 the colour fades into the "
+                  "grey.")
                    .arg(jointName(c.skeleton, joint), vertices(s.vertexCount))
-                   .arg(static_cast<double>(s.maxWeight), 0, 'f', 3);
+                   .arg(static_cast<double>(s.maxWeight), 0, 'f', 3)
+                   .arg(double(render::kWeightFadeBand));
     return out;
 }
 
