@@ -224,6 +224,7 @@ public slots:
     // switches at once.
     void crossfadeTo(int index, double seconds);
     void stepKey(int delta);  // pauses, then moves to the previous / next key frame
+    void goToKey(int key);    // pauses, then moves to that key frame (clamped to the clip)
     void goToFirstKey();
     void goToLastKey();
     // Advances the clock to now (called by a timer while playing, and by the viewport

@@ -129,6 +129,13 @@ void Session::stepKey(int delta) {
     setTime(animation->keyTime(target));
 }
 
+void Session::goToKey(int key) {
+    const core::Animation* animation = currentAnimation();
+    if (!animation) return;
+    setPlaying(false);
+    setTime(animation->keyTime(std::clamp(key, 0, animation->frameCount() - 1)));
+}
+
 void Session::goToFirstKey() {
     setPlaying(false);
     setTime(0.0);

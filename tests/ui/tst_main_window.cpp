@@ -18,6 +18,7 @@
 #include <QRegularExpression>
 #include <QSettings>
 #include <QSlider>
+#include <QSpinBox>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QToolButton>
@@ -169,7 +170,8 @@ void TestMainWindow::startScrubAndShowFrame() {
     QCOMPARE(session.keyInterval().ratio, 0.0f);
     QVERIFY(session.pose() == clip.key(4));
     const auto* keyLabel = window->timelineDock()->findChild<QLabel*>(QStringLiteral("keyLabel"));
-    QCOMPARE(keyLabel->text(), QStringLiteral("key 4 / 9"));
+    QCOMPARE(keyLabel->text(), QStringLiteral("/ 9"));
+    QCOMPARE(window->timelineDock()->findChild<QSpinBox*>(QStringLiteral("keySpin"))->value(), 4);
 
     // The viewport shows that frame: the wrist joint is drawn where key 4 puts it.
     const QImage atKey4 = window->viewport()->grabFramebuffer();

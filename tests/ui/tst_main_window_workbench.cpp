@@ -10,6 +10,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPlainTextEdit>
@@ -17,6 +18,7 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QSurfaceFormat>
@@ -92,6 +94,7 @@ private slots:
     void filteringKeepsTheSelectedJoint();
     void dominantLegendListsEveryJoint();
     void playingWithAVertexSelectedSkinsOneVertex();
+    void keyCounterTakesATypedKey();
 #if SKIN_HAVE_IMPORT
     void importReportIsOfferedNotForced();
     void openCharacterOnMotionCaptureAsks();
@@ -315,6 +318,51 @@ void TestMainWindowWorkbench::playingWithAVertexSelectedSkinsOneVertex() {
     const glm::vec3 v = session.deformedVertex(1000);
     const glm::vec3 all = session.deformedPositions()[1000];
     QVERIFY(glm::length(v - all) < 1e-5f);
+}
+
+// The timeline's key counter follows the time and takes a key typed into it.
+void TestMainWindowWorkbench::keyCounterTakesATypedKey() {
+    auto window = openWindow({shipped("mesh/body.basemesh"), shipped("anim/walk.animation")});
+    QVERIFY(window);
+    ui::Session& session = *window->session();
+    const core::Animation& walk = *session.currentAnimation();
+    auto* spin = window->timelineDock()->findChild<QSpinBox*>(QStringLiteral("keySpin"));
+    QVERIFY(spin && spin->isVisible());
+    QCOMPARE(spin->maximum(), walk.frameCount() - 1);
+    session.setPlaying(false);
+    session.setTime(walk.keyTime(7));
+    QCOMPARE(spin->value(), 7);
+    // Typed as a user does: select all, type, Enter.
+    spin->setFocus();
+    spin->selectAll();
+    QTest::keyClicks(spin, QStringLiteral("23"));
+    QCOMPARE(session.keyInterval().current, 7);  // nothing moves before Enter
+    QTest::keyClick(spin, Qt::Key_Return);
+    QVERIFY(!session.isPlaying());
+    QCOMPARE(session.time(), walk.keyTime(23));
+    QCOMPARE(session.keyInterval().current, 23);
+    QCOMPARE(session.keyInterval().ratio, 0.0f);
+    // Past the last key: the last key.
+    spin->selectAll();
+    QTest::keyClicks(spin, QStringLiteral("999"));
+    QTest::keyClick(spin, Qt::Key_Return);
+    QCOMPARE(session.keyInterval().current, walk.frameCount() - 1);
+    auto* label = window->timelineDock()->findChild<QLabel*>(QStringLiteral("keyLabel"));
+    QCOMPARE(label->text(), QStringLiteral("/ %1").arg(walk.frameCount() - 1));
+    // Seen: while playing, each frame overwrote what was being typed.
+    session.setPlaying(true);
+    spin->setFocus();
+    spin->selectAll();
+    QTest::keyClicks(spin, QStringLiteral("1"));
+    QTest::qWait(200);  // a few frames
+    QTest::keyClicks(spin, QStringLiteral("2"));
+    QTest::keyClick(spin, Qt::Key_Return);
+    QVERIFY(!session.isPlaying());
+    QCOMPARE(session.keyInterval().current, 12);
+    // Without the focus it follows the playback again.
+    window->viewport()->setFocus();
+    session.setTime(walk.keyTime(3));
+    QCOMPARE(spin->value(), 3);
 }
 
 #if SKIN_HAVE_IMPORT

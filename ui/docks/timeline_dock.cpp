@@ -11,6 +11,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSlider>
+#include <QSpinBox>
 #include <QStandardItemModel>
 #include <QStyle>
 #include <QToolButton>
@@ -22,6 +23,26 @@
 namespace ui {
 
 namespace {
+
+// A key frame counter that takes any whole number typed in, the ones past the clip too
+// (they go to its last key): a plain QSpinBox drops each keystroke that leaves the range,
+// so typing 999 into 0..49 gave 9.
+class KeySpinBox final : public QSpinBox {
+public:
+    QValidator::State validate(QString& text, int& pos) const override {
+        const QString digits = text.mid(prefix().size()).trimmed();
+        bool whole = false;
+        const qlonglong value = digits.toLongLong(&whole);
+        if (whole && value > maximum()) return QValidator::Acceptable;
+        return QSpinBox::validate(text, pos);
+    }
+    int valueFromText(const QString& text) const override {
+        bool whole = false;
+        const qlonglong value = text.mid(prefix().size()).trimmed().toLongLong(&whole);
+        if (whole && value > maximum()) return maximum();
+        return QSpinBox::valueFromText(text);
+    }
+};
 
 constexpr int kMinTickSpacingPx = 6;
 // The slider's range is an int: a clip so long (a huge key count in its file) that
@@ -152,6 +173,13 @@ void TimelineDock::createWidgets() {
         tr("Blend from the current clip to the second one over the chosen time, then play it"));
     m_timeLabel = new QLabel;
     m_timeLabel->setObjectName(QStringLiteral("timeLabel"));
+    // The key frame counter: shows the current key and takes one typed in (Enter goes there).
+    m_keySpin = new KeySpinBox;
+    m_keySpin->setObjectName(QStringLiteral("keySpin"));
+    m_keySpin->setPrefix(tr("key "));
+    m_keySpin->setKeyboardTracking(false);
+    m_keySpin->setButtonSymbols(QAbstractSpinBox::NoButtons);
+    m_keySpin->setToolTip(tr("The current key frame: type one and press Enter to go there"));
     m_keyLabel = new QLabel;
     m_keyLabel->setObjectName(QStringLiteral("keyLabel"));
     const QFont mono = QFontDatabase::systemFont(QFontDatabase::FixedFont);
@@ -173,6 +201,7 @@ QLayout* TimelineDock::layoutControls() {
     auto* clock = new QHBoxLayout;
     clock->addWidget(m_timeLabel);
     clock->addSpacing(8);
+    clock->addWidget(m_keySpin);
     clock->addWidget(m_keyLabel);
     grid->addLayout(clock, 0, 2);
     auto* options = new QHBoxLayout;
@@ -252,6 +281,9 @@ void TimelineDock::connectControls() {
         if (m_session && !m_updating) m_session->setCurrentClip(index);
     });
     connect(m_slider, &QSlider::valueChanged, this, &TimelineDock::onSliderMoved);
+    connect(m_keySpin, &QSpinBox::valueChanged, this, [this](int key) {
+        if (m_session) m_session->goToKey(key);
+    });
     connect(m_slider, &QSlider::sliderPressed, this, [this] {
         m_resumeAfterScrub = m_session && m_session->isPlaying();
         if (m_session) m_session->setPlaying(false);
@@ -398,7 +430,14 @@ void TimelineDock::onTimeChanged() {
     if (!a) {
         m_timeLabel->setText(tr("no clip"));
         m_keyLabel->setText(m_session && m_session->hasCharacter() ? tr("bind pose") : QString());
+        m_keySpin->setVisible(false);
         return;
+    }
+    m_keySpin->setVisible(true);
+    m_keySpin->setRange(0, a->frameCount() - 1);
+    if (!m_keySpin->hasFocus()) {  // while the user types, playback must not overwrite it
+        const QSignalBlocker block(m_keySpin);
+        m_keySpin->setValue(m_session->keyInterval().current);
     }
     const double t = m_session->time();
     {
@@ -411,10 +450,9 @@ void TimelineDock::onTimeChanged() {
     const core::KeyInterval key = m_session->keyInterval();
     const bool nearest = m_session->interpolation() == core::Interpolation::Nearest;
     if (key.ratio == 0.0f || nearest)
-        m_keyLabel->setText(tr("key %1 / %2").arg(key.current).arg(a->frameCount() - 1));
+        m_keyLabel->setText(tr("/ %1").arg(a->frameCount() - 1));
     else
-        m_keyLabel->setText(
-            tr("key %1 → %2  (%3)").arg(key.current).arg(key.next).arg(key.ratio, 0, 'f', 2));
+        m_keyLabel->setText(tr("→ %1  (%2)").arg(key.next).arg(key.ratio, 0, 'f', 2));
 }
 
 void TimelineDock::onPlayingChanged() {

@@ -17,6 +17,7 @@ class QDoubleSpinBox;
 class QLabel;
 class QLayout;
 class QSlider;
+class QSpinBox;
 
 namespace ui {
 
@@ -89,8 +90,9 @@ private:
     QDoubleSpinBox* m_crossfadeSeconds = nullptr;
     QAction* m_crossfade = nullptr;
     QLabel* m_timeLabel = nullptr;
-    QLabel* m_keyLabel = nullptr;
-    bool m_updating = false;  // set while the dock writes its own widgets
+    QSpinBox* m_keySpin = nullptr;  // the current key, typed into to go to one
+    QLabel* m_keyLabel = nullptr;   // "/ last" on a key, "→ next (ratio)" between keys
+    bool m_updating = false;        // set while the dock writes its own widgets
     bool m_resumeAfterScrub = false;
 };
 
