@@ -234,6 +234,9 @@ void MainWindow::createViewMenu() {
     connect(m_skeletonAction, &QAction::toggled, m_session, &Session::setSkeletonVisible);
     m_frameAction = menu->addAction(tr("&Frame Character"), m_viewport, &ViewportWidget::frameAll);
     m_frameAction->setShortcut(QKeySequence(Qt::Key_F));
+    m_frameSelectedAction =
+        menu->addAction(tr("Frame &Selected"), m_viewport, &ViewportWidget::frameSelected);
+    m_frameSelectedAction->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F));
     menu->addSeparator();
     for (QDockWidget* dock :
          {static_cast<QDockWidget*>(m_skeletonDock), static_cast<QDockWidget*>(m_inspectorDock),
@@ -391,7 +394,8 @@ void MainWindow::updateTitle() {
 
 void MainWindow::updateActions() {
     const bool has = m_session->hasCharacter();
-    for (QAction* action : {m_reloadAction, m_openAnimationAction, m_exportAction, m_frameAction})
+    for (QAction* action : {m_reloadAction, m_openAnimationAction, m_exportAction, m_frameAction,
+                            m_frameSelectedAction})
         action->setEnabled(has);
     if (m_exportGltfAction) m_exportGltfAction->setEnabled(has);
 }

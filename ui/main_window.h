@@ -155,6 +155,7 @@ private:
     QAction* m_screenshotAction = nullptr;
     QAction* m_skeletonAction = nullptr;
     QAction* m_frameAction = nullptr;
+    QAction* m_frameSelectedAction = nullptr;
     QActionGroup* m_modeGroup = nullptr;
     QLabel* m_summary = nullptr;
     QProgressBar* m_progress = nullptr;

@@ -269,6 +269,8 @@ void MainWindow::showControls() {
            "<tr><td><b>Click</b></td><td>pick the joint or bone under the cursor, else the "
            "vertex</td></tr>"
            "<tr><td><b>F</b></td><td>frame the character</td></tr>"
+           "<tr><td><b>Shift+F</b></td><td>frame the selected joint (with the joints under "
+           "it) or vertex</td></tr>"
            "<tr><td><b>Space</b></td><td>play / pause</td></tr>"
            "<tr><td><b>← / →</b></td><td>previous / next key frame</td></tr>"
            "<tr><td><b>Home / End</b></td><td>first / last key frame</td></tr>"

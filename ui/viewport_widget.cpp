@@ -11,6 +11,7 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/clip_bounds.h"
 #include "render/context_format.h"
@@ -206,6 +207,32 @@ void ViewportWidget::frameAll() {
         m_camera.distance = framed.distance;
     }
     m_needsFraming = false;
+    update();
+}
+
+void ViewportWidget::frameSelected() {
+    if (!m_session || !m_session->character()) return;
+    const core::Character& character = *m_session->character();
+    const core::Pose& pose = m_session->pose();
+    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
+    const auto grow = [&](const glm::vec3& p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    };
+    const int joint = m_session->selectedJoint();
+    for (int j = 0; joint >= 0 && j < pose.jointCount(); ++j) {
+        int up = j;  // j is framed when `joint` is j or one of its ancestors
+        while (up >= 0 && up != joint) up = character.skeleton.parent(up);
+        if (up == joint) grow(pose.positions[static_cast<size_t>(j)]);
+    }
+    if (m_session->selectedVertex() >= 0)
+        grow(m_session->deformedVertex(m_session->selectedVertex()));
+    if (!(lo.x <= hi.x)) return frameAll();
+    const glm::vec3 half = glm::max((hi - lo) * 0.5f, glm::vec3(0.05f * character.mesh.size()));
+    const glm::vec3 centre = (lo + hi) * 0.5f;
+    const float aspect =
+        static_cast<float>(deviceWidth()) / static_cast<float>(std::max(deviceHeight(), 1));
+    m_camera.frameAll(centre - half, centre + half, aspect);
     update();
 }
 

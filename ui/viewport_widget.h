@@ -54,6 +54,10 @@ public:
     void setCamera(const render::OrbitCamera& camera);
     // Frames the character as posed now, keeping the view direction.
     void frameAll();
+    // Frames the selected joint with the joints under it (and the selected vertex), at the
+    // current pose, seen in context: at least a tenth of the character's size. Without a
+    // selection, frameAll().
+    void frameSelected();
 
     // What the last frame drew (for tests and the status line).
     const render::DrawOptions& drawnOptions() const { return m_drawn; }

@@ -95,7 +95,9 @@ private slots:
     void dominantLegendListsEveryJoint();
     void playingWithAVertexSelectedSkinsOneVertex();
     void keyCounterTakesATypedKey();
+    void frameSelectedFramesTheJointInContext();
 #if SKIN_HAVE_IMPORT
+    void frameAllFitsATinyStickFigure();
     void importReportIsOfferedNotForced();
     void openCharacterOnMotionCaptureAsks();
 #endif
@@ -365,7 +367,72 @@ void TestMainWindowWorkbench::keyCounterTakesATypedKey() {
     QCOMPARE(spin->value(), 3);
 }
 
+// Shift+F: the selected joint and the joints under it fill the view; nothing selected:
+// the whole character, as F.
+void TestMainWindowWorkbench::frameSelectedFramesTheJointInContext() {
+    auto window = openWindow({shipped("mesh/body.basemesh")});
+    QVERIFY(window);
+    ui::Session& session = *window->session();
+    ui::ViewportWidget& view = *window->viewport();
+    view.frameAll();
+    const render::OrbitCamera all = view.camera();
+    const int hand = session.character()->skeleton.findJoint("hand_l");
+    session.setSelectedJoint(hand);
+    view.setFocus();
+    QTest::keyClick(&view, Qt::Key_F, Qt::ShiftModifier);
+    const render::OrbitCamera framed = view.camera();
+    const glm::vec3 wrist = session.pose().positions[size_t(hand)];
+    QVERIFY2(
+        glm::length(framed.target - wrist) < 0.15f,
+        qPrintable(
+            QStringLiteral("target %1 m from the wrist").arg(glm::length(framed.target - wrist))));
+    QVERIFY(framed.distance < all.distance / 3.0f);
+    QCOMPARE(framed.yawDeg, all.yawDeg);  // the view direction stays
+    // Every finger joint is in view.
+    for (int j = 0; j < session.pose().jointCount(); ++j) {
+        int up = j;
+        while (up >= 0 && up != hand) up = session.character()->skeleton.parent(up);
+        if (up != hand) continue;
+        const QPointF p = view.jointPosition(j);
+        QVERIFY2(view.rect().contains(p.toPoint()), qPrintable(QString::number(j)));
+    }
+    // Nothing selected: the whole character.
+    session.setSelectedJoint(-1);
+    QTest::keyClick(&view, Qt::Key_F, Qt::ShiftModifier);
+    QVERIFY(std::abs(view.camera().distance - all.distance) < 1e-3f * all.distance);
+}
+
 #if SKIN_HAVE_IMPORT
+// F on a BVH stick figure (its joints in centimetres, no mesh of its own): every joint in
+// view at every time of the clip checked, the figure a good part of it.
+void TestMainWindowWorkbench::frameAllFitsATinyStickFigure() {
+    auto window = openWindow({QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/BVH/01_01.bvh")});
+    QVERIFY(window);
+    ui::Session& session = *window->session();
+    ui::ViewportWidget& view = *window->viewport();
+    session.setPlaying(false);
+    view.setFocus();
+    QTest::keyClick(&view, Qt::Key_F);
+    double top = 1e9, bottom = -1e9;
+    const double duration = session.duration();
+    for (double t : {0.0, duration / 2.0, duration}) {
+        session.setTime(t);
+        for (int j = 0; j < session.pose().jointCount(); ++j) {
+            const QPointF p = view.jointPosition(j);
+            QVERIFY2(view.rect().contains(p.toPoint()),
+                     qPrintable(QStringLiteral("joint %1 at %2 s").arg(j).arg(t)));
+            if (t == 0.0) {
+                top = std::min(top, p.y());
+                bottom = std::max(bottom, p.y());
+            }
+        }
+    }
+    // F frames the whole clip (it stays in view while it plays), and 01_01 travels: the
+    // figure at one time is a fifth of the height or more, not a speck.
+    QVERIFY2(bottom - top > 0.2 * view.height(),
+             qPrintable(QStringLiteral("%1 px of %2").arg(bottom - top).arg(view.height())));
+}
+
 // Seen: a report window after every import, lines cut off sideways.
 void TestMainWindowWorkbench::importReportIsOfferedNotForced() {
     auto window = openWindow({});
