@@ -68,6 +68,63 @@ glm::vec3 weightColor(float weight) {
     return glm::mix(kZeroWeightColor, viridis(weight), t * t * (3.0f - 2.0f * t));  // smoothstep
 }
 
+glm::vec3 paletteColor(int slot) {
+    constexpr std::array<glm::vec3, kJointPaletteSize> kPalette{{
+        {0x1f / 255.0f, 0x77 / 255.0f, 0xb4 / 255.0f},  // blue
+        {0xff / 255.0f, 0x7f / 255.0f, 0x0e / 255.0f},  // orange
+        {0x2c / 255.0f, 0xa0 / 255.0f, 0x2c / 255.0f},  // green
+        {0xd6 / 255.0f, 0x27 / 255.0f, 0x28 / 255.0f},  // red
+        {0x94 / 255.0f, 0x67 / 255.0f, 0xbd / 255.0f},  // purple
+        {0x8c / 255.0f, 0x56 / 255.0f, 0x4b / 255.0f},  // brown
+        {0xe3 / 255.0f, 0x77 / 255.0f, 0xc2 / 255.0f},  // pink
+        {0xbc / 255.0f, 0xbd / 255.0f, 0x22 / 255.0f},  // olive
+        {0x17 / 255.0f, 0xbe / 255.0f, 0xcf / 255.0f},  // cyan
+        {0xff / 255.0f, 0xbb / 255.0f, 0x78 / 255.0f},  // light orange
+        {0x98 / 255.0f, 0xdf / 255.0f, 0x8a / 255.0f},  // light green
+        {0xc5 / 255.0f, 0xb0 / 255.0f, 0xd5 / 255.0f},  // light purple
+    }};
+    return kPalette[static_cast<size_t>(std::clamp(slot, 0, kJointPaletteSize - 1))];
+}
+
+std::vector<int> jointPaletteSlots(std::span<const int> parents) {
+    const size_t n = parents.size();
+    std::vector<int> slots(n, 0);
+    std::array<int, kJointPaletteSize> used{};
+    for (size_t j = 0; j < n; ++j) {
+        std::array<bool, kJointPaletteSize> taken{};
+        const auto take = [&](int joint) {
+            if (joint >= 0 && static_cast<size_t>(joint) < j)
+                taken[size_t(slots[size_t(joint)])] = true;
+        };
+        const int parent = parents[j];
+        take(parent);
+        if (parent >= 0 && static_cast<size_t>(parent) < n) take(parents[size_t(parent)]);
+        for (size_t s = 0; s < j; ++s)
+            if (parents[s] == parent) take(static_cast<int>(s));
+        // Of the free colours the least used so far, so that all twelve are dealt out (the
+        // first free one gave most joints the same three). More neighbours than colours (a
+        // joint with a dozen children): the least used of all.
+        int chosen = -1;
+        for (int c = 0; c < kJointPaletteSize; ++c)
+            if (!taken[size_t(c)] && (chosen < 0 || used[size_t(c)] < used[size_t(chosen)]))
+                chosen = c;
+        if (chosen < 0)
+            chosen = static_cast<int>(std::min_element(used.begin(), used.end()) - used.begin());
+        slots[j] = chosen;
+        ++used[size_t(chosen)];
+    }
+    return slots;
+}
+
+std::vector<glm::vec3> jointColors(std::span<const int> parents) {
+    const std::vector<int> slots = jointPaletteSlots(parents);
+    std::vector<glm::vec3> colors(parents.size());
+    for (size_t j = 0; j < colors.size(); ++j)
+        colors[j] = j < size_t(kJointColorTableSize) ? paletteColor(slots[j])
+                                                     : jointColor(static_cast<int>(j));
+    return colors;
+}
+
 glm::vec3 jointColor(int joint) {
     return hsv(std::fmod(static_cast<float>(joint) * 0.618034f, 1.0f), 0.65f, 0.95f);
 }

@@ -4,6 +4,9 @@
 // these functions, so a drift shows up as a failing test; tst_render_scalar does the same
 // for the scalar ramps).
 
+#include <span>
+#include <vector>
+
 #include <glm/vec3.hpp>
 
 namespace render {
@@ -25,7 +28,26 @@ inline constexpr float kWeightFadeBand = 0.05f;
 // drew the influence's edge as jagged triangle facets. shaders/skinner.frag mirrors it.
 glm::vec3 weightColor(float weight);
 
-// Distinct colour per joint for the dominant-joint mode (golden-ratio hue steps).
+// Dominant-joint colours. A categorical palette of kJointPaletteSize well-separated colours
+// (Tableau 10 without its grey, then three lighter ones; Stone, Tableau 2016) is dealt out
+// over the skeleton so that neighbours differ: each joint, in joint order (parents first),
+// takes, of the colours its parent, its grandparent and its siblings coloured before it do
+// not have, the least used so far: the regions that meet on the mesh (a joint and its
+// parent, children or siblings) never share a colour, and all twelve colours are used.
+// (Golden-ratio hue steps by index gave two cyans to joints 5, 8 or 13 apart, which are often
+// neighbours.)
+inline constexpr int kJointPaletteSize = 12;
+// The shader's table holds this many joints; joints past it get jointColor().
+inline constexpr int kJointColorTableSize = 128;
+glm::vec3 paletteColor(int slot);  // slot in 0..kJointPaletteSize - 1
+// Per joint of `parents` (-1 for a root; parents before children): its palette slot.
+std::vector<int> jointPaletteSlots(std::span<const int> parents);
+// Per joint: paletteColor(jointPaletteSlots()) for the first kJointColorTableSize joints,
+// jointColor() past them.
+std::vector<glm::vec3> jointColors(std::span<const int> parents);
+
+// A hue per joint index (golden-ratio steps): the dominant-joint colour of joints past the
+// shader's table.
 glm::vec3 jointColor(int joint);
 
 // Colour of a vertex's non-zero influence count (0..4, more saturates).

@@ -1,5 +1,7 @@
 #include "render/renderer.h"
 
+#include "render/color_ramps.h"
+
 #include <QElapsedTimer>
 #include <QOpenGLContext>
 #include <QSurface>
@@ -74,6 +76,9 @@ void Renderer::cleanup() {
 bool Renderer::setCharacter(const core::Character& character, QString* error) {
     clearCharacter();
     m_jointCount = character.skeleton.jointCount();
+    m_jointColors = jointColors(character.skeleton.parents());
+    if (m_jointColors.size() > size_t(kJointColorTableSize))
+        m_jointColors.resize(kJointColorTableSize);
     const size_t n = static_cast<size_t>(character.mesh.vertexCount());
     m_positions.assign(n, glm::vec3(0.0f));
     m_normals.assign(n, glm::vec3(0.0f, 1.0f, 0.0f));
@@ -216,6 +221,10 @@ void Renderer::setFrameUniforms(const ShaderProgram& p, const DrawOptions& o,
     p.setUniform("u_eye", c.eye());
     p.setUniform("u_lightDir", keyLightDirection(c));
     p.setUniform("u_joint", o.weightJoint);
+    if (o.mode == DisplayMode::Dominant) {
+        p.setUniform("u_jointColors", std::span<const glm::vec3>(m_jointColors));
+        p.setUniform("u_jointColorCount", static_cast<int>(m_jointColors.size()));
+    }
     p.setUniform("u_lit", o.lit ? 1 : 0);
     p.setUniform("u_lineColor", glm::vec4(0.04f, 0.05f, 0.07f, 0.45f));
 }

@@ -145,6 +145,7 @@ private:
     std::vector<glm::vec3> m_positions;          // CPU backend output, vertexCount
     std::vector<glm::vec3> m_normals;
     int m_jointCount = 0;
+    std::vector<glm::vec3> m_jointColors;  // dominant-joint colours (color_ramps.h's table)
     int m_samples = 0;
 
     MeshBuffers m_mesh;

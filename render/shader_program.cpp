@@ -131,6 +131,12 @@ void ShaderProgram::setUniform(const char* name, const glm::vec3& v) const {
 void ShaderProgram::setUniform(const char* name, const glm::vec4& v) const {
     m_program->setUniformValue(name, v.x, v.y, v.z, v.w);
 }
+void ShaderProgram::setUniform(const char* name, std::span<const glm::vec3> values) const {
+    const int location = m_program->uniformLocation(name);
+    if (location >= 0 && !values.empty())
+        internal::gl()->glUniform3fv(location, static_cast<GLsizei>(values.size()),
+                                     glm::value_ptr(values.front()));
+}
 void ShaderProgram::setUniform(const char* name, const glm::mat4& m) const {
     const int location = m_program->uniformLocation(name);
     if (location >= 0) internal::gl()->glUniformMatrix4fv(location, 1, GL_FALSE, glm::value_ptr(m));

@@ -18,6 +18,7 @@
 #include <glm/vec4.hpp>
 #include <memory>
 #include <optional>
+#include <span>
 
 class QOpenGLShaderProgram;
 
@@ -75,6 +76,8 @@ public:
     void setUniform(const char* name, const glm::vec3& value) const;
     void setUniform(const char* name, const glm::vec4& value) const;
     void setUniform(const char* name, const glm::mat4& value) const;
+    // A vec3[] uniform from its first element on; nothing when the program has no `name`.
+    void setUniform(const char* name, std::span<const glm::vec3> values) const;
     // Binds uniform block `block` to binding point `binding` (GLSL 330 has no
     // layout(binding)). Returns false when the program has no such block.
     bool bindUniformBlock(const char* block, unsigned binding) const;

@@ -29,6 +29,11 @@ layout(location = 11) in float a_scalar;
 
 uniform mat4 u_viewProj;
 uniform int u_joint;  // MODE_WEIGHTS: the joint whose weights are shown
+#ifdef MODE_DOMINANT
+// render::jointColors() of the first joints (kJointColorTableSize); past them, a hue by index.
+uniform vec3 u_jointColors[128];
+uniform int u_jointColorCount;
+#endif
 
 out vec3 tf_position;  // world position (also captured by transform feedback)
 out vec3 tf_normal;    // world normal (captured too); unit from the GPU paths, any length from a CPU backend (the fragment shader normalises)
@@ -57,7 +62,9 @@ void overlayInputs() {
     }
     v_error = abs(a_weights.x + a_weights.y + a_weights.z + a_weights.w - 1.0);
 #if defined(MODE_DOMINANT)
-    v_color = hsv2rgb(fract(float(jt[best]) * 0.618034), 0.65, 0.95);
+    int joint = int(jt[best]);
+    v_color = joint < u_jointColorCount ? u_jointColors[joint]
+                                        : hsv2rgb(fract(float(joint) * 0.618034), 0.65, 0.95);
 #elif defined(MODE_INFLUENCES)
     vec3 palette[5] = vec3[5](vec3(0.1), vec3(0.26, 0.46, 0.86), vec3(0.30, 0.74, 0.36),
                               vec3(0.96, 0.70, 0.20), vec3(0.86, 0.22, 0.20));

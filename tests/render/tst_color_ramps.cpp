@@ -2,6 +2,7 @@
 // points (the ends, stops, midpoints between stops, the clamp colours, the tolerance at the
 // ends, NaN and degenerate ranges). tst_render_scalar checks the shader against them.
 
+#include <QFile>
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
@@ -10,8 +11,10 @@
 #include <limits>
 
 #include "render/color_ramps.h"
+#include "test_config.h"
 
 Q_DECLARE_METATYPE(glm::vec3)
+Q_DECLARE_METATYPE(std::vector<int>)
 
 namespace {
 
@@ -37,6 +40,20 @@ bool near(const glm::vec3& a, const glm::vec3& b) {
 float distance255(const glm::vec3& a, const glm::vec3& b) {
     const glm::vec3 d = glm::abs(a - b) * 255.0f;
     return std::max({d.r, d.g, d.b});
+}
+
+// The shipped body's parents, read from data_skinning/mesh/body.skeleton (one joint per
+// line: its name, then its parent's index, -1 for the root).
+std::vector<int> bodyParents() {
+    QFile file(QStringLiteral(SKIN_SHIPPED_DATA_DIR "/mesh/body.skeleton"));
+    if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) return {};
+    const QStringList lines = QString::fromUtf8(file.readAll()).split('\n', Qt::SkipEmptyParts);
+    std::vector<int> parents;
+    for (qsizetype i = 0; i < lines.size(); ++i) {
+        const QStringList fields = lines[i].split(' ', Qt::SkipEmptyParts);
+        if (fields.size() >= 2) parents.push_back(fields[1].toInt());
+    }
+    return parents;
 }
 
 }  // namespace
@@ -135,6 +152,36 @@ private slots:
     }
 
     // Both ramps are continuous inside the range: neighbouring values differ by little.
+    // The dominant-joint palette: a joint's colour differs from its parent's, its
+    // grandparent's and every sibling's, on a hand-made tree and on the shipped body's 62
+    // joints (parents read from its .skeleton file here, not from the code under test).
+    void jointPaletteSeparatesNeighbours_data() {
+        QTest::addColumn<std::vector<int>>("parents");
+        // root; a hand (1) with five fingers (2..6) of two joints each (7..11).
+        QTest::newRow("hand") << std::vector<int>{-1, 0, 1, 1, 1, 1, 1, 2, 3, 4, 5, 6};
+        QTest::newRow("chain") << std::vector<int>{-1, 0, 1, 2, 3, 4, 5, 6, 7};
+        QTest::newRow("body") << bodyParents();
+    }
+
+    void jointPaletteSeparatesNeighbours() {
+        QFETCH(std::vector<int>, parents);
+        QVERIFY(!parents.empty());
+        const std::vector<glm::vec3> colors = render::jointColors(parents);
+        QCOMPARE(colors.size(), parents.size());
+        for (size_t j = 0; j < parents.size(); ++j) {
+            const int parent = parents[j];
+            std::vector<int> neighbours;
+            if (parent >= 0) neighbours.push_back(parent);
+            if (parent >= 0 && parents[size_t(parent)] >= 0)
+                neighbours.push_back(parents[size_t(parent)]);
+            for (size_t s = 0; s < parents.size(); ++s)
+                if (s != j && parents[s] == parent) neighbours.push_back(int(s));
+            for (int n : neighbours)
+                QVERIFY2(distance255(colors[j], colors[size_t(n)]) > 40,
+                         qPrintable(QStringLiteral("joints %1 and %2").arg(j).arg(n)));
+        }
+    }
+
     void rampsAreContinuous() {
         for (int i = 0; i < 1000; ++i) {
             const float a = i / 1000.0f, b = (i + 1) / 1000.0f;

@@ -209,6 +209,30 @@ private slots:
         }
     }
 
+    // Unlit dominant-joint colours from the front: ring 1 is the shoulder's, ring 6 the
+    // elbow's (weight 1); the pixel has that joint's colour from render::jointColors().
+    void dominantColours() {
+        const std::vector<glm::vec3> colors = render::jointColors(m_arm->skeleton.parents());
+        QVERIFY(colors[0] != colors[1]);  // neighbours differ
+        for (const auto& [ring, joint] : {std::pair{1, 0}, std::pair{6, 1}}) {
+            const int vertex = ring * 8 + 2;
+            const glm::vec3 p = m_arm->mesh.positions()[static_cast<size_t>(vertex)];
+            render::RenderOptions options = baseOptions();
+            options.samples = 0;
+            options.draw.mode = render::DisplayMode::Dominant;
+            options.draw.lit = false;
+            options.camera =
+                render::frameCharacter(*m_arm, m_arm->bindPose, 0.0f, 0.0f, float(kW) / kH);
+            const QImage image = render(m_arm->bindPose, options);
+            const glm::vec3 s = options.camera->project(p, kW, kH);
+            const QRgb pixel = image.pixel(int(s.x), int(s.y));
+            QVERIFY2(
+                channelDiff(pixel, toRgb(colors[size_t(joint)])) <= 3,
+                qPrintable(
+                    QStringLiteral("vertex %1: #%2").arg(vertex).arg(pixel & 0xffffff, 6, 16)));
+        }
+    }
+
     void zeroWeightFadesContinuously() {
         // From the fade band up the ramp is viridis, whose dark start is far from the
         // zero grey; below it the colour fades into the grey without a step (a step drew

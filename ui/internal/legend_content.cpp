@@ -61,10 +61,11 @@ LegendContent dominant(const core::Character& c, int chosen, const std::vector<i
         if ((a == chosen) != (b == chosen)) return a == chosen;
         return counts[static_cast<size_t>(a)] > counts[static_cast<size_t>(b)];
     });
+    const std::vector<glm::vec3> colors = render::jointColors(c.skeleton.parents());
     for (size_t i = 0; i < joints.size(); ++i) {
         const int j = joints[i];
         out.swatches.push_back(
-            {toQColor(render::jointColor(j)),
+            {toQColor(colors[static_cast<size_t>(j)]),
              QStringLiteral("%1: %2").arg(jointName(c.skeleton, j),
                                           vertices(counts[static_cast<size_t>(j)]))});
     }
