@@ -1,6 +1,11 @@
 #include "render/skeleton_overlay.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <limits>
+
+#include <glm/geometric.hpp>
 
 #include "render/internal/gl.h"
 
@@ -53,7 +58,38 @@ void SkeletonOverlay::release() {
     m_vertices.clear();
 }
 
-void SkeletonOverlay::fill(const core::Pose& pose, int selected, float jointSizePx) {
+std::vector<float> jointDotSizes(std::span<const glm::vec3> positions, std::span<const int> parents,
+                                 const glm::mat4& viewProj, const glm::vec2& viewport,
+                                 float maxPx) {
+    const size_t n = std::min(positions.size(), parents.size());
+    std::vector<glm::vec2> screen(n);
+    std::vector<bool> visible(n);
+    for (size_t j = 0; j < n; ++j) {
+        const glm::vec4 c = viewProj * glm::vec4(positions[j], 1.0f);
+        visible[j] = c.w > 0.0f;
+        screen[j] = visible[j] ? glm::vec2(c) / c.w * 0.5f * viewport : glm::vec2(0.0f);
+    }
+    std::vector<float> shortest(n, std::numeric_limits<float>::infinity());
+    for (size_t j = 0; j < n; ++j) {
+        const int parent = parents[j];
+        if (parent < 0 || static_cast<size_t>(parent) >= n || !visible[j] ||
+            !visible[size_t(parent)])
+            continue;
+        const float length = glm::length(screen[j] - screen[size_t(parent)]);
+        shortest[j] = std::min(shortest[j], length);
+        shortest[size_t(parent)] = std::min(shortest[size_t(parent)], length);
+    }
+    std::vector<float> sizes(n, maxPx);
+    for (size_t j = 0; j < n; ++j)
+        if (std::isfinite(shortest[j]))
+            sizes[j] = std::clamp(0.6f * shortest[j], std::min(kMinJointDotPx, maxPx), maxPx);
+    return sizes;
+}
+
+void SkeletonOverlay::fill(const core::Pose& pose, int selected, const glm::mat4& viewProj,
+                           const glm::vec2& viewport, float jointSizePx) {
+    const std::vector<float> sizes =
+        jointDotSizes(pose.positions, m_parents, viewProj, viewport, jointSizePx);
     auto put = [&](size_t i, int joint, const float* color, float size) {
         Vertex& v = m_vertices[i];
         const glm::vec3 p = pose.positions[static_cast<size_t>(joint)];
@@ -72,7 +108,7 @@ void SkeletonOverlay::fill(const core::Pose& pose, int selected, float jointSize
     for (size_t j = 0; j < m_parents.size(); ++j) {
         const bool sel = static_cast<int>(j) == selected;
         put(i++, static_cast<int>(j), sel ? kSelected : kJoint,
-            sel ? jointSizePx * 1.6f : jointSizePx);
+            sel ? jointSizePx * 1.6f : sizes[j]);
     }
     m_buffer.orphan();
     m_buffer.write(0, m_vertices.data(), i * sizeof(Vertex));
@@ -82,7 +118,7 @@ void SkeletonOverlay::draw(const core::Pose& pose, int selected, const glm::mat4
                            const glm::vec2& viewport, float jointSizePx) {
     auto* f = internal::gl();
     if (!f || !isCreated() || pose.jointCount() != static_cast<int>(m_parents.size())) return;
-    fill(pose, selected, jointSizePx);
+    fill(pose, selected, viewProj, viewport, jointSizePx);
     m_vao.bind();
     f->glEnable(GL_BLEND);
     f->glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

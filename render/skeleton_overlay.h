@@ -18,6 +18,14 @@
 
 namespace render {
 
+// Each joint's dot diameter in pixels: 0.6 of the on-screen length of the shortest bone it
+// ends (to its parent or a child), between kMinJointDotPx and maxPx, so that finger joints
+// do not bury their fingers; maxPx for a joint without bones. positions: world, one per
+// joint; parents: -1 for a root; viewport: pixels.
+inline constexpr float kMinJointDotPx = 3.0f;
+std::vector<float> jointDotSizes(std::span<const glm::vec3> positions, std::span<const int> parents,
+                                 const glm::mat4& viewProj, const glm::vec2& viewport, float maxPx);
+
 class SkeletonOverlay {
 public:
     // Compiles the programs and sizes the buffer for `parents.size()` joints.
@@ -25,8 +33,9 @@ public:
     void release();
     bool isCreated() const { return m_vao.isCreated(); }
 
-    // Draws `pose` (parents.size() joints). selected: joint index or -1. jointSizePx: joint
-    // diameter in pixels; bones are a third of it wide.
+    // Draws `pose` (parents.size() joints). selected: joint index or -1. jointSizePx: the
+    // largest joint diameter in pixels (jointDotSizes(); the selected joint's is 1.6 times
+    // it); bones are a third of it wide.
     void draw(const core::Pose& pose, int selected, const glm::mat4& viewProj,
               const glm::vec2& viewport, float jointSizePx);
 
@@ -36,7 +45,8 @@ private:
         float color[4];
         float size;
     };
-    void fill(const core::Pose& pose, int selected, float jointSizePx);
+    void fill(const core::Pose& pose, int selected, const glm::mat4& viewProj,
+              const glm::vec2& viewport, float jointSizePx);
 
     std::vector<int> m_parents;
     std::vector<Vertex> m_vertices;  // bones first (2 per non-root joint), then joints
