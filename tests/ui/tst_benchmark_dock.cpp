@@ -374,7 +374,10 @@ void TestBenchmarkDock::threadCountsRepeatOnlyThreadedBackends() {
     dock.threadChecks()[1]->setChecked(true);
     dock.framesSpin()->setValue(2);
     dock.runsSpin()->setValue(1);
+    const QString before = dock.progressBar()->text();
     QVERIFY(runToEnd(dock));
+    // Before the run the bar said how many cases Run would measure: as many as it did.
+    QCOMPARE(before, QStringLiteral("%1 cases to run").arg(dock.results().size()));
     // One row per backend at one thread; at two, rows only for those that use threads.
     int oneThread = 0;
     int twoThreads = 0;

@@ -19,6 +19,7 @@
 #include "ui/internal/benchmark_chart.h"
 #include "ui/internal/benchmark_table_model.h"
 #include "ui/internal/benchmark_worker.h"
+#include "ui/internal/format.h"
 #include "ui/internal/sized_widget.h"
 #include "ui/session.h"
 
@@ -335,6 +336,23 @@ void BenchmarkDock::updateEnabled() {
     m_run->setToolTip(has ? QString() : m_hint->text());
     m_cancel->setEnabled(running);
     m_export->setEnabled(!running && !m_model->results().empty());
+    if (!running && m_model->results().empty()) showCasesToRun(has);
+}
+
+void BenchmarkDock::showCasesToRun(bool hasCharacter) {
+    // Before a run the bar says what Run would do (it said "0 / 1 cases").
+    int total = 0;
+    if (hasCharacter)
+        for (const core::BenchConfig& c : makeConfigs()) {
+            const bool baselineListed = std::find(c.backends.begin(), c.backends.end(),
+                                                  core::kBaselineBackend) != c.backends.end();
+            const int backends = int(c.backends.size()) + (c.includeBaseline && !baselineListed);
+            total += backends * int(c.vertexCounts.size());
+        }
+    m_progress->setRange(0, std::max(total, 1));
+    m_progress->setValue(0);
+    m_progress->setFormat(total > 0 ? tr("%1 to run").arg(countOf(total, tr("case"), tr("cases")))
+                                    : tr("no case chosen"));
 }
 
 bool BenchmarkDock::isRunning() const {

@@ -95,6 +95,7 @@ private:
     void onCharacterChanged();
     void updateGpuAvailability();
     void updateEnabled();
+    void showCasesToRun(bool hasCharacter);
     std::vector<core::BenchConfig> makeConfigs() const;
     void onCaseFinished(int done, int total, const core::BenchResult& result);
     void onFinished(bool cancelled, const QString& error);

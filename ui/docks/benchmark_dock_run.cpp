@@ -121,6 +121,7 @@ bool BenchmarkDock::run() {
     }
     m_startedMs = QDateTime::currentMSecsSinceEpoch();
     m_progress->setRange(0, 0);  // busy until the first case reports the total
+    m_progress->setFormat(tr("%v / %m cases"));
     m_status->setText(tr("Measuring the machine, then the cases…"));
     updateEnabled();
     emit runStarted();
