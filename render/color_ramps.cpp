@@ -90,17 +90,20 @@ std::vector<int> jointPaletteSlots(std::span<const int> parents) {
     const size_t n = parents.size();
     std::vector<int> slots(n, 0);
     std::array<int, kJointPaletteSize> used{};
+    // Per parent (group 0: the roots), the colours its children took so far: siblings in
+    // O(1) each, not a scan of every earlier joint (skeletons go up to kMaxJoints joints).
+    std::vector<std::array<bool, kJointPaletteSize>> siblingColors(n + 1);
     for (size_t j = 0; j < n; ++j) {
-        std::array<bool, kJointPaletteSize> taken{};
+        const int parent = parents[j];
+        const bool hasParent = parent >= 0 && static_cast<size_t>(parent) < n;
+        std::array<bool, kJointPaletteSize> taken =
+            siblingColors[hasParent ? size_t(parent) + 1 : 0];
         const auto take = [&](int joint) {
             if (joint >= 0 && static_cast<size_t>(joint) < j)
                 taken[size_t(slots[size_t(joint)])] = true;
         };
-        const int parent = parents[j];
         take(parent);
-        if (parent >= 0 && static_cast<size_t>(parent) < n) take(parents[size_t(parent)]);
-        for (size_t s = 0; s < j; ++s)
-            if (parents[s] == parent) take(static_cast<int>(s));
+        if (hasParent) take(parents[size_t(parent)]);
         // Of the free colours the least used so far, so that all twelve are dealt out (the
         // first free one gave most joints the same three). More neighbours than colours (a
         // joint with a dozen children): the least used of all.
@@ -112,6 +115,7 @@ std::vector<int> jointPaletteSlots(std::span<const int> parents) {
             chosen = static_cast<int>(std::min_element(used.begin(), used.end()) - used.begin());
         slots[j] = chosen;
         ++used[size_t(chosen)];
+        siblingColors[hasParent ? size_t(parent) + 1 : 0][size_t(chosen)] = true;
     }
     return slots;
 }

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/clip_bounds.h"
 #include "render/context_format.h"
@@ -220,10 +221,14 @@ void ViewportWidget::frameSelected() {
         hi = glm::max(hi, p);
     };
     const int joint = m_session->selectedJoint();
-    for (int j = 0; joint >= 0 && j < pose.jointCount(); ++j) {
-        int up = j;  // j is framed when `joint` is j or one of its ancestors
-        while (up >= 0 && up != joint) up = character.skeleton.parent(up);
-        if (up == joint) grow(pose.positions[static_cast<size_t>(j)]);
+    // The joint and every joint under it, through the skeleton's child lists.
+    std::vector<int> pending;
+    if (joint >= 0 && joint < pose.jointCount()) pending.push_back(joint);
+    while (!pending.empty()) {
+        const int j = pending.back();
+        pending.pop_back();
+        grow(pose.positions[static_cast<size_t>(j)]);
+        for (int child : character.skeleton.children(j)) pending.push_back(child);
     }
     if (m_session->selectedVertex() >= 0)
         grow(m_session->deformedVertex(m_session->selectedVertex()));
