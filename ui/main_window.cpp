@@ -15,7 +15,6 @@
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QProgressBar>
-#include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolButton>
@@ -349,8 +348,8 @@ void MainWindow::connectSession() {
         statusBar()->showMessage(tr("Cancelling…"));
     });
     // The import report is offered (status bar, File menu), never forced on the user.
+    // (On loadSucceeded: the Session has this load's report, or none, by then.)
     connect(m_session, &Session::loadSucceeded, this, &MainWindow::offerImportReport);
-    connect(m_session, &Session::importReportReady, this, &MainWindow::offerImportReport);
     connect(m_session, &Session::loadStarted, this,
             [this](const QString& what) { statusBar()->showMessage(what); });
     connect(m_session, &Session::backendNoticeChanged, this, [this](const QString& notice) {
@@ -429,15 +428,11 @@ void MainWindow::resetLayout() {
 }
 
 void MainWindow::restoreSettings() {
-    QSettings settings;
-    settings.beginGroup(QStringLiteral("mainWindow"));
-    if (!restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray()))
-        resize(1280, 800);
-    if (restoreState(settings.value(QStringLiteral("state")).toByteArray(), kStateVersion))
+    if (!restoreGeometry(prefs::read(prefs::kWindowGeometry))) resize(1280, 800);
+    if (restoreState(prefs::read(prefs::kWindowState), kStateVersion))
         m_benchmarkPlaced = true;  // where the user left it
     else
         scheduleDefaultSizes();
-    settings.endGroup();
     m_session->setSkeletonVisible(prefs::read(prefs::kShowSkeleton));
     m_session->setVsync(prefs::read(prefs::kVsync));
     m_session->setAntialiasing(prefs::read(prefs::kAntialiasing));
@@ -446,11 +441,8 @@ void MainWindow::restoreSettings() {
 }
 
 void MainWindow::saveSettings() const {
-    QSettings settings;
-    settings.beginGroup(QStringLiteral("mainWindow"));
-    settings.setValue(QStringLiteral("geometry"), saveGeometry());
-    settings.setValue(QStringLiteral("state"), saveState(kStateVersion));
-    settings.endGroup();
+    prefs::write(prefs::kWindowGeometry, saveGeometry());
+    prefs::write(prefs::kWindowState, saveState(kStateVersion));
     prefs::write(prefs::kShowSkeleton, m_session->isSkeletonVisible());
     prefs::write(prefs::kVsync, m_session->vsync());
     prefs::write(prefs::kAntialiasing, m_session->antialiasing());

@@ -1,8 +1,8 @@
 #pragma once
 // What the inspector keeps between runs (QSettings), every key declared once, here, with its
-// type and its default; nothing else in ui/ names a settings key. (The window's geometry and
-// dock layout are kept by MainWindow under "mainWindow/geometry" and "mainWindow/state".)
+// type and its default; nothing else in ui/ names a settings key.
 
+#include <QByteArray>
 #include <QSettings>
 #include <QString>
 #include <QStringList>
@@ -26,6 +26,10 @@ template <class T>
 void write(const Key<T>& key, const T& value) {
     QSettings().setValue(QLatin1String(key.name), QVariant::fromValue(value));
 }
+
+// The main window: QMainWindow::saveGeometry() and saveState() (empty: a fresh layout).
+inline const Key<QByteArray> kWindowGeometry{"mainWindow/geometry", {}};
+inline const Key<QByteArray> kWindowState{"mainWindow/state", {}};
 
 // Files
 inline const Key<QString> kOpenDirectory{"files/openDirectory", {}};  // last folder opened from
