@@ -1,0 +1,50 @@
+// Pose mode edits (pose_edit.h): each edited joint's world rotation about its own position,
+// carried down its subtree.
+#include "core/pose_edit.h"
+
+#include "core/assert.h"
+
+namespace core {
+
+glm::quat eulerEditRotation(const glm::vec3& degrees) {
+    const glm::vec3 radians = glm::radians(degrees);
+    const glm::quat rx = glm::angleAxis(radians.x, glm::vec3(1.0f, 0.0f, 0.0f));
+    const glm::quat ry = glm::angleAxis(radians.y, glm::vec3(0.0f, 1.0f, 0.0f));
+    const glm::quat rz = glm::angleAxis(radians.z, glm::vec3(0.0f, 0.0f, 1.0f));
+    return glm::normalize(rx * ry * rz);
+}
+
+void applyJointEdits(const Skeleton& skeleton, std::span<const glm::vec3> degrees, Pose& pose) {
+    const int count = skeleton.jointCount();
+    SKIN_ASSERT(pose.jointCount() == count, "the pose has the skeleton's joint count");
+    if (degrees.empty()) return;
+    SKIN_ASSERT(static_cast<int>(degrees.size()) == count, "one edit per joint");
+
+    // Per moved joint, the rigid world motion it underwent: x -> position' + turn (x - pivot),
+    // where pivot is its position before the edits. A child of a moved joint rides on its
+    // parent's motion, then adds its own edit.
+    std::vector<glm::quat> turn(static_cast<size_t>(count), glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
+    std::vector<glm::vec3> pivot(static_cast<size_t>(count), glm::vec3(0.0f));
+    std::vector<unsigned char> moved(static_cast<size_t>(count), 0);
+    for (const int joint : skeleton.topologicalOrder()) {
+        const auto j = static_cast<size_t>(joint);
+        const int parent = skeleton.parent(joint);
+        const bool carried = parent >= 0 && moved[static_cast<size_t>(parent)];
+        const bool edited = !isNoEdit(degrees[j]);
+        if (!carried && !edited) continue;
+        pivot[j] = pose.positions[j];
+        const glm::quat before = pose.orientations[j];
+        if (carried) {
+            const auto p = static_cast<size_t>(parent);
+            pose.positions[j] = pose.positions[p] + turn[p] * (pivot[j] - pivot[p]);
+            pose.orientations[j] = glm::normalize(turn[p] * before);
+        }
+        if (edited)
+            pose.orientations[j] =
+                glm::normalize(pose.orientations[j] * eulerEditRotation(degrees[j]));
+        turn[j] = glm::normalize(pose.orientations[j] * glm::inverse(before));
+        moved[j] = 1;
+    }
+}
+
+}  // namespace core
