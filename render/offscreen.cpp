@@ -8,11 +8,15 @@
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions>
+#include <QPainter>
+#include <utility>
 #include <vector>
 
 #include "core/skinning/seed_form.h"
 #include "render/context_format.h"
+#include "render/framing.h"
 #include "render/internal/gl.h"
+#include "render/joint_labels.h"
 #include "render/renderer.h"
 
 namespace render {
@@ -60,9 +64,26 @@ bool renderFrames(Renderer& renderer, const core::Pose& pose, const RenderOption
         const double n = frames;
         *options.stats = {sum.skinMs / n,  sum.uploadMs / n,
                           sum.drawMs / n,  sum.gpuMs < 0 ? -1.0 : sum.gpuMs / n,
-                          sum.frameMs / n, frames};
+                          sum.frameMs / n, 0.0,
+                          frames};  // fps: the viewport's only
     }
     return true;
+}
+
+// Every joint's name beside it, over the finished image (as the viewport paints them).
+void paintJointNames(const core::Character& character, const core::Pose& pose,
+                     const OrbitCamera& camera, int selected, QImage& image) {
+    std::vector<QString> names;
+    std::vector<glm::vec3> positions;
+    for (int j = 0; j < pose.jointCount(); ++j) {
+        names.push_back(QString::fromStdString(character.skeleton.name(j)));
+        positions.push_back(
+            camera.project(pose.positions[size_t(j)], image.width(), image.height()));
+    }
+    JointLabels labels;
+    labels.setNames(std::move(names));
+    QPainter painter(&image);
+    labels.paint(painter, positions, selected, 1.0);
 }
 
 bool renderInCurrentContext(const core::Character& character, const core::Pose& pose,
@@ -98,6 +119,8 @@ bool renderInCurrentContext(const core::Character& character, const core::Pose& 
     if (!renderFrames(renderer, pose, options, camera, error)) return false;
     out = fbo->toImage(true).convertToFormat(QImage::Format_RGB32);  // resolves MSAA
     fbo->release();
+    if (options.jointNames)
+        paintJointNames(character, pose, camera, options.draw.selectedJoint, out);
     renderer.cleanup();
     return true;
 }
@@ -174,12 +197,9 @@ OrbitCamera frameCharacter(const core::Character& character, const core::Pose& p
         camera.frameAll(character.mesh.boundsMin(), character.mesh.boundsMax(), aspect);
         return camera;
     }
-    glm::vec3 lo = positions[0], hi = positions[0];
-    for (const glm::vec3& p : positions) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    camera.frameAll(lo, hi, aspect);
+    PointFraming framing(camera, aspect);
+    framing.add(positions);
+    if (!framing.applyTo(camera)) camera.frameAll(positions[0], positions[0], aspect);
     return camera;
 }
 

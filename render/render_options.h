@@ -52,6 +52,11 @@ struct DrawOptions {
     glm::vec3 background{0.16f, 0.17f, 0.19f};
     float jointSizePx = 0.0f;  // 0: from the viewport height
 
+    // Orientation aids, all off by default (an offscreen render draws what it asks for):
+    bool grid = false;       // ground grid on y = 0 under the character (render/grid_overlay.h)
+    bool axisGizmo = false;  // world axes in the bottom-left corner (render/axis_gizmo.h)
+    bool jointAxes = false;  // each joint's local X/Y/Z (render/joint_axes_overlay.h)
+
     // DisplayMode::Scalar. The renderer reads these spans during draw() only and keeps no
     // reference; they need not outlive the call.
     // One value per mesh vertex (vertexCount floats), interpolated across each triangle and
@@ -88,14 +93,19 @@ struct DrawOptions {
     std::uint64_t ghostVersion = 0;
 };
 
-// Milliseconds spent in the last frame (or averaged over RenderOptions::repeat frames).
+// Milliseconds spent in the last frame, or averaged over `frames` frames (offscreen:
+// RenderOptions::repeat; the viewport: its last half second). The one frame-statistics type:
+// the renderer fills it per frame, the viewport averages it, the Backend dock shows it.
 struct FrameStats {
     double skinMs = 0.0;    // CPU backends: skin(); GPU: joint block build + upload
     double uploadMs = 0.0;  // CPU backends: streaming the deformed vertices
     double drawMs = 0.0;    // CPU time issuing the draw calls
     double gpuMs = -1.0;    // GL_TIME_ELAPSED of the frame's draws; -1 when unavailable
-    double frameMs = 0.0;   // offscreen only: whole frame until glFinish() returns
+    double frameMs = 0.0;   // whole frame (offscreen: until glFinish() returns; viewport: paintGL)
+    double fps = 0.0;       // viewport: frames drawn per second while playing; 0 otherwise
     int frames = 0;         // frames averaged
+    bool gpuTimed() const { return gpuMs >= 0.0; }
+    friend bool operator==(const FrameStats&, const FrameStats&) = default;
 };
 
 struct RenderOptions {
@@ -109,6 +119,7 @@ struct RenderOptions {
     float yawDeg = 30.0f;
     float pitchDeg = 15.0f;
     QImage texture;               // null: a generated checker
+    bool jointNames = false;      // every joint's name over the image (render/joint_labels.h)
     int samples = 4;              // MSAA samples of the offscreen framebuffer (0: none)
     int repeat = 1;               // frames rendered (timings averaged; the image is the last one)
     FrameStats* stats = nullptr;  // filled when non-null

@@ -6,6 +6,10 @@
 #include <QOpenGLContext>
 #include <QSurface>
 #include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+#include <glm/trigonometric.hpp>
+#include <limits>
 
 #include "render/gpu_backends.h"
 #include "render/internal/gl.h"
@@ -20,6 +24,29 @@ double msSince(const QElapsedTimer& t) {
 // Key light above-left of the viewer, so relief reads the way it does in most 3D tools.
 glm::vec3 keyLightDirection(const OrbitCamera& camera) {
     return glm::normalize(-camera.forward() * 0.8f + camera.up() * 0.7f - camera.right() * 0.45f);
+}
+
+// The widest a bone's octahedron gets, as a fraction of the character's size: a 1.8 m
+// body's shins and thighs stay inside the legs (and the root-to-hips bone of a rig rooted
+// on the floor a spike between them).
+constexpr float kMaxBoneHalfWidth = 0.016f;
+// Joint axis lengths, as fractions of the character's size: for a joint without bones, and
+// the longest (a root on the floor would otherwise get half its bone to the hips).
+constexpr float kJointAxisFallback = 0.05f;
+constexpr float kJointAxisMax = 0.08f;
+
+// The largest side of the box around the bind-pose mesh and joints (what the grid is
+// spaced for); 1 m for an empty character.
+float characterSize(const core::Character& character) {
+    glm::vec3 lo = character.mesh.boundsMin(), hi = character.mesh.boundsMax();
+    if (character.mesh.vertexCount() == 0) lo = hi = glm::vec3(0.0f);
+    for (const glm::vec3& p : character.bindPose.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const glm::vec3 extent = hi - lo;
+    const float size = std::max({extent.x, extent.y, extent.z});
+    return size > 0.0f ? size : 1.0f;
 }
 
 }  // namespace
@@ -63,6 +90,9 @@ void Renderer::cleanup() {
     m_programs.clear();
     m_skeleton.release();
     m_ghost.release();
+    m_grid.release();
+    m_jointAxes.release();
+    m_gizmo.release();
     m_mesh.release();
     m_multisample.release();
     m_texture.release();
@@ -77,13 +107,18 @@ bool Renderer::setCharacter(const core::Character& character, QString* error) {
     clearCharacter();
     m_jointCount = character.skeleton.jointCount();
     m_jointColors = jointColors(character.skeleton.parents());
+    const std::span<const int> parents = character.skeleton.parents();
+    m_parents.assign(parents.begin(), parents.end());
+    m_characterSize = characterSize(character);
+    m_gridSpacing = render::gridSpacing(m_characterSize);
     if (m_jointColors.size() > size_t(kJointColorTableSize))
         m_jointColors.resize(kJointColorTableSize);
     const size_t n = static_cast<size_t>(character.mesh.vertexCount());
     m_positions.assign(n, glm::vec3(0.0f));
     m_normals.assign(n, glm::vec3(0.0f, 1.0f, 0.0f));
     if (!m_mesh.create(character.mesh, error) ||
-        !m_skeleton.create(character.skeleton.parents(), error)) {
+        !m_skeleton.create(character.skeleton.parents(), kMaxBoneHalfWidth * m_characterSize,
+                           error)) {
         clearCharacter();
         return false;
     }
@@ -99,6 +134,7 @@ void Renderer::clearCharacter() {
     m_ghost.release();  // it draws the mesh's edge buffer
     m_mesh.release();
     m_skeleton.release();
+    m_jointAxes.release();  // sized for the old skeleton
     m_backendPrepared = false;
     m_jointCount = 0;
     // Cached programs stay: GPU variants are keyed by MAX_JOINTS, so one built for another
@@ -299,13 +335,43 @@ bool Renderer::drawMesh(const DrawOptions& options, const OrbitCamera& camera) {
     return true;
 }
 
+OverlayView Renderer::overlayView(const OrbitCamera& camera) const {
+    const float aspect = static_cast<float>(m_width) / static_cast<float>(m_height);
+    return {camera.projection(aspect) * camera.view(), glm::vec2(m_width, m_height), camera.eye(),
+            keyLightDirection(camera)};
+}
+
 void Renderer::drawSkeleton(const core::Pose& pose, const DrawOptions& options,
                             const OrbitCamera& camera) {
-    const float aspect = static_cast<float>(m_width) / static_cast<float>(m_height);
     const float size =
         options.jointSizePx > 0 ? options.jointSizePx : std::max(7.0f, m_height / 60.0f);
-    m_skeleton.draw(pose, options.selectedJoint, camera.projection(aspect) * camera.view(),
-                    glm::vec2(m_width, m_height), size);
+    m_skeleton.draw(pose, options.selectedJoint, overlayView(camera), size);
+}
+
+// The orientation aids this frame asks for, made at their first use (the grid's lines
+// again when the character's size changed its spacing). False (m_error) when a shader
+// does not build.
+bool Renderer::createAids(const DrawOptions& options) {
+    bool ok = !options.grid || m_grid.create(m_gridSpacing, &m_error);
+    if (ok && options.jointAxes && !m_jointAxes.isCreated())
+        ok = m_jointAxes.create(m_parents, kJointAxisFallback * m_characterSize,
+                                kJointAxisMax * m_characterSize, &m_error);
+    if (ok && options.axisGizmo && !m_gizmo.isCreated()) ok = m_gizmo.create(&m_error);
+    if (!ok) qWarning("render::Renderer: %s", qPrintable(m_error));
+    return ok;
+}
+
+void Renderer::drawGrid(const core::Pose& pose, const OrbitCamera& camera) {
+    // Under the middle of the posed joints, so that a clip that travels keeps its floor.
+    glm::vec2 lo(std::numeric_limits<float>::infinity()), hi(-lo);
+    for (const glm::vec3& p : pose.positions) {
+        lo = glm::min(lo, glm::vec2(p.x, p.z));
+        hi = glm::max(hi, glm::vec2(p.x, p.z));
+    }
+    const glm::vec2 centre = pose.positions.empty() ? glm::vec2(0.0f) : 0.5f * (lo + hi);
+    const float pixelsPerUnit =
+        static_cast<float>(m_height) / (2.0f * std::tan(glm::radians(camera.fovYDeg) * 0.5f));
+    m_grid.draw(overlayView(camera).viewProj, camera.eye(), centre, pixelsPerUnit);
 }
 
 bool Renderer::draw(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera) {
@@ -349,8 +415,13 @@ bool Renderer::drawCharacter(const core::Pose& pose, const DrawOptions& options,
     QElapsedTimer t;
     t.start();
     m_timer.begin();
-    const bool drawn = drawMesh(options, camera);
+    bool drawn = createAids(options);
+    if (drawn && options.grid) drawGrid(pose, camera);  // first: the mesh covers it
+    drawn = drawn && drawMesh(options, camera);
     if (options.skeleton) drawSkeleton(pose, options, camera);
+    if (drawn && options.jointAxes)
+        m_jointAxes.draw(pose, overlayView(camera), std::max(2.0f, m_height / 350.0f));
+    if (drawn && options.axisGizmo) m_gizmo.draw(camera.view(), m_width, m_height);
     m_timer.end();
     m_stats.drawMs = msSince(t);
     m_stats.gpuMs = m_timer.lastMs();

@@ -29,12 +29,16 @@
 #include "core/character.h"
 #include "core/pose.h"
 #include "core/skinning_backend.h"
+#include "render/axis_gizmo.h"
 #include "render/camera.h"
 #include "render/ghost_wireframe.h"
 #include "render/gpu_backends.h"
 #include "render/gpu_timer.h"
+#include "render/grid_overlay.h"
+#include "render/joint_axes_overlay.h"
 #include "render/mesh_buffers.h"
 #include "render/multisample_target.h"
+#include "render/overlay_view.h"
 #include "render/render_options.h"
 #include "render/skeleton_overlay.h"
 #include "render/skinner_program.h"
@@ -101,11 +105,17 @@ public:
     int width() const { return m_width; }
     int height() const { return m_height; }
 
+    // The ground grid's spacing for the current character (gridSpacing() of its bind-pose
+    // size; the 1 m default without one).
+    const GridSpacing& gridSpacing() const { return m_gridSpacing; }
+
     // Clears and draws the character in `pose` (its joint count); with no character only
-    // the background (true). False when the pose does not fit or a shader failed, with
-    // errorString() saying why (cleared by the next successful draw). options.scalars and
-    // options.ghostPositions are read during the call only (uploaded when their version
-    // says they changed); a mis-sized one is drawn as absent, not an error.
+    // the background (true). In order: the grid (options.grid), the mesh, the skeleton, the
+    // joint axes, the axis gizmo (each created at the first frame that asks for it). False when the
+    // pose does not fit or a shader failed, with errorString() saying why (cleared by the next
+    // successful draw). options.scalars and options.ghostPositions are read during the call only
+    // (uploaded when their version says they changed); a mis-sized one is drawn as absent, not an
+    // error.
     bool draw(const core::Pose& pose, const DrawOptions& options, const OrbitCamera& camera);
     const FrameStats& lastFrameStats() const { return m_stats; }
     // Waits for this frame's GPU timer result (offscreen use; the viewport need not).
@@ -127,6 +137,9 @@ private:
     void setScalarUniforms(const ShaderProgram& p, const DrawOptions& o, bool hasScalars) const;
     void drawSkeleton(const core::Pose& pose, const DrawOptions& options,
                       const OrbitCamera& camera);
+    bool createAids(const DrawOptions& options);
+    void drawGrid(const core::Pose& pose, const OrbitCamera& camera);
+    OverlayView overlayView(const OrbitCamera& camera) const;
     bool drawCharacter(const core::Pose& pose, const DrawOptions& options,
                        const OrbitCamera& camera);
     void setFrameUniforms(const ShaderProgram& p, const DrawOptions& o, const OrbitCamera& c) const;
@@ -146,6 +159,9 @@ private:
     std::vector<glm::vec3> m_normals;
     int m_jointCount = 0;
     std::vector<glm::vec3> m_jointColors;  // dominant-joint colours (color_ramps.h's table)
+    std::vector<int> m_parents;            // the character's, for the joint axes
+    GridSpacing m_gridSpacing;
+    float m_characterSize = 1.0f;  // largest bind-pose extent, metres
     int m_samples = 0;
 
     MeshBuffers m_mesh;
@@ -153,6 +169,9 @@ private:
     Texture m_texture;
     SkeletonOverlay m_skeleton;
     GhostWireframe m_ghost;  // created at the first frame that has ghost positions
+    GridOverlay m_grid;      // these three at the first frame that asks for them
+    JointAxesOverlay m_jointAxes;
+    AxisGizmo m_gizmo;
     GpuTimer m_timer;
     struct CachedProgram {
         SkinnerVariant variant;

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 
 #include <glm/geometric.hpp>
 
 #include "render/internal/gl.h"
+#include "render/skeleton_shapes.h"
 
 namespace render {
 namespace {
@@ -16,27 +18,31 @@ constexpr float kBone[4] = {0.20f, 0.62f, 1.0f, 1.0f};
 constexpr float kJoint[4] = {0.98f, 0.88f, 0.30f, 1.0f};
 constexpr float kSelected[4] = {1.0f, 0.36f, 0.12f, 1.0f};
 
-bool buildPrograms(ShaderProgram& lines, ShaderProgram& points, QString* error) {
-    ShaderSource vert, geom, frag;
-    if (!loadShaderFile("lines.vert", vert, error) || !loadShaderFile("lines.geom", geom, error) ||
-        !loadShaderFile("lines.frag", frag, error))
+bool buildPrograms(ShaderProgram& bones, ShaderProgram& points, QString* error) {
+    ShaderSource bonesVert, bonesFrag, vert, frag;
+    if (!loadShaderFile("bones.vert", bonesVert, error) ||
+        !loadShaderFile("bones.frag", bonesFrag, error) ||
+        !loadShaderFile("lines.vert", vert, error) || !loadShaderFile("lines.frag", frag, error))
         return false;
     ProgramDesc desc;
+    desc.vertex = bonesVert;
+    desc.fragment = bonesFrag;
+    if (!bones.build(desc, error)) return false;
     desc.vertex = vert;
     desc.fragment = frag;
-    desc.geometry = geom;
-    if (!lines.build(desc, error)) return false;
-    desc.geometry.reset();
     desc.defines = {"POINTS"};
     return points.build(desc, error);
 }
-
 }  // namespace
 
-bool SkeletonOverlay::create(std::span<const int> parents, QString* error) {
-    if (!buildPrograms(m_lines, m_points, error)) return false;
+bool SkeletonOverlay::create(std::span<const int> parents, float maxBoneHalfWidth, QString* error) {
+    if (!buildPrograms(m_bones, m_points, error)) return false;
     m_parents.assign(parents.begin(), parents.end());
-    m_vertices.assign(m_parents.size() * 3, Vertex{});
+    m_maxBoneHalfWidth = maxBoneHalfWidth;
+    const auto bones = static_cast<size_t>(
+        std::count_if(m_parents.begin(), m_parents.end(), [](int p) { return p >= 0; }));
+    m_order.reserve(bones);
+    m_vertices.assign(bones * kOctahedronVertices + m_parents.size(), Vertex{});
     m_buffer.create(GL_ARRAY_BUFFER);
     m_buffer.allocate(nullptr, m_vertices.size() * sizeof(Vertex), GL_STREAM_DRAW);
     m_vao.create();
@@ -52,9 +58,10 @@ bool SkeletonOverlay::create(std::span<const int> parents, QString* error) {
 void SkeletonOverlay::release() {
     m_vao.release();
     m_buffer.release();
-    m_lines.release();
+    m_bones.release();
     m_points.release();
     m_parents.clear();
+    m_order.clear();
     m_vertices.clear();
 }
 
@@ -86,59 +93,89 @@ std::vector<float> jointDotSizes(std::span<const glm::vec3> positions, std::span
     return sizes;
 }
 
-void SkeletonOverlay::fill(const core::Pose& pose, int selected, const glm::mat4& viewProj,
-                           const glm::vec2& viewport, float jointSizePx) {
-    const std::vector<float> sizes =
-        jointDotSizes(pose.positions, m_parents, viewProj, viewport, jointSizePx);
-    auto put = [&](size_t i, int joint, const float* color, float size) {
-        Vertex& v = m_vertices[i];
-        const glm::vec3 p = pose.positions[static_cast<size_t>(joint)];
-        v = {{p.x, p.y, p.z}, {color[0], color[1], color[2], color[3]}, size};
-    };
-    size_t i = 0;
+void SkeletonOverlay::fillBones(const core::Pose& pose, int selected, const glm::mat4& viewProj) {
+    // Back to front by the depth of each bone's middle: nothing writes depth, so the nearer
+    // bone must be drawn last to cover the farther one.
+    m_order.clear();
     for (size_t j = 0; j < m_parents.size(); ++j) {
         const int parent = m_parents[j];
         if (parent < 0) continue;
-        // The selected joint's bones (to its parent and its children) take its colour.
-        const bool hot = static_cast<int>(j) == selected || parent == selected;
-        put(i++, parent, hot ? kSelected : kBone, 0.0f);
-        put(i++, static_cast<int>(j), hot ? kSelected : kBone, 0.0f);
+        const glm::vec3 middle = 0.5f * (pose.positions[j] + pose.positions[size_t(parent)]);
+        m_order.emplace_back((viewProj * glm::vec4(middle, 1.0f)).w, static_cast<int>(j));
+    }
+    std::sort(m_order.begin(), m_order.end(), std::greater<>());
+    size_t i = 0;
+    for (const auto& [depth, joint] : m_order) {
+        const int parent = m_parents[size_t(joint)];
+        const bool hot = joint == selected || parent == selected;
+        const float* c = hot ? kSelected : kBone;
+        const Octahedron o =
+            boneOctahedron(pose.positions[size_t(parent)], pose.positions[size_t(joint)],
+                           pose.orientations[size_t(parent)], m_maxBoneHalfWidth);
+        for (const glm::vec3& p : octahedronTriangles(o))
+            m_vertices[i++] = {{p.x, p.y, p.z}, {c[0], c[1], c[2], c[3]}, 0.0f};
     }
     m_boneVertices = static_cast<int>(i);
+}
+
+void SkeletonOverlay::fillJoints(const core::Pose& pose, int selected, const OverlayView& view,
+                                 float jointSizePx) {
+    const std::vector<float> sizes =
+        jointDotSizes(pose.positions, m_parents, view.viewProj, view.viewport, jointSizePx);
+    size_t i = static_cast<size_t>(m_boneVertices);
     for (size_t j = 0; j < m_parents.size(); ++j) {
         const bool sel = static_cast<int>(j) == selected;
-        put(i++, static_cast<int>(j), sel ? kSelected : kJoint,
-            sel ? jointSizePx * 1.6f : sizes[j]);
+        const float* c = sel ? kSelected : kJoint;
+        const glm::vec3 p = pose.positions[j];
+        m_vertices[i++] = {
+            {p.x, p.y, p.z}, {c[0], c[1], c[2], c[3]}, sel ? jointSizePx * 1.6f : sizes[j]};
     }
     m_buffer.orphan();
     m_buffer.write(0, m_vertices.data(), i * sizeof(Vertex));
 }
 
-void SkeletonOverlay::draw(const core::Pose& pose, int selected, const glm::mat4& viewProj,
-                           const glm::vec2& viewport, float jointSizePx) {
+void SkeletonOverlay::drawPass(int pass, const OverlayView& view) const {
+    auto* f = internal::gl();
+    // Pass 0: everything, faint, through the mesh. Pass 1: the unoccluded parts, opaque.
+    f->glDepthFunc(pass == 0 ? GL_ALWAYS : GL_LEQUAL);
+    const float alpha = pass == 0 ? 0.6f : 1.0f;
+    if (m_boneVertices > 0) {
+        m_bones.bind();
+        m_bones.setUniform("u_viewProj", view.viewProj);
+        m_bones.setUniform("u_eye", view.eye);
+        m_bones.setUniform("u_lightDir", view.lightDir);
+        // Through the mesh the faces stay fainter than their outlines: the limbs under a
+        // bone still read.
+        m_bones.setUniform("u_alpha", alpha);
+        m_bones.setUniform("u_fillAlpha", pass == 0 ? 0.5f : 1.0f);
+        m_bones.setUniform("u_outlinePx", 0.9f);
+        f->glEnable(GL_CULL_FACE);  // the octahedra are closed: their front faces only
+        f->glDrawArrays(GL_TRIANGLES, 0, m_boneVertices);
+        f->glDisable(GL_CULL_FACE);
+    }
+    m_points.bind();
+    m_points.setUniform("u_viewProj", view.viewProj);
+    m_points.setUniform("u_alpha", alpha);
+    f->glDrawArrays(GL_POINTS, m_boneVertices, static_cast<int>(m_parents.size()));
+}
+
+void SkeletonOverlay::draw(const core::Pose& pose, int selected, const OverlayView& view,
+                           float jointSizePx) {
     auto* f = internal::gl();
     if (!f || !isCreated() || pose.jointCount() != static_cast<int>(m_parents.size())) return;
-    fill(pose, selected, viewProj, viewport, jointSizePx);
+    fillBones(pose, selected, view.viewProj);
+    fillJoints(pose, selected, view, jointSizePx);
     m_vao.bind();
     f->glEnable(GL_BLEND);
-    f->glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // Colour blends, destination alpha stays opaque (see GhostWireframe::draw()).
+    f->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     f->glEnable(GL_PROGRAM_POINT_SIZE);
-    const int jointCount = static_cast<int>(m_parents.size());
-    // Pass 1: everything, faint, through the mesh. Pass 2: the unoccluded parts, opaque.
-    for (int pass = 0; pass < 2; ++pass) {
-        f->glDepthFunc(pass == 0 ? GL_ALWAYS : GL_LEQUAL);
-        const float alpha = pass == 0 ? 0.6f : 1.0f;
-        m_lines.bind();
-        m_lines.setUniform("u_viewProj", viewProj);
-        m_lines.setUniform("u_viewport", viewport);
-        m_lines.setUniform("u_width", jointSizePx / 3.0f);
-        m_lines.setUniform("u_alpha", alpha);
-        if (m_boneVertices > 0) f->glDrawArrays(GL_LINES, 0, m_boneVertices);
-        m_points.bind();
-        m_points.setUniform("u_viewProj", viewProj);
-        m_points.setUniform("u_alpha", alpha);
-        f->glDrawArrays(GL_POINTS, m_boneVertices, jointCount);
-    }
+    f->glDepthMask(GL_FALSE);
+    f->glCullFace(GL_BACK);
+    f->glFrontFace(GL_CCW);
+    drawPass(0, view);
+    drawPass(1, view);
+    f->glDepthMask(GL_TRUE);
     f->glDepthFunc(GL_LESS);
     f->glDisable(GL_BLEND);
     VertexArray::unbind();

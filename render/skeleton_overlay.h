@@ -1,18 +1,22 @@
 #pragma once
-// render::SkeletonOverlay: bones (joint to parent) and joints of a pose drawn over the
+// render::SkeletonOverlay: bones (parent joint to joint) and joints of a pose drawn over the
 // mesh, the selected joint highlighted, visible through the mesh: a faint pass with the
-// depth test off, then an opaque pass where the bone is not hidden. Owns its buffer, vertex
-// array and the two programs (lines.vert/.geom/.frag and the POINTS variant). Move-only;
-// empty state without a context.
+// depth test off, then an opaque pass where the bone is not hidden. Bones are tapered
+// octahedra (skeleton_shapes.h: Blender's "octahedral" display), shaded, outlined, sorted
+// back to front; joints are round dots on top of them. Nothing of it writes depth. Owns its
+// buffer, vertex array and the two programs (bones.vert/.frag, and lines.vert/.frag with
+// POINTS). Move-only; empty state without a context.
 
 #include <QString>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/pose.h"
 #include "render/gl_buffer.h"
+#include "render/overlay_view.h"
 #include "render/shader_program.h"
 #include "render/vertex_array.h"
 
@@ -28,16 +32,17 @@ std::vector<float> jointDotSizes(std::span<const glm::vec3> positions, std::span
 
 class SkeletonOverlay {
 public:
-    // Compiles the programs and sizes the buffer for `parents.size()` joints.
-    bool create(std::span<const int> parents, QString* error);
+    // Compiles the programs and sizes the buffer for `parents.size()` joints; no bone is
+    // wider than 2 x maxBoneHalfWidth (metres; boneOctahedron()).
+    bool create(std::span<const int> parents, float maxBoneHalfWidth, QString* error);
     void release();
     bool isCreated() const { return m_vao.isCreated(); }
 
-    // Draws `pose` (parents.size() joints). selected: joint index or -1. jointSizePx: the
+    // Draws `pose` (parents.size() joints). selected: joint index or -1; its bones (to its
+    // parent and its children) and its dot take the highlight colour. jointSizePx: the
     // largest joint diameter in pixels (jointDotSizes(); the selected joint's is 1.6 times
-    // it); bones are a third of it wide.
-    void draw(const core::Pose& pose, int selected, const glm::mat4& viewProj,
-              const glm::vec2& viewport, float jointSizePx);
+    // it). Leaves blending and face culling off, the depth test GL_LESS.
+    void draw(const core::Pose& pose, int selected, const OverlayView& view, float jointSizePx);
 
 private:
     struct Vertex {
@@ -45,15 +50,19 @@ private:
         float color[4];
         float size;
     };
-    void fill(const core::Pose& pose, int selected, const glm::mat4& viewProj,
-              const glm::vec2& viewport, float jointSizePx);
+    void fillBones(const core::Pose& pose, int selected, const glm::mat4& viewProj);
+    void fillJoints(const core::Pose& pose, int selected, const OverlayView& view,
+                    float jointSizePx);
+    void drawPass(int pass, const OverlayView& view) const;
 
     std::vector<int> m_parents;
-    std::vector<Vertex> m_vertices;  // bones first (2 per non-root joint), then joints
+    float m_maxBoneHalfWidth = 0.0f;
+    std::vector<std::pair<float, int>> m_order;  // bones by depth (reused every frame)
+    std::vector<Vertex> m_vertices;              // bones first (24 per non-root joint), then joints
     int m_boneVertices = 0;
     Buffer m_buffer;
     VertexArray m_vao;
-    ShaderProgram m_lines;
+    ShaderProgram m_bones;
     ShaderProgram m_points;
 };
 

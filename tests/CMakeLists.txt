@@ -74,10 +74,16 @@ endif()
 # run in CI under xvfb-run (Mesa llvmpipe), where they must not skip.
 if(TARGET skinspect_render)
     skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_camera.cpp skinspect_render)
+    skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_framing.cpp skinspect_render)
     skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_render_options.cpp skinspect_render)
     skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_color_ramps.cpp skinspect_render)
     skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_joint_dot_sizes.cpp skinspect_render)
-    foreach(unit gpu_skinning render_image render_scalar shader_program gl33_fallback)
+    # The orientation aids' geometry without GL: grid spacing, bone octahedra, axis gizmo.
+    foreach(unit grid_spacing skeleton_shapes axis_gizmo)
+        skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_${unit}.cpp skinspect_render)
+    endforeach()
+    foreach(unit gpu_skinning render_image render_scalar shader_program gl33_fallback
+                 render_overlays)
         skin_add_test(render ${CMAKE_CURRENT_SOURCE_DIR}/render/tst_${unit}.cpp skinspect_render)
         set_tests_properties(render.${unit} PROPERTIES LABELS "render;gl")
     endforeach()
@@ -123,6 +129,9 @@ if(TARGET skinspect_ui)
     # The joint mapping dialog a load opens (a dialog: needs a display, label gl).
     skin_add_test(ui ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_joint_mapping_dialog.cpp skinspect_ui)
     set_tests_properties(ui.joint_mapping_dialog PROPERTIES LABELS "ui;gl")
+    # The orientation aids in the window: View menu, settings, joint names in the viewport.
+    skin_add_test(ui ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_view_overlays.cpp skinspect_ui)
+    set_tests_properties(ui.view_overlays PROPERTIES LABELS "ui;gl")
     # The Benchmark dock runs real benchmarks, a GPU one among them, and the main window.
     skin_add_test(ui ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_benchmark_dock.cpp skinspect_ui)
     set_tests_properties(ui.benchmark_dock PROPERTIES LABELS "ui;gl")

@@ -174,134 +174,6 @@ void MainWindow::scheduleDefaultSizes() {
     });
 }
 
-void MainWindow::createMenus() {
-    createFileMenu();
-    createViewMenu();
-    createPlaybackMenu();
-    createHelpMenu();
-}
-
-void MainWindow::createFileMenu() {
-    QMenu* menu = menuBar()->addMenu(tr("&File"));
-    QAction* open = menu->addAction(tr("&Open Character…"), this, &MainWindow::openCharacterDialog);
-    open->setShortcut(QKeySequence::Open);
-    m_openAnimationAction =
-        menu->addAction(tr("Open &Animation…"), this, &MainWindow::openAnimationDialog);
-    m_openAnimationAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
-    QMenu* recentMenu = menu->addMenu(tr("Open &Recent"));
-    m_recent = new RecentFiles(recentMenu, this);
-    connect(m_recent, &RecentFiles::fileTriggered, this,
-            [this](const QString& path) { openFiles({path}); });
-    m_reloadAction = menu->addAction(tr("Re&load"), m_session, &Session::reload);
-    m_reloadAction->setShortcut(QKeySequence::Refresh);
-    m_importReportAction =
-        menu->addAction(tr("Import &Report…"), this, &MainWindow::showImportReport);
-    m_importReportAction->setEnabled(false);
-    menu->addSeparator();
-    m_exportAction = menu->addAction(tr("&Export Deformed Mesh…"), this, &MainWindow::exportDialog);
-    m_exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
-#if SKIN_HAVE_IMPORT
-    m_exportGltfAction =
-        menu->addAction(tr("Export Character as &glTF…"), this, &MainWindow::exportGltfDialog);
-#endif
-    m_screenshotAction =
-        menu->addAction(tr("Save &Screenshot…"), this, &MainWindow::screenshotDialog);
-    m_screenshotAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
-    menu->addSeparator();
-    QAction* quit = menu->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
-    quit->setMenuRole(QAction::QuitRole);
-}
-
-void MainWindow::createViewMenu() {
-    QMenu* menu = menuBar()->addMenu(tr("&View"));
-    m_modeGroup = new QActionGroup(this);
-    int key = Qt::Key_1;
-    for (const auto& [mode, text] : displayModeNames()) {
-        QAction* action = menu->addAction(text);
-        action->setCheckable(true);
-        action->setData(int(mode));
-        action->setShortcut(QKeySequence(Qt::CTRL | key++));
-        m_modeGroup->addAction(action);
-        connect(action, &QAction::triggered, this,
-                [this, mode = mode] { m_session->setDisplayMode(mode); });
-    }
-    menu->addSeparator();
-    m_skeletonAction = menu->addAction(tr("Show S&keleton"));
-    m_skeletonAction->setCheckable(true);
-    m_skeletonAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
-    connect(m_skeletonAction, &QAction::toggled, m_session, &Session::setSkeletonVisible);
-    m_frameAction = menu->addAction(tr("&Frame Character"), m_viewport, &ViewportWidget::frameAll);
-    m_frameAction->setShortcut(QKeySequence(Qt::Key_F));
-    m_frameSelectedAction =
-        menu->addAction(tr("Frame &Selected"), m_viewport, &ViewportWidget::frameSelected);
-    m_frameSelectedAction->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F));
-    menu->addSeparator();
-    for (QDockWidget* dock :
-         {static_cast<QDockWidget*>(m_skeletonDock), static_cast<QDockWidget*>(m_inspectorDock),
-          static_cast<QDockWidget*>(m_weightsDock), static_cast<QDockWidget*>(m_timelineDock),
-          static_cast<QDockWidget*>(m_backendDock), static_cast<QDockWidget*>(m_benchmarkDock),
-          static_cast<QDockWidget*>(m_vertexDock), static_cast<QDockWidget*>(m_curvesDock),
-          static_cast<QDockWidget*>(m_compareDock)})
-        menu->addAction(dock->toggleViewAction());
-    // Shown from the menu, the compare tab comes to the front with the width its figures need.
-    connect(m_compareDock->toggleViewAction(), &QAction::triggered, this, [this](bool shown) {
-        if (!shown) return;
-        QTimer::singleShot(0, this, [this] {
-            m_compareDock->raise();
-            if (!m_compareDock->isFloating() && m_compareDock->width() < 360)
-                resizeDocks({m_compareDock}, {380}, Qt::Horizontal);
-        });
-    });
-    // Shown from the menu, the vertex tab comes to the front and the curves get a height.
-    connect(m_vertexDock->toggleViewAction(), &QAction::triggered, this, [this](bool shown) {
-        if (shown) QTimer::singleShot(0, m_vertexDock, &QDockWidget::raise);
-    });
-    connect(m_curvesDock->toggleViewAction(), &QAction::triggered, this, [this](bool shown) {
-        if (!shown) return;
-        QTimer::singleShot(0, this, [this] {
-            m_curvesDock->raise();
-            if (!m_curvesDock->isFloating() && m_curvesDock->height() < 260)
-                resizeDocks({m_curvesDock}, {300}, Qt::Vertical);
-        });
-    });
-    // Shown from the menu, the benchmark gets room for its table and chart: its window
-    // centred over this one, or (docked back by the user) the height it needs.
-    connect(m_benchmarkDock->toggleViewAction(), &QAction::triggered, this, [this](bool shown) {
-        if (!shown) return;
-        QTimer::singleShot(0, this, [this] {
-            m_benchmarkDock->raise();  // to the front when the user made it a tab
-            if (m_benchmarkDock->isFloating())
-                placeBenchmarkWindow();
-            else if (m_benchmarkDock->height() < 400)
-                resizeDocks({m_benchmarkDock}, {460}, Qt::Vertical);
-        });
-    });
-    menu->addSeparator();
-    menu->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
-}
-
-void MainWindow::createPlaybackMenu() {
-    QMenu* menu = menuBar()->addMenu(tr("&Playback"));
-    // In the menu bar, the shortcuts work wherever the focus is in the window.
-    for (QAction* action : m_timelineDock->playbackActions()) menu->addAction(action);
-    menu->addSeparator();
-    QAction* loop = menu->addAction(tr("&Loop"));
-    loop->setCheckable(true);
-    loop->setChecked(m_session->isLooping());
-    loop->setShortcut(QKeySequence(Qt::Key_L));
-    connect(loop, &QAction::toggled, m_session, &Session::setLooping);
-    connect(m_session, &Session::loopingChanged, loop, &QAction::setChecked);
-}
-
-void MainWindow::createHelpMenu() {
-    QMenu* menu = menuBar()->addMenu(tr("&Help"));
-    menu->addAction(tr("&Mouse and Keyboard"), this, &MainWindow::showControls)
-        ->setShortcut(QKeySequence::HelpContents);
-    menu->addAction(tr("&About Skinspect"), this, &MainWindow::showAbout)
-        ->setMenuRole(QAction::AboutRole);
-}
-
 void MainWindow::createStatusBar() {
     m_progress = new QProgressBar;
     m_progress->setObjectName(QStringLiteral("loadProgress"));
@@ -393,8 +265,8 @@ void MainWindow::updateTitle() {
 
 void MainWindow::updateActions() {
     const bool has = m_session->hasCharacter();
-    for (QAction* action : {m_reloadAction, m_openAnimationAction, m_exportAction, m_frameAction,
-                            m_frameSelectedAction})
+    for (QAction* action : {m_reloadAction, m_openAnimationAction, m_exportAction,
+                            m_exportPoseAction, m_frameAction, m_frameSelectedAction})
         action->setEnabled(has);
     if (m_exportGltfAction) m_exportGltfAction->setEnabled(has);
 }
@@ -434,6 +306,10 @@ void MainWindow::restoreSettings() {
     else
         scheduleDefaultSizes();
     m_session->setSkeletonVisible(prefs::read(prefs::kShowSkeleton));
+    m_session->overlays()->setGridVisible(prefs::read(prefs::kShowGrid));
+    m_session->overlays()->setAxisGizmoVisible(prefs::read(prefs::kShowAxisGizmo));
+    m_session->overlays()->setJointAxesVisible(prefs::read(prefs::kShowJointAxes));
+    m_session->overlays()->setJointNamesVisible(prefs::read(prefs::kShowJointNames));
     m_session->setVsync(prefs::read(prefs::kVsync));
     m_session->setAntialiasing(prefs::read(prefs::kAntialiasing));
     m_session->setBackendName(prefs::read(prefs::kBackend));
@@ -444,6 +320,10 @@ void MainWindow::saveSettings() const {
     prefs::write(prefs::kWindowGeometry, saveGeometry());
     prefs::write(prefs::kWindowState, saveState(kStateVersion));
     prefs::write(prefs::kShowSkeleton, m_session->isSkeletonVisible());
+    prefs::write(prefs::kShowGrid, m_session->overlays()->isGridVisible());
+    prefs::write(prefs::kShowAxisGizmo, m_session->overlays()->isAxisGizmoVisible());
+    prefs::write(prefs::kShowJointAxes, m_session->overlays()->areJointAxesVisible());
+    prefs::write(prefs::kShowJointNames, m_session->overlays()->areJointNamesVisible());
     prefs::write(prefs::kVsync, m_session->vsync());
     prefs::write(prefs::kAntialiasing, m_session->antialiasing());
     prefs::write(prefs::kBackend, m_session->backendName());

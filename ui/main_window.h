@@ -90,6 +90,11 @@ public:
     // the import library's exporter (builds without it return false). False with *error;
     // on success *error holds the export's warnings (more than 4 influences), if any.
     bool exportCharacterGltf(const QString& path, QString* error = nullptr);
+    // Writes the pose shown now (pose mode's hand rotations included) as a one-key clip: a
+    // seed .animation, or with .gltf / .glb the character with that clip alone (builds with
+    // the import library). False with *error (no character, another extension, an open
+    // file's name, the writer's message).
+    bool exportPose(const QString& path, QString* error = nullptr);
     // True, with *error set, when `path` is one of the open files (see above).
     bool refusesToOverwriteAnInput(const QString& path, QString* error) const;
     // Puts the docks back where a fresh install has them.
@@ -121,6 +126,7 @@ private:
     void openAnimationDialog();
     void exportDialog();
     void exportGltfDialog();
+    void exportPoseDialog();
     void screenshotDialog();
     void showLoadError(const QString& file, const QString& message);
     void offerImportReport();
@@ -152,6 +158,7 @@ private:
     QAction* m_openAnimationAction = nullptr;
     QAction* m_exportAction = nullptr;
     QAction* m_exportGltfAction = nullptr;  // only in builds with the import library
+    QAction* m_exportPoseAction = nullptr;
     QAction* m_screenshotAction = nullptr;
     QAction* m_skeletonAction = nullptr;
     QAction* m_frameAction = nullptr;

@@ -16,6 +16,8 @@ QString saveKey(SaveKind kind) {
             return QStringLiteral("files/saveDirectory/gltf");
         case SaveKind::BenchmarkCsv:
             return QStringLiteral("files/saveDirectory/benchmarkCsv");
+        case SaveKind::Pose:
+            return QStringLiteral("files/saveDirectory/pose");
     }
     return QStringLiteral("files/saveDirectory/other");
 }

@@ -36,7 +36,7 @@ inline const Key<QString> kOpenDirectory{"files/openDirectory", {}};  // last fo
 inline const Key<QStringList> kRecentFiles{"files/recent", {}};
 
 // The kinds of file the inspector saves; each remembers the folder it was last saved to.
-enum class SaveKind { Screenshot, DeformedMesh, Gltf, BenchmarkCsv };
+enum class SaveKind { Screenshot, DeformedMesh, Gltf, BenchmarkCsv, Pose };
 
 // The folder a save dialog of `kind` starts in: where that kind was last saved, else the
 // user's documents folder (home where there is none). Never the folder files were opened from.
@@ -46,6 +46,11 @@ void rememberSaveDirectory(SaveKind kind, const QString& savedFile);
 
 // View
 inline const Key<bool> kShowSkeleton{"view/skeleton", true};
+// The orientation aids (ViewOverlays); the defaults are ViewOverlays' own.
+inline const Key<bool> kShowGrid{"view/grid", true};
+inline const Key<bool> kShowAxisGizmo{"view/axisGizmo", true};
+inline const Key<bool> kShowJointAxes{"view/jointAxes", false};
+inline const Key<bool> kShowJointNames{"view/jointNames", false};
 inline const Key<int> kDisplayMode{"view/displayMode", 0};  // Session::DisplayMode
 inline const Key<bool> kVsync{"view/vsync", true};
 inline const Key<int> kAntialiasing{"view/antialiasing", -1};  // Session::kAutoAntialiasing

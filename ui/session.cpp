@@ -18,8 +18,6 @@ namespace ui {
 
 namespace {
 
-constexpr int kPlayTimerMs = 15;  // the clock's resolution while playing without a viewport
-
 QString fileNameOf(const QString& path) {
     return QFileInfo(path).fileName();
 }
@@ -39,7 +37,8 @@ Session::Session(QObject* parent) : QObject(parent) {
     m_clock.start();
     m_playTimer.setInterval(kPlayTimerMs);
     m_playTimer.setTimerType(Qt::PreciseTimer);
-    connect(&m_playTimer, &QTimer::timeout, this, &Session::tick);
+    connect(&m_playTimer, &QTimer::timeout, this, &Session::onPlayTimer);
+    m_overlays = new ViewOverlays(this);
     m_comparison = new Comparison(this);  // last: it reads the state above
 }
 
@@ -105,6 +104,7 @@ void Session::reload() {
     const int joint = m_selectedJoint;
     const int vertex = m_selectedVertex;
     const int heatmap = m_heatmapJoint;
+    const std::vector<glm::vec3> edits = m_jointEdits;
     ++m_characterRequests;
     const QString mesh = m_characterPath;
     startLoad(
@@ -112,7 +112,7 @@ void Session::reload() {
         [mesh, clipPaths](internal::LoadControl* control) {
             return internal::loadCharacterFiles(mesh, clipPaths, control);
         },
-        [this, clip, t, playing, joint, vertex, heatmap] {
+        [this, clip, t, playing, joint, vertex, heatmap, edits] {
             // The same file read again: keep what the user was looking at (out of range
             // indices, if the file changed, are dropped by the setters).
             setCurrentClip(clip);
@@ -121,6 +121,12 @@ void Session::reload() {
             setSelectedJoint(joint);
             setHeatmapJoint(heatmap);  // after the joint, which moves the heatmap with it
             setSelectedVertex(vertex);
+            if (m_character && !edits.empty() &&
+                static_cast<int>(edits.size()) == m_character->skeleton.jointCount()) {
+                m_jointEdits = edits;  // kept when the skeleton kept its joint count
+                updatePose();
+                emit poseEditsChanged();
+            }
         });
 }
 
@@ -217,6 +223,8 @@ void Session::applyCharacter(LoadOutcome& outcome) {
     m_selectedJoint = -1;
     m_selectedVertex = -1;
     m_heatmapJoint = 0;
+    const bool edited = !m_jointEdits.empty();
+    m_jointEdits.clear();  // they were typed for the old skeleton
     const bool refused = !m_refusals.isEmpty();
     m_refusals.clear();  // a backend refused for the old character may take the new one
     const bool wasPlaying = isPlaying();
@@ -227,6 +235,7 @@ void Session::applyCharacter(LoadOutcome& outcome) {
     updatePose();
     emit characterChanged();
     if (refused) emit backendRefusalsChanged();
+    if (edited) emit poseEditsChanged();
     if (blended) emit blendChanged();
     emit clipsChanged();
     emit currentClipChanged(m_currentClip);
@@ -434,7 +443,8 @@ void Session::setAntialiasing(int samples) {
     emit antialiasingChanged(samples);
 }
 
-void Session::setFrameStats(const FrameStats& stats) {
+void Session::setFrameStats(const render::FrameStats& stats) {
+    if (stats == m_frameStats) return;
     m_frameStats = stats;
     emit frameStatsChanged();
 }

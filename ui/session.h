@@ -31,6 +31,8 @@
 #include "core/pose.h"
 #include "core/sampling.h"
 #include "core/skinning_backend.h"
+#include "render/render_options.h"
+#include "ui/view_overlays.h"
 
 namespace ui {
 
@@ -38,16 +40,6 @@ namespace ui {
 struct Clip {
     std::shared_ptr<const core::Animation> animation;
     QString path;
-};
-
-// Per-frame timings the viewport measures, shown by the backend dock. Milliseconds.
-struct FrameStats {
-    double fps = 0.0;  // frames drawn per second, averaged over the last half second
-    double skinningMs = 0.0;
-    double uploadMs = 0.0;
-    double drawMs = 0.0;
-    double frameMs = 0.0;   // whole paintGL
-    bool gpuTimed = false;  // skinning/draw measured with GPU timer queries
 };
 
 // What a worker thread produced for one load request (internal, public for QFutureWatcher).
@@ -147,6 +139,21 @@ public:
     // The pose at the current time (the bind pose without a clip; empty without character).
     const core::Pose& pose() const { return m_pose; }
 
+    // --- Pose mode ------------------------------------------------------------------
+    // Rotations typed by hand per joint (core/pose_edit.h: Euler degrees, intrinsic X-Y-Z in
+    // the joint's own frame), applied on top of the sampled pose, which pose() then returns:
+    // the mesh, the skeleton and every panel follow them through the active backend.
+    // Cleared when the character changes; kept across clips and times.
+    glm::vec3 jointEdit(int joint) const;  // zero for none or an index out of range
+    bool hasPoseEdits() const;
+    int editedJointCount() const;
+    // True: the edits apply to the bind pose, the clip is ignored. False (default): to the
+    // clip's pose at the current time (the bind pose without a clip).
+    bool isPoseOnBind() const { return m_poseOnBind; }
+    // The pose as it is now (edits applied) as a one-key clip named `name`, for export as
+    // a seed .animation or in a glTF file; null without a character.
+    std::shared_ptr<const core::Animation> poseAsClip(const std::string& name) const;
+
     // --- Deformed mesh (CPU, the current backend's method) ---------------------------
     // Vertex positions / normals of the character at the current pose, computed on first
     // use after a change by the CPU backend of the chosen backend's method module
@@ -172,6 +179,8 @@ public:
     int heatmapJoint() const { return m_heatmapJoint; }
     DisplayMode displayMode() const { return m_displayMode; }
     bool isSkeletonVisible() const { return m_skeletonVisible; }
+    // The orientation aids drawn over the character (grid, axes, joint names; never null).
+    ViewOverlays* overlays() const { return m_overlays; }
 
     // --- Backends -------------------------------------------------------------------
     // The registry every backend is created from: render::allBackends(), the application's
@@ -200,8 +209,18 @@ public:
     // renderer's default (none on software rasterisers such as llvmpipe, else 4).
     static constexpr int kAutoAntialiasing = -1;
     int antialiasing() const { return m_antialiasing; }
-    const FrameStats& frameStats() const { return m_frameStats; }
+    // The viewport's frame timings, averaged (render::FrameStats: one type from the renderer
+    // to the Backend dock).
+    const render::FrameStats& frameStats() const { return m_frameStats; }
     QString rendererInfo() const { return m_rendererInfo; }
+
+    bool isFrameDriven() const { return m_frameDriven; }
+    static constexpr int kFrameStallMs = 250;
+    static constexpr int kPlayTimerMs = 15;  // the timer's period when no viewport drives
+    // How many times the clock was advanced (tick()), and how many of those the Session's
+    // timer did while frame-driven (a stall), for tests of the one-clock rule.
+    int tickCount() const { return m_ticks; }
+    int stallTickCount() const { return m_stallTicks; }
 
     // For tests: the wall clock the playback runs on (seconds, monotonic).
     void setWallClock(std::function<double()> clock);
@@ -227,11 +246,23 @@ public slots:
     void goToKey(int key);    // pauses, then moves to that key frame (clamped to the clip)
     void goToFirstKey();
     void goToLastKey();
-    // Advances the clock to now (called by a timer while playing, and by the viewport
-    // before drawing).
+    // Advances the clock to now: the pose, and every …Changed it implies. Called before each
+    // frame by the viewport that drives the clock (setFrameDriven), else by the Session's
+    // own timer while playing or crossfading.
     void tick();
+    // One clock: true while a viewport draws continuously during playback and calls tick()
+    // before each frame. The Session's timer then ticks only when no tick came for
+    // kFrameStallMs (the viewport hidden, minimised or covered), so the pose and the docks
+    // are updated once per drawn frame, never twice.
+    void setFrameDriven(bool driven);
 
     // Also sets the heatmap joint when joint >= 0 (a joint chosen in the tree is shown).
+    // Pose mode. Indices out of range and non-finite angles are ignored.
+    void setJointEdit(int joint, const glm::vec3& degrees);
+    void resetJointEdit(int joint) { setJointEdit(joint, glm::vec3(0.0f)); }
+    void resetAllEdits();
+    void setPoseOnBind(bool onBind);
+
     void setSelectedJoint(int joint);
     void setSelectedVertex(int vertex);
     void setHeatmapJoint(int joint);
@@ -241,7 +272,7 @@ public slots:
     void setBackendName(const QString& name);
     void setVsync(bool on);
     void setAntialiasing(int samples);
-    void setFrameStats(const ui::FrameStats& stats);
+    void setFrameStats(const render::FrameStats& stats);
     void setRendererInfo(const QString& info);
 
 signals:
@@ -258,6 +289,8 @@ signals:
     void backendNoticeChanged(const QString& notice);
     void backendRefusalsChanged();
     void poseChanged();
+    void poseEditsChanged();  // a joint's edit, or all of them, changed
+    void poseOnBindChanged(bool onBind);
     void selectedJointChanged(int joint);
     void selectedVertexChanged(int vertex);
     void heatmapJointChanged(int joint);
@@ -289,8 +322,10 @@ private:
     void syncPlaybackClip();
     void afterClockChange(double previousTime, bool previouslyPlaying);
     void updatePose();
+    void applyPoseEdits();  // session_pose.cpp
     const core::Animation* blendAnimation() const;
     void advanceCrossfade();
+    void onPlayTimer();
     void clearBlend();
     void checkBackendFitsClip();
     void prepareCpuBackend();
@@ -313,15 +348,22 @@ private:
     double m_crossfadeStart = 0.0;    // wall time
     double m_crossfadeFrom = 0.0;     // the weight the crossfade started from
     core::Pose m_pose;
+    std::vector<glm::vec3> m_jointEdits;  // pose mode, degrees; empty: no edit
+    bool m_poseOnBind = false;
     core::Pose m_clipPose;   // the current clip's sample, while blending
     core::Pose m_blendPose;  // the blend clip's sample
     QElapsedTimer m_clock;
     std::function<double()> m_wallClock;
     QTimer m_playTimer;
+    bool m_frameDriven = false;
+    double m_lastTick = -1.0;  // wall time of the last tick()
+    int m_ticks = 0;
+    int m_stallTicks = 0;
 
     std::unique_ptr<core::SkinningBackend> m_cpuBackend;  // for picking, inspector, export
     std::unique_ptr<internal::DeformationProbe> m_probe;  // made on first use
     Comparison* m_comparison = nullptr;                   // child QObject
+    ViewOverlays* m_overlays = nullptr;                   // child QObject
     std::vector<glm::vec3> m_deformedPositions;
     int m_wholeMeshSkins = 0;
     std::vector<glm::vec3> m_deformedNormals;
@@ -337,7 +379,7 @@ private:
     QHash<QString, QString> m_refusals;  // backend name -> why the renderer refused it
     bool m_vsync = true;
     int m_antialiasing = kAutoAntialiasing;
-    FrameStats m_frameStats;
+    render::FrameStats m_frameStats;
     QString m_rendererInfo;
 
     int m_pending = 0;

@@ -48,11 +48,28 @@ void Session::afterClockChange(double previousTime, bool previouslyPlaying) {
 }
 
 void Session::tick() {
+    m_lastTick = now();
+    ++m_ticks;
     const double t = time();
     const bool playing = isPlaying();
     m_playback.update(now());
     if (isCrossfading()) advanceCrossfade();
     afterClockChange(t, playing);
+}
+
+void Session::onPlayTimer() {
+    // A viewport driving the clock ticks before each frame: the timer only stands in when
+    // frames stopped coming (the viewport hidden or covered).
+    if (m_frameDriven && now() - m_lastTick < kFrameStallMs * 1e-3) return;
+    if (m_frameDriven) ++m_stallTicks;
+    tick();
+}
+
+void Session::setFrameDriven(bool driven) {
+    if (driven == m_frameDriven) return;
+    m_frameDriven = driven;
+    m_lastTick = now();  // give the first frame a stall period to arrive
+    m_playTimer.setInterval(driven ? kFrameStallMs : kPlayTimerMs);
 }
 
 void Session::setTime(double seconds) {
@@ -225,7 +242,7 @@ void Session::clearBlend() {
 void Session::updatePose() {
     if (!m_character) {
         m_pose = core::Pose();
-    } else if (const core::Animation* animation = currentAnimation()) {
+    } else if (const core::Animation* animation = m_poseOnBind ? nullptr : currentAnimation()) {
         const core::SampleOptions options{isLooping(), m_interpolation, m_interpolationSpace};
         const core::Animation* other = blendAnimation();
         if (other && other->jointCount() == animation->jointCount() && m_blendWeight > 0.0) {
@@ -241,6 +258,7 @@ void Session::updatePose() {
     } else {
         m_pose = m_character->bindPose;
     }
+    applyPoseEdits();
     m_deformedDirty = true;
     emit poseChanged();
 }

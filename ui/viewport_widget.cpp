@@ -12,10 +12,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "core/clip_bounds.h"
 #include "render/context_format.h"
+#include "render/framing.h"
 #include "render/offscreen.h"
 #include "render/renderer.h"
 #include "ui/comparison.h"
@@ -27,17 +29,8 @@ namespace ui {
 
 namespace {
 
-// QT_LOGGING_RULES="skinspect.frames.debug=true" prints the frame statistics the backend
-// dock shows, every half second while playing (for measuring without reading the screen).
-Q_LOGGING_CATEGORY(lcFrames, "skinspect.frames", QtWarningMsg)
-
-constexpr float kOrbitDegreesPerPixel = 0.4f;
-constexpr float kZoomPerWheelStep = 1.12f;  // one 15° notch
-constexpr int kClickSlopPx = 4;             // a press that moves less is a click
-constexpr float kPickRadiusPx = 10.0f;
 constexpr float kDefaultYaw = 30.0f;
 constexpr float kDefaultPitch = 12.0f;
-constexpr qint64 kStatsWindowMs = 500;
 constexpr int kVertexMarkerPx = 7;
 
 render::DisplayMode toRender(Session::DisplayMode mode) {
@@ -104,6 +97,11 @@ ViewportWidget::ViewportWidget(Session* session, QWidget* parent) : QOpenGLWidge
     m_frameTimer.setSingleShot(true);
     m_frameTimer.setTimerType(Qt::PreciseTimer);
     connect(&m_frameTimer, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+    // The next frame is planned once this one is on screen: composition and the swap come
+    // after paintGL() and, on a software rasteriser, take longer than paintGL itself.
+    // Planned from the end of paintGL, the timer fired while the swap still blocked, and
+    // each frame waited for it on top (35 fps where back-to-back frames gave 45).
+    connect(this, &QOpenGLWidget::frameSwapped, this, &ViewportWidget::scheduleNextFrame);
     setSession(session);
     watchShaders();
 }
@@ -140,17 +138,34 @@ void ViewportWidget::reloadShaders() {
 }
 
 ViewportWidget::~ViewportWidget() {
+    if (m_session) m_session->setFrameDriven(false);
     cleanup();
+}
+
+void ViewportWidget::showEvent(QShowEvent* event) {
+    QOpenGLWidget::showEvent(event);
+    if (m_session) m_session->setFrameDriven(true);
+}
+
+void ViewportWidget::hideEvent(QHideEvent* event) {
+    QOpenGLWidget::hideEvent(event);
+    if (m_session) m_session->setFrameDriven(false);
 }
 
 void ViewportWidget::setSession(Session* session) {
     if (m_session == session) return;
+    if (m_session) m_session->setFrameDriven(false);
     if (m_session) disconnect(m_session, nullptr, this, nullptr);
     if (m_session) disconnect(m_session->comparison(), nullptr, this, nullptr);
+    if (m_session) disconnect(m_session->overlays(), nullptr, this, nullptr);
     m_session = session;
+    if (m_session && isVisible()) m_session->setFrameDriven(true);
     if (m_session) {
+        // While playing, the frame timer paces the redraws; the pose paintGL's own tick()
+        // changes is the frame being drawn, not a reason for another one straight after
+        // (that bypassed the pacing: frames back to back, as fast as the CPU allowed).
         auto redraw = [this] {
-            if (!m_frameTimer.isActive()) update();
+            if (!m_frameTimer.isActive() && !m_painting) update();
         };
         connect(m_session, &Session::characterChanged, this, &ViewportWidget::onCharacterChanged);
         connect(m_session, &Session::backendNameChanged, this, [this, redraw] {
@@ -172,6 +187,11 @@ void ViewportWidget::setSession(Session* session) {
         connect(comparison, &Comparison::ghostVisibleChanged, this, redraw);
         connect(comparison, &Comparison::autoRangeChanged, this, redraw);
         connect(comparison, &Comparison::rangeMaxChanged, this, redraw);
+        const ViewOverlays* overlays = m_session->overlays();
+        connect(overlays, &ViewOverlays::gridVisibleChanged, this, redraw);
+        connect(overlays, &ViewOverlays::axisGizmoVisibleChanged, this, redraw);
+        connect(overlays, &ViewOverlays::jointAxesVisibleChanged, this, redraw);
+        connect(overlays, &ViewOverlays::jointNamesVisibleChanged, this, redraw);
     }
     onCharacterChanged();
 }
@@ -179,6 +199,7 @@ void ViewportWidget::setSession(Session* session) {
 void ViewportWidget::onCharacterChanged() {
     m_characterDirty = true;
     m_backendDirty = true;
+    m_jointLabelsDirty = true;
     // Reload keeps the view; another character is framed.
     const QString path = m_session ? m_session->characterPath() : QString();
     if (path != m_framedPath) m_needsFraming = true;
@@ -198,10 +219,15 @@ void ViewportWidget::frameAll() {
         static_cast<float>(deviceWidth()) / static_cast<float>(std::max(deviceHeight(), 1));
     // The whole current clip is framed, so that it stays in view while it plays.
     const core::Animation* clip = m_session->currentAnimation();
-    if (clip && clip->jointCount() == m_session->character()->skeleton.jointCount()) {
-        const core::Bounds bounds = core::clipBounds(*m_session->character(), *clip);
-        m_camera.frameAll(bounds.min, bounds.max, aspect);
-    } else {
+    // Fitted to the mesh's points (render::PointFraming), not to their box: from an oblique
+    // view a box's corners left the figure well inside the frame.
+    render::PointFraming framing(m_camera, aspect);
+    const bool clipFramed =
+        clip && clip->jointCount() == m_session->character()->skeleton.jointCount() &&
+        core::visitClipKeys(*m_session->character(), *clip,
+                            [&framing](std::span<const glm::vec3> p) { framing.add(p); }) > 0 &&
+        framing.applyTo(m_camera);
+    if (!clipFramed) {
         const render::OrbitCamera framed = render::frameCharacter(
             *m_session->character(), m_session->pose(), m_camera.yawDeg, m_camera.pitchDeg, aspect);
         m_camera.target = framed.target;
@@ -327,6 +353,10 @@ render::DrawOptions ViewportWidget::drawOptions() const {
     options.weightJoint = m_session->heatmapJoint();
     options.skeleton = m_session->isSkeletonVisible();
     options.selectedJoint = m_session->selectedJoint();
+    const ViewOverlays& overlays = *m_session->overlays();
+    options.grid = overlays.isGridVisible();
+    options.axisGizmo = overlays.isAxisGizmoVisible();
+    options.jointAxes = overlays.areJointAxesVisible();
     setCompareOptions(options);
     return options;
 }
@@ -374,7 +404,11 @@ void ViewportWidget::paintGL() {
         return paintMessage(painter, tr("OpenGL 3.3 core is not available: %1").arg(m_error));
     }
     m_renderer->resize(deviceWidth(), deviceHeight());
-    if (m_session) m_session->tick();
+    if (m_session) {
+        m_painting = true;  // the tick's poseChanged is this frame (see setSession)
+        m_session->tick();
+        m_painting = false;
+    }
     const bool ready = syncRenderer();
     const bool hasCharacter = ready && m_session && m_session->character();
     if (hasCharacter && m_needsFraming) frameAll();
@@ -395,9 +429,9 @@ void ViewportWidget::paintGL() {
                          : m_error);
     }
     if (!drawn) m_error = m_renderer->errorString();
+    ++m_framesDrawn;
     paintOverlay(painter);
     recordFrame(static_cast<double>(frame.nsecsElapsed()) * 1e-6);
-    scheduleNextFrame();
 }
 
 void ViewportWidget::paintMessage(QPainter& painter, const QString& text) {
@@ -409,7 +443,9 @@ void ViewportWidget::paintOverlay(QPainter& painter) {
     painter.setRenderHint(QPainter::Antialiasing);
     const core::Character& character = *m_session->character();
     const int joint = m_session->selectedJoint();
-    if (joint >= 0 && m_drawn.skeleton) {
+    const bool names = m_session->overlays()->areJointNamesVisible();
+    if (names) paintJointNames(painter);  // the selected one among them, bold
+    if (joint >= 0 && m_drawn.skeleton && !names) {
         const QPointF p = jointPosition(joint);
         drawLabel(painter, p + QPointF(10, -22),
                   QStringLiteral("%1 #%2").arg(jointName(character.skeleton, joint)).arg(joint),
@@ -432,160 +468,22 @@ void ViewportWidget::paintOverlay(QPainter& painter) {
     }
 }
 
-// --- Frame pacing and statistics -----------------------------------------------------------
-
-void ViewportWidget::recordFrame(double frameMs) {
-    const render::FrameStats& s = m_renderer->lastFrameStats();
-    const bool gpuTimed = s.gpuMs >= 0.0;
-    if (!m_statsClock.isValid() || m_statsFrames == 0) m_statsClock.start();
-    ++m_statsFrames;
-    m_sumSkin += s.skinMs;
-    m_sumUpload += s.uploadMs;
-    m_sumDraw += gpuTimed ? s.gpuMs : s.drawMs;
-    m_sumFrame += frameMs;
-    m_sumGpuTimed = gpuTimed;
-    const bool continuous = m_session->isPlaying();
-    const qint64 elapsed = m_statsClock.elapsed();
-    if (continuous && elapsed < kStatsWindowMs) return;
-    FrameStats stats;
-    const double n = m_statsFrames;
-    stats.fps = continuous && elapsed > 0 ? 1000.0 * n / static_cast<double>(elapsed) : 0.0;
-    stats.skinningMs = m_sumSkin / n;
-    stats.uploadMs = m_sumUpload / n;
-    stats.drawMs = m_sumDraw / n;
-    stats.frameMs = m_sumFrame / n;
-    stats.gpuTimed = m_sumGpuTimed;
-    m_session->setFrameStats(stats);
-    qCDebug(
-        lcFrames,
-        "%.1f fps, frame %.2f ms (skinning %.3f, upload %.3f, draw %.2f%s), %dx%d px, %s, MSAA %d",
-        stats.fps, stats.frameMs, stats.skinningMs, stats.uploadMs, stats.drawMs,
-        stats.gpuTimed ? " gpu" : "", deviceWidth(), deviceHeight(),
-        m_renderer->backendName().c_str(), m_renderer->samples());
-    m_statsFrames = 0;
-    m_sumSkin = m_sumUpload = m_sumDraw = m_sumFrame = 0.0;
-}
-
-void ViewportWidget::scheduleNextFrame() {
-    if (!m_session || !m_session->isPlaying()) return;
-    int intervalMs = 0;  // vsync off: draw again as soon as the event loop allows
-    if (m_session->vsync()) {
-        const double hz = screen() ? screen()->refreshRate() : 60.0;
-        // One refresh period from the start of this frame, not from its end: otherwise the
-        // frame's own time adds to every period (a 10 ms frame at 60 Hz gave 38 fps).
-        const auto period = static_cast<qint64>(std::floor(1000.0 / std::max(hz, 1.0)));
-        intervalMs = static_cast<int>(std::max<qint64>(0, period - m_frameStart.elapsed()));
+void ViewportWidget::paintJointNames(QPainter& painter) {
+    const core::Skeleton& skeleton = m_session->character()->skeleton;
+    if (m_jointLabelsDirty) {
+        std::vector<QString> names;
+        for (int j = 0; j < skeleton.jointCount(); ++j) names.push_back(jointName(skeleton, j));
+        m_jointLabels.setNames(std::move(names));
+        m_jointLabelsDirty = false;
     }
-    m_frameTimer.start(intervalMs);
-}
-
-// --- Picking ---------------------------------------------------------------------------
-
-QPointF ViewportWidget::jointPosition(int joint) const {
-    if (!m_session || joint < 0 || joint >= m_session->pose().jointCount()) return {-1, -1};
-    const glm::vec3 p = m_camera.project(m_session->pose().positions[static_cast<size_t>(joint)],
-                                         deviceWidth(), deviceHeight());
+    const core::Pose& pose = m_session->pose();
     const double dpr = devicePixelRatioF();
-    return {p.x / dpr, p.y / dpr};
-}
-
-QPointF ViewportWidget::vertexPosition(int vertex) const {
-    if (!m_session || !m_session->character()) return {-1, -1};
-    if (vertex < 0 || vertex >= m_session->character()->mesh.vertexCount()) return {-1, -1};
-    // The one vertex (the marker follows it every frame): not the whole mesh on the CPU.
-    const glm::vec3 p =
-        m_camera.project(m_session->deformedVertex(vertex), deviceWidth(), deviceHeight());
-    const double dpr = devicePixelRatioF();
-    return {p.x / dpr, p.y / dpr};
-}
-
-int ViewportWidget::jointAt(const QPoint& position) const {
-    if (!m_session || !m_session->character() || !m_session->isSkeletonVisible()) return -1;
-    const float radius = kPickRadiusPx * static_cast<float>(devicePixelRatioF());
-    return picking::pickJointOrBone(m_session->character()->skeleton, m_session->pose(), m_camera,
-                                    toDevice(position), deviceWidth(), deviceHeight(), radius);
-}
-
-int ViewportWidget::vertexAt(const QPoint& position) const {
-    if (!m_session || !m_session->character()) return -1;
-    const picking::Ray ray =
-        picking::rayThroughPixel(m_camera, toDevice(position), deviceWidth(), deviceHeight());
-    return picking::pickVertex(m_session->deformedPositions(),
-                               m_session->character()->mesh.triangles(), ray);
-}
-
-void ViewportWidget::pick(const QPoint& position) {
-    if (!m_session) return;
-    const int joint = jointAt(position);
-    if (joint >= 0) return m_session->setSelectedJoint(joint);
-    m_session->setSelectedVertex(vertexAt(position));
-}
-
-// --- Mouse and keyboard ----------------------------------------------------------------------
-
-void ViewportWidget::mousePressEvent(QMouseEvent* event) {
-    m_pressPosition = m_lastPosition = event->position().toPoint();
-    m_dragButton = event->button();
-    m_dragged = false;
-    event->accept();
-}
-
-void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
-    const QPoint position = event->position().toPoint();
-    if (m_dragButton == Qt::NoButton) return updateHover(position);
-    if ((position - m_pressPosition).manhattanLength() > kClickSlopPx) m_dragged = true;
-    if (!m_dragged) return;
-    const QPoint delta = position - m_lastPosition;
-    m_lastPosition = position;
-    const bool pan = m_dragButton != Qt::LeftButton || (event->modifiers() & Qt::ShiftModifier);
-    if (pan) {
-        const auto dpr = static_cast<float>(devicePixelRatioF());
-        m_camera.pan(static_cast<float>(delta.x()) * dpr, static_cast<float>(delta.y()) * dpr,
-                     static_cast<float>(deviceHeight()));
-    } else {
-        m_camera.orbit(-static_cast<float>(delta.x()) * kOrbitDegreesPerPixel,
-                       static_cast<float>(delta.y()) * kOrbitDegreesPerPixel);
+    std::vector<glm::vec3> positions(static_cast<size_t>(pose.jointCount()));
+    for (size_t j = 0; j < positions.size(); ++j) {
+        const glm::vec3 p = m_camera.project(pose.positions[j], deviceWidth(), deviceHeight());
+        positions[j] = {p.x / dpr, p.y / dpr, p.z};
     }
-    m_needsFraming = false;
-    update();
-}
-
-void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
-    if (event->button() != m_dragButton) return;
-    if (!m_dragged && m_dragButton == Qt::LeftButton) pick(event->position().toPoint());
-    m_dragButton = Qt::NoButton;
-}
-
-void ViewportWidget::updateHover(const QPoint& position) {
-    // A pointing hand and the joint's name over what a click would select.
-    const int joint = jointAt(position);
-    if (joint == m_hoveredJoint) return;
-    m_hoveredJoint = joint;
-    setCursor(joint >= 0 ? Qt::PointingHandCursor : Qt::ArrowCursor);
-    if (joint >= 0 && m_session && m_session->character())
-        setToolTip(QStringLiteral("%1 #%2")
-                       .arg(jointName(m_session->character()->skeleton, joint))
-                       .arg(joint));
-    else
-        setToolTip(QString());
-}
-
-void ViewportWidget::wheelEvent(QWheelEvent* event) {
-    const float steps = static_cast<float>(event->angleDelta().y()) / 120.0f;
-    if (steps == 0.0f) return;
-    m_camera.zoom(std::pow(kZoomPerWheelStep, steps));
-    m_needsFraming = false;
-    update();
-    event->accept();
-}
-
-void ViewportWidget::keyPressEvent(QKeyEvent* event) {
-    if (event->key() == Qt::Key_Escape && m_session) {
-        m_session->setSelectedVertex(-1);
-        m_session->setSelectedJoint(-1);
-        return;
-    }
-    QOpenGLWidget::keyPressEvent(event);
+    m_jointLabels.paint(painter, positions, m_session->selectedJoint(), dpr);
 }
 
 }  // namespace ui

@@ -2,7 +2,9 @@
 // The 3D viewport, the main window's central widget (conventions item 13). It owns a
 // render::Renderer, created in initializeGL() and released in cleanup() (connected to the
 // context's aboutToBeDestroyed and called from the destructor, between makeCurrent() and
-// doneCurrent()), and draws the Session's pose with the Session's display options.
+// doneCurrent()), and draws the Session's pose with the Session's display options and
+// orientation aids (Session::overlays(): grid, axis gizmo and joint axes in GL, joint names
+// with QPainter over the GL image, only while they are on).
 //
 // Mouse: left drag orbits, right/middle (or Shift+left) drag pans, the wheel zooms; a click
 // selects the joint or bone under the cursor (when the skeleton is shown), else the vertex
@@ -22,6 +24,7 @@
 #include <glm/vec3.hpp>
 
 #include "render/camera.h"
+#include "render/joint_labels.h"
 #include "render/render_options.h"
 
 namespace render {
@@ -65,6 +68,8 @@ public:
     // The MSAA samples frames are drawn with: the Session's antialiasing, its automatic
     // value resolved for this GL_RENDERER (render::defaultSamplesFor()).
     int samples() const;
+    // Frames drawn with a character since construction (tests: one clock tick per frame).
+    int framesDrawn() const { return m_framesDrawn; }
     // Empty while the renderer works; else why the viewport shows no character.
     QString errorString() const { return m_error; }
 
@@ -84,6 +89,10 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
+    // Shown, the viewport drives the Session's clock (a tick before each frame while
+    // playing: Session::setFrameDriven); hidden, it hands the clock back.
+    void showEvent(QShowEvent* event) override;
+    void hideEvent(QHideEvent* event) override;
 
 private:
     void cleanup();
@@ -96,6 +105,7 @@ private:
     // until its next recomputation (m_drawn keeps them only for tests to look at).
     void setCompareOptions(render::DrawOptions& options) const;
     void paintOverlay(QPainter& painter);
+    void paintJointNames(QPainter& painter);
     void paintMessage(QPainter& painter, const QString& text);
     void recordFrame(double frameMs);
     void scheduleNextFrame();
@@ -121,13 +131,18 @@ private:
     Qt::MouseButton m_dragButton = Qt::NoButton;
     bool m_dragged = false;
     int m_hoveredJoint = -1;
+    render::JointLabels m_jointLabels;  // names of the character they were made for
+    bool m_jointLabelsDirty = true;
 
     QFileSystemWatcher* m_shaderWatcher = nullptr;  // debug builds with SKINSPECT_SHADER_DIR
     QTimer m_frameTimer;                            // paces continuous redraws
     QElapsedTimer m_frameStart;                     // start of the last paintGL(), for pacing
-    QElapsedTimer m_statsClock;                     // averaging window for the frame stats
+    bool m_painting = false;                        // inside paintGL()'s clock tick
+    int m_framesDrawn = 0;
+    QElapsedTimer m_statsClock;  // averaging window for the frame stats
     int m_statsFrames = 0;
-    double m_sumSkin = 0.0, m_sumUpload = 0.0, m_sumDraw = 0.0, m_sumFrame = 0.0;
+    double m_sumSkin = 0.0, m_sumUpload = 0.0, m_sumDraw = 0.0, m_sumGpu = 0.0;
+    double m_sumFrame = 0.0;
     bool m_sumGpuTimed = false;
 };
 

@@ -1,5 +1,6 @@
 // skinspect-cli render --mesh M [--anim A] [--clip C] [--time T] [--backend B] [--mode MODE]
-//                      [--skeleton] [--select JOINT] [--size WxH] [--texture PNG]
+//                      [--skeleton] [--select JOINT] [--grid] [--axis-gizmo] [--joint-axes]
+//                      [--joint-names] [--size WxH] [--texture PNG]
 //                      [--yaw DEG] [--pitch DEG] [--samples N] [--repeat N] [--timings]
 //                      [--unlit] [--once] [--nearest] [--frame clip|pose] [--interp local|world]
 //                      [--blend CLIP2 [--blend-weight W]] [--allow-partial] --out frame.png
@@ -7,9 +8,9 @@
 // writes the image. MODE: shaded | wireframe | weights:JOINT | dominant | influences |
 // weight-error; JOINT is a joint name or index. The camera frames the mesh over the whole
 // clip (the same view at every --time, and a travelling clip stays in frame), or with
-// --frame pose the rendered pose only. The pose options are choosePose()'s
-// (scene_loading.h); a seed-formula backend (the default gpu-lbs-seed) refuses a clip that
-// scales joints.
+// --frame pose the rendered pose only, fitted to the mesh's points (render::PointFraming). The pose
+// options are choosePose()'s (scene_loading.h); a seed-formula backend (the default gpu-lbs-seed)
+// refuses a clip that scales joints.
 
 #include <QImage>
 #include <QString>
@@ -23,6 +24,7 @@
 #include "app/cli/gl_session.h"
 #include "app/cli/scene_loading.h"
 #include "app/cli/shared_options.h"
+#include "render/framing.h"
 #include "render/gpu_backends.h"
 #include "render/offscreen.h"
 
@@ -138,6 +140,10 @@ std::string readRenderOptions(const Options& o, const core::Skeleton& skeleton,
     if (!error.empty()) return error;
     r.draw.skeleton = o.has("skeleton");
     r.draw.lit = !o.has("unlit");
+    r.draw.grid = o.has("grid");
+    r.draw.axisGizmo = o.has("axis-gizmo");
+    r.draw.jointAxes = o.has("joint-axes");
+    r.jointNames = o.has("joint-names");
     if (const auto s = o.value("select")) {
         r.draw.selectedJoint = resolveJoint(skeleton, *s);
         if (r.draw.selectedJoint < 0) return "--select: no joint '" + *s + "'";
@@ -170,7 +176,8 @@ const CommandSpec& renderCommand() {
         "render",
         "an offscreen OpenGL image of the character at a clip time",
         "skinspect-cli render --mesh M [--anim A] [--clip NAME|INDEX] [--time T] [--backend NAME]\n"
-        "                     [--mode MODE] [--skeleton] [--select JOINT] [--size WxH]\n"
+        "                     [--mode MODE] [--skeleton] [--select JOINT] [--grid]\n"
+        "                     [--axis-gizmo] [--joint-axes] [--joint-names] [--size WxH]\n"
         "                     [--texture PNG] [--yaw DEG] [--pitch DEG] [--samples N] [--repeat "
         "N]\n"
         "                     [--timings] [--unlit] [--frame clip|pose] [--once] [--nearest]\n"
@@ -190,6 +197,12 @@ const CommandSpec& renderCommand() {
           "index), dominant, influences or weight-error."},
          {"skeleton", nullptr, "Draw the skeleton over the mesh."},
          {"select", "JOINT", "Highlight this joint (name or index) on the skeleton."},
+         {"grid", nullptr,
+          "Draw a ground grid on y = 0 under the character (1 m lines with 10 cm ones for a "
+          "human; spaced by the character's size)."},
+         {"axis-gizmo", nullptr, "Draw the world axes (X red, Y green, Z blue) bottom left."},
+         {"joint-axes", nullptr, "Draw each joint's local X, Y and Z axes (red, green, blue)."},
+         {"joint-names", nullptr, "Write every joint's name beside it."},
          {"size", "WxH", "The image size in pixels, each side 1..8192 (default 960x720)."},
          {"texture", "PNG",
           "The texture (default: an imported file's own, else data_skinning's texture/, else a "
@@ -241,22 +254,23 @@ int runRender(const std::vector<std::string>& args) {
     if (!backend) return fail("unknown backend '" + options.backend + "'");
     core::Pose pose;
     std::string what, textureUsed;
-    std::optional<core::Bounds> clipBounds;
     const std::string frame = o.value("frame").value_or("clip");
     if (frame != "clip" && frame != "pose")
         return fail("--frame: expected clip or pose, got '" + frame + "'");
-    if (!choosePose(o, *loaded, pose, what, error, frame == "clip" ? &clipBounds : nullptr,
+    // Framed on the mesh's own points over the clip's keys, as tight as the view allows.
+    render::OrbitCamera camera;
+    camera.yawDeg = options.yawDeg;
+    camera.pitchDeg = options.pitchDeg;
+    render::PointFraming framing(
+        camera, float(options.size.width()) / float(std::max(options.size.height(), 1)));
+    const core::KeyPositionsVisitor addKey = [&framing](std::span<const glm::vec3> positions) {
+        framing.add(positions);
+    };
+    if (!choosePose(o, *loaded, pose, what, error, frame == "clip" ? &addKey : nullptr,
                     backend->module))
         return fail(error);
     warnIfTimeUnused(o, what, "render", "rendering");
-    if (clipBounds) {
-        render::OrbitCamera camera;
-        camera.yawDeg = options.yawDeg;
-        camera.pitchDeg = options.pitchDeg;
-        camera.frameAll(clipBounds->min, clipBounds->max,
-                        float(options.size.width()) / float(std::max(options.size.height(), 1)));
-        options.camera = camera;
-    }
+    if (framing.applyTo(camera)) options.camera = camera;
     options.texture = findTexture(o, *loaded, *o.value("mesh"), textureUsed);
     render::FrameStats stats;
     options.stats = &stats;

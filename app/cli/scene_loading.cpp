@@ -171,10 +171,6 @@ void blendInto(const core::Skeleton& skeleton, const core::Animation& other, dou
     pose = std::move(mixed);
 }
 
-core::Bounds united(const core::Bounds& a, const core::Bounds& b) {
-    return {glm::min(a.min, b.min), glm::max(a.max, b.max)};
-}
-
 }  // namespace
 
 int findClip(const std::vector<core::Animation>& clips, const std::string& selector) {
@@ -243,7 +239,7 @@ std::optional<LoadedCharacter> loadAnyCharacter(const std::string& meshPath, cor
 }
 
 bool choosePose(const Options& o, LoadedCharacter& loaded, core::Pose& pose, std::string& what,
-                std::string& error, std::optional<core::Bounds>* clipBounds,
+                std::string& error, const core::KeyPositionsVisitor* visitClipKeys,
                 const core::MethodModule* method) {
     pose = loaded.character.bindPose;
     what = kBindPoseText;
@@ -269,10 +265,9 @@ bool choosePose(const Options& o, LoadedCharacter& loaded, core::Pose& pose, std
         what += " blended with '" + blend.clip->name() + "' by " + std::to_string(blend.weight);
     }
     if (options.space == core::InterpolationSpace::World) what += ", world-space interpolation";
-    if (clipBounds) {
-        *clipBounds = core::clipBounds(loaded.character, *clip);
-        if (blend.clip)
-            *clipBounds = united(**clipBounds, core::clipBounds(loaded.character, *blend.clip));
+    if (visitClipKeys) {
+        core::visitClipKeys(loaded.character, *clip, *visitClipKeys);
+        if (blend.clip) core::visitClipKeys(loaded.character, *blend.clip, *visitClipKeys);
     }
     return true;
 }

@@ -49,14 +49,14 @@ std::optional<LoadedCharacter> loadAnyCharacter(const std::string& meshPath, cor
 //                 --anim, its first clip) sampled at the same time and crossfaded with the
 //                 first in local joint space (core::blendPoses) by --blend-weight W in
 //                 [0, 1] (default 0.5; 0 gives the first clip exactly, 1 the second).
-// `what` describes the result ("'walk' at 0.5 s"). `clipBounds` (optional) receives the
-// bounds of the mesh over the chosen clip (core::clipBounds; both clips when blending), left
-// empty for the bind pose. `method` (optional) is the backend's skinning method: a clip it
-// cannot deform exactly (core::acceptsClip: seed-formula methods and clips that scale
-// joints) is refused with its message. False with `error` set.
+// `what` describes the result ("'walk' at 0.5 s"). `visitClipKeys` (optional) is called with
+// the deformed mesh at the sampled keys of the chosen clip (core::visitClipKeys; both clips
+// when blending), for framing; never for the bind pose. `method` (optional) is the backend's
+// skinning method: a clip it cannot deform exactly (core::acceptsClip: seed-formula methods and
+// clips that scale joints) is refused with its message. False with `error` set.
 bool choosePose(const Options& options, LoadedCharacter& loaded, core::Pose& pose,
                 std::string& what, std::string& error,
-                std::optional<core::Bounds>* clipBounds = nullptr,
+                const core::KeyPositionsVisitor* visitClipKeys = nullptr,
                 const core::MethodModule* method = nullptr);
 
 // What choosePose() says in `what` when it gives the bind pose.

@@ -48,6 +48,8 @@ private slots:
         QTest::newRow("weights-by-index") << QStringList{"--mode", "weights:2"};
         QTest::newRow("dominant-skeleton")
             << QStringList{"--mode", "dominant", "--skeleton", "--select", "wrist"};
+        QTest::newRow("orientation-aids")
+            << QStringList{"--skeleton", "--grid", "--axis-gizmo", "--joint-axes", "--joint-names"};
         QTest::newRow("influences") << QStringList{"--mode", "influences"};
         QTest::newRow("weight-error") << QStringList{"--mode", "weight-error", "--timings"};
     }

@@ -77,8 +77,10 @@ QColor colorAt(const QImage& image, const QPointF& position) {
                             qBound(0, qRound(p.y()), image.height() - 1));
 }
 
+// A joint dot, opaque or seen faintly through the mesh (the wrist sits inside the arm: its
+// dot blends over the grey skin, #c0a648). The skin is grey-blue, never this warm.
 bool isJointYellow(const QColor& c) {
-    return c.red() > 200 && c.green() > 170 && c.blue() < 130;
+    return c.red() > 170 && c.green() > 140 && c.blue() < c.red() - 80;
 }
 bool isSelectedOrange(const QColor& c) {
     return c.red() > 200 && c.green() < 140 && c.blue() < 90;

@@ -45,6 +45,7 @@ private slots:
     void blendByWeight();
     void blendEndsWithTheClipList();
     void crossfadeFollowsTheWallClock();
+    void oneClockWhenFrameDriven();
     void clipNamesStayUniqueAcrossRequests();
 #if SKIN_HAVE_IMPORT
     void seedBackendFallsBackOnAScaledClip();
@@ -72,6 +73,37 @@ void TestSessionPlayback::sliderStepsFitAnInt() {
         QCOMPARE(none.steps, 0);
         QCOMPARE(none.stepsPerSecond, 0.0);
     }
+}
+
+// A viewport that draws every frame drives the clock: the Session's own timer must not tick
+// as well (it did at 66 Hz on top of the frames: the pose and every dock updated twice per
+// frame), except when frames stop coming (a hidden viewport), so playback never freezes.
+void TestSessionPlayback::oneClockWhenFrameDriven() {
+    ui::Session session;
+    QVERIFY(openBody(session));
+    double wall = 10.0;
+    session.setWallClock([&wall] { return wall; });
+    session.setFrameDriven(true);
+    session.setPlaying(true);
+    const int before = session.tickCount();
+    // 20 frames of 16 ms, each ticking once, with the event loop running between them.
+    for (int frame = 0; frame < 20; ++frame) {
+        wall += 0.016;
+        session.tick();
+        QTest::qWait(16);
+    }
+    QCOMPARE(session.tickCount() - before, 20);
+    QVERIFY(std::abs(session.time() - 20 * 0.016) < 1e-9);
+    // The viewport stops drawing: within a stall period the timer takes over.
+    wall += 0.5;
+    QTRY_VERIFY_WITH_TIMEOUT(session.tickCount() - before > 20, 2000);
+    QVERIFY(session.stallTickCount() >= 1);
+    QVERIFY(std::abs(session.time() - (20 * 0.016 + 0.5)) < 1e-9);
+    // Not driven: the timer ticks by itself.
+    session.setFrameDriven(false);
+    const int undriven = session.tickCount();
+    wall += 0.1;
+    QTRY_VERIFY_WITH_TIMEOUT(session.tickCount() > undriven, 2000);
 }
 
 void TestSessionPlayback::interpolationSpace() {

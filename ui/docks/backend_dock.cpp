@@ -235,14 +235,14 @@ void BackendDock::onRendererChanged() {
 
 void BackendDock::refreshStats() {
     if (!m_session || !isVisible()) return;
-    const FrameStats& s = m_session->frameStats();
+    const render::FrameStats& s = m_session->frameStats();
     m_fps->setText(s.fps > 0.0 ? QString::number(s.fps, 'f', 1) : QStringLiteral("–"));
     m_frame->setText(ms(s.frameMs));
-    m_skinning->setText(ms(s.skinningMs));
+    m_skinning->setText(ms(s.skinMs));
     m_upload->setText(ms(s.uploadMs));
-    m_draw->setText(ms(s.drawMs));
-    m_draw->setToolTip(s.gpuTimed ? tr("GPU time of the draw calls (timer queries)")
-                                  : tr("CPU time issuing the draw calls (no GPU timer queries)"));
+    m_draw->setText(ms(s.gpuTimed() ? s.gpuMs : s.drawMs));
+    m_draw->setToolTip(s.gpuTimed() ? tr("GPU time of the draw calls (timer queries)")
+                                    : tr("CPU time issuing the draw calls (no GPU timer queries)"));
 }
 
 }  // namespace ui

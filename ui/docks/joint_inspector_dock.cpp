@@ -12,6 +12,7 @@
 #include "core/quaternion.h"
 #include "ui/internal/format.h"
 #include "ui/internal/joint_chain_view.h"
+#include "ui/internal/pose_editor.h"
 #include "ui/session.h"
 
 namespace ui {
@@ -35,7 +36,8 @@ void addSection(QFormLayout* form, const QString& title) {
 JointInspectorDock::JointInspectorDock(QWidget* parent)
     : QDockWidget(tr("Joint Inspector"), parent),
       m_title(new QLabel),
-      m_chain(new internal::JointChainView) {
+      m_chain(new internal::JointChainView),
+      m_poseEditor(new internal::PoseEditor) {
     setObjectName(QStringLiteral("jointInspectorDock"));
     auto* content = new QWidget;
     auto* layout = new QVBoxLayout(content);
@@ -51,6 +53,8 @@ JointInspectorDock::JointInspectorDock(QWidget* parent)
     form->setLabelAlignment(Qt::AlignRight);
     form->setVerticalSpacing(3);
     layout->addLayout(form);
+    addSection(form, tr("Pose by hand"));
+    form->addRow(m_poseEditor);
     addSection(form, tr("Hierarchy"));
     m_parent = addField(form, tr("Parent"), QStringLiteral("parent"));
     m_parent->setTextInteractionFlags(Qt::TextBrowserInteraction);
@@ -110,6 +114,7 @@ void JointInspectorDock::setSession(Session* session) {
     if (m_session == session) return;
     if (m_session) disconnect(m_session, nullptr, this, nullptr);
     m_session = session;
+    m_poseEditor->setSession(session);
     if (m_session) {
         connect(m_session, &Session::characterChanged, this,
                 &JointInspectorDock::onCharacterChanged);
@@ -206,7 +211,8 @@ void JointInspectorDock::showJoint(int joint) {
 
 void JointInspectorDock::showChain(int joint) {
     const core::Character& c = *m_session->character();
-    const core::Animation* clip = m_session->currentAnimation();
+    const core::Animation* clip =
+        m_session->isPoseOnBind() ? nullptr : m_session->currentAnimation();
     const core::SampleOptions options{m_session->isLooping(), m_session->interpolation(),
                                       m_session->interpolationSpace()};
     const core::JointChain chain = core::jointChain(c, clip, m_session->time(), options, joint);
@@ -217,7 +223,11 @@ void JointInspectorDock::showChain(int joint) {
     // The twist is of the pose shown (blend included); the chain is of the current clip.
     const double twist = core::twistDegrees(c, m_boneAxes, m_session->pose(), joint);
     QString note;
-    if (clip && m_session->blendClip() >= 0 && m_session->blendWeight() > 0.0)
+    if (m_session->hasPoseEdits())
+        note = !clip ? tr("The matrices are of the bind pose, without the hand rotations.")
+                     : tr("The matrices are of clip '%1', without the hand rotations.")
+                           .arg(QString::fromStdString(clip->name()));
+    else if (clip && m_session->blendClip() >= 0 && m_session->blendWeight() > 0.0)
         note = tr("The matrices are of clip '%1' alone; the viewport blends in a second clip.")
                    .arg(QString::fromStdString(clip->name()));
     else if (!clip)

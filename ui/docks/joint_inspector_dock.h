@@ -4,6 +4,7 @@
 // how many vertices it influences and its largest weight; then its twist about the bone
 // axis and its matrix chain (internal::JointChainView), following the time, the clip, the
 // interpolation and the backend (the dual quaternion appears for dual quaternion skinning).
+// Its Pose section (internal::PoseEditor) rotates the joint by hand (pose mode).
 
 #include <QDockWidget>
 #include <QPointer>
@@ -21,7 +22,8 @@ namespace ui {
 class Session;
 namespace internal {
 class JointChainView;
-}
+class PoseEditor;
+}  // namespace internal
 
 class JointInspectorDock : public QDockWidget {
     Q_OBJECT
@@ -32,6 +34,7 @@ public:
     // The shown value of a field by its object name ("worldPosition", "parent", …), for tests.
     QString fieldText(const QString& field) const;
     internal::JointChainView* chainView() const { return m_chain; }
+    internal::PoseEditor* poseEditor() const { return m_poseEditor; }
 
 private:
     void onCharacterChanged();
@@ -57,6 +60,7 @@ private:
     QLabel* m_vertexCount;
     QLabel* m_maxWeight;
     internal::JointChainView* m_chain;
+    internal::PoseEditor* m_poseEditor;
 };
 
 }  // namespace ui

@@ -18,6 +18,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/analysis/joint_keys.h"
+#include "ui/internal/key_track.h"
 #include "ui/session.h"
 
 namespace ui {
@@ -114,6 +116,7 @@ void TimelineDock::createWidgets() {
     m_slider->setObjectName(QStringLiteral("timeSlider"));
     m_slider->setTickPosition(QSlider::TicksBelow);
     m_slider->setToolTip(tr("Scrub: one tick per key frame"));
+    m_keyTrack = new internal::KeyTrack(m_slider);
     m_speed = new QDoubleSpinBox;
     m_speed->setObjectName(QStringLiteral("speedSpin"));
     m_speed->setRange(-4.0, 4.0);
@@ -213,9 +216,11 @@ QLayout* TimelineDock::layoutControls() {
     options->addWidget(m_interpolation);
     options->addWidget(m_space);
     options->addStretch(1);
-    grid->addWidget(m_clips, 1, 0);
-    grid->addLayout(options, 1, 1, 1, 2);
-    grid->addLayout(layoutBlend(), 2, 0, 1, 3);
+    grid->addWidget(m_keyTrack, 1, 1);
+    grid->addWidget(m_clips, 2, 0);
+    grid->addLayout(options, 2, 1, 1, 2);
+    grid->addLayout(layoutBlend(), 3, 0, 1, 3);
+    grid->setVerticalSpacing(2);
     grid->setColumnStretch(1, 1);
     return grid;
 }
@@ -281,6 +286,11 @@ void TimelineDock::connectControls() {
         if (m_session && !m_updating) m_session->setCurrentClip(index);
     });
     connect(m_slider, &QSlider::valueChanged, this, &TimelineDock::onSliderMoved);
+    connect(m_keyTrack, &internal::KeyTrack::keyClicked, this, [this](double seconds) {
+        if (!m_session) return;
+        m_session->setPlaying(false);
+        m_session->setTime(seconds);
+    });
     connect(m_keySpin, &QSpinBox::valueChanged, this, [this](int key) {
         if (m_session) m_session->goToKey(key);
     });
@@ -350,6 +360,7 @@ void TimelineDock::setSession(Session* session) {
                     m_space->setCurrentIndex(m_space->findData(int(space)));
                 });
         connect(m_session, &Session::blendChanged, this, &TimelineDock::onBlendChanged);
+        connect(m_session, &Session::selectedJointChanged, this, &TimelineDock::refreshKeyTrack);
         const QSignalBlocker block(m_space);
         m_space->setCurrentIndex(m_space->findData(int(m_session->interpolationSpace())));
     }
@@ -410,6 +421,7 @@ void TimelineDock::updateSliderRange() {
     const QSignalBlocker block(m_slider);
     if (!a) {
         m_slider->setRange(0, 0);
+        refreshKeyTrack();
         return;
     }
     const SliderScale scale = sliderScale(m_session->duration(), a->keyRate());
@@ -422,7 +434,18 @@ void TimelineDock::updateSliderRange() {
         std::clamp(keysPerTick * scale.stepsPerKey, 1.0, std::max(double(scale.steps), 1.0))));
     m_slider->setSingleStep(std::max(1, static_cast<int>(scale.stepsPerKey / 10.0)));
     m_slider->setPageStep(std::max(1, static_cast<int>(scale.stepsPerKey)));
+    refreshKeyTrack();
     onTimeChanged();
+}
+
+void TimelineDock::refreshKeyTrack() {
+    const core::Animation* a = m_session ? m_session->currentAnimation() : nullptr;
+    const int joint = m_session ? m_session->selectedJoint() : -1;
+    if (!a || joint < 0 || joint >= a->jointCount())
+        return m_keyTrack->clearKeys(a ? tr("Select a joint to see its keys in this clip")
+                                       : tr("No clip"));
+    m_keyTrack->setKeys(core::jointKeys(*a, joint), m_stepsPerSecond,
+                        QString::fromStdString(m_session->character()->skeleton.name(joint)));
 }
 
 void TimelineDock::onTimeChanged() {
@@ -446,6 +469,7 @@ void TimelineDock::onTimeChanged() {
         m_slider->setValue(static_cast<int>(
             std::isfinite(step) ? std::clamp(step, 0.0, double(m_slider->maximum())) : 0.0));
     }
+    m_keyTrack->setTime(t);
     m_timeLabel->setText(tr("%1 / %2 s").arg(t, 6, 'f', 3).arg(m_session->duration(), 0, 'f', 3));
     const core::KeyInterval key = m_session->keyInterval();
     const bool nearest = m_session->interpolation() == core::Interpolation::Nearest;

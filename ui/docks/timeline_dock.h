@@ -1,6 +1,7 @@
 #pragma once
 // The timeline: clip chooser, transport (first, step back, play/pause, step forward, last),
-// a scrub slider with a tick per key frame, speed (negative plays backwards), loop,
+// a scrub slider with a tick per key frame and under it the selected joint's keys (a one-row
+// dope sheet, internal::KeyTrack), speed (negative plays backwards), loop,
 // interpolation (slerp / nearest key) and its space (local joint channels / world poses),
 // the current time and key frame, and blending: a second clip mixed in by a weight, or a
 // crossfade to it over a chosen time. The transport actions carry the
@@ -22,6 +23,9 @@ class QSpinBox;
 namespace ui {
 
 class Session;
+namespace internal {
+class KeyTrack;
+}
 
 class TimelineDock : public QDockWidget {
     Q_OBJECT
@@ -50,6 +54,7 @@ public:
     QComboBox* clipCombo() const { return m_clips; }
     QComboBox* spaceCombo() const { return m_space; }
     QComboBox* blendCombo() const { return m_blendClip; }
+    internal::KeyTrack* keyTrack() const { return m_keyTrack; }
 
 protected:
     void resizeEvent(QResizeEvent* event) override;
@@ -71,6 +76,7 @@ private:
     void refreshBlendClips();
     void updateSliderRange();
     void updateEnabled();
+    void refreshKeyTrack();
 
     QPointer<Session> m_session;
     QAction* m_play = nullptr;
@@ -80,7 +86,8 @@ private:
     QAction* m_last = nullptr;
     QComboBox* m_clips = nullptr;
     QSlider* m_slider = nullptr;
-    double m_stepsPerSecond = 0.0;  // slider steps per second of the current clip
+    internal::KeyTrack* m_keyTrack = nullptr;  // the selected joint's keys, under the slider
+    double m_stepsPerSecond = 0.0;             // slider steps per second of the current clip
     QDoubleSpinBox* m_speed = nullptr;
     QCheckBox* m_loop = nullptr;
     QComboBox* m_interpolation = nullptr;

@@ -1,0 +1,194 @@
+// ViewportWidget: frame pacing and statistics, picking, mouse and keyboard (the GL
+// lifecycle, drawing and framing are in viewport_widget.cpp).
+#include <QKeyEvent>
+#include <QLoggingCategory>
+#include <QMouseEvent>
+#include <QScreen>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+
+#include "render/renderer.h"
+#include "ui/internal/format.h"
+#include "ui/internal/picking.h"
+#include "ui/session.h"
+#include "ui/viewport_widget.h"
+
+namespace ui {
+
+namespace {
+
+// QT_LOGGING_RULES="skinspect.frames.debug=true" prints the frame statistics the backend
+// dock shows, every half second while playing (for measuring without reading the screen).
+Q_LOGGING_CATEGORY(lcFrames, "skinspect.frames", QtWarningMsg)
+
+constexpr float kOrbitDegreesPerPixel = 0.4f;
+constexpr float kZoomPerWheelStep = 1.12f;  // one 15° notch
+constexpr int kClickSlopPx = 4;             // a press that moves less is a click
+constexpr float kPickRadiusPx = 10.0f;
+constexpr qint64 kStatsWindowMs = 500;
+
+}  // namespace
+
+// --- Frame pacing and statistics -----------------------------------------------------------
+
+void ViewportWidget::recordFrame(double frameMs) {
+    const render::FrameStats& s = m_renderer->lastFrameStats();
+    const bool gpuTimed = s.gpuMs >= 0.0;
+    if (!m_statsClock.isValid() || m_statsFrames == 0) m_statsClock.start();
+    ++m_statsFrames;
+    m_sumSkin += s.skinMs;
+    m_sumUpload += s.uploadMs;
+    m_sumDraw += s.drawMs;
+    m_sumGpu += gpuTimed ? s.gpuMs : 0.0;
+    m_sumFrame += frameMs;
+    m_sumGpuTimed = gpuTimed;
+    const bool continuous = m_session->isPlaying();
+    const qint64 elapsed = m_statsClock.elapsed();
+    if (continuous && elapsed < kStatsWindowMs) return;
+    render::FrameStats stats;
+    const double n = m_statsFrames;
+    stats.frames = m_statsFrames;
+    stats.fps = continuous && elapsed > 0 ? 1000.0 * n / static_cast<double>(elapsed) : 0.0;
+    stats.skinMs = m_sumSkin / n;
+    stats.uploadMs = m_sumUpload / n;
+    stats.drawMs = m_sumDraw / n;
+    stats.gpuMs = m_sumGpuTimed ? m_sumGpu / n : -1.0;
+    stats.frameMs = m_sumFrame / n;
+    m_session->setFrameStats(stats);
+    qCDebug(
+        lcFrames,
+        "%.1f fps, frame %.2f ms (skinning %.3f, upload %.3f, draw %.2f%s), %dx%d px, %s, MSAA %d",
+        stats.fps, stats.frameMs, stats.skinMs, stats.uploadMs,
+        stats.gpuTimed() ? stats.gpuMs : stats.drawMs, stats.gpuTimed() ? " gpu" : "",
+        deviceWidth(), deviceHeight(), m_renderer->backendName().c_str(), m_renderer->samples());
+    m_statsFrames = 0;
+    m_sumSkin = m_sumUpload = m_sumDraw = m_sumGpu = m_sumFrame = 0.0;
+}
+
+void ViewportWidget::scheduleNextFrame() {
+    if (!m_session || !m_session->isPlaying()) return;
+    int intervalMs = 0;  // vsync off: draw again as soon as the event loop allows
+    if (m_session->vsync()) {
+        const double hz = screen() ? screen()->refreshRate() : 60.0;
+        // One refresh period from the start of this frame, not from its end: otherwise the
+        // frame's own time adds to every period (a 10 ms frame at 60 Hz gave 38 fps).
+        const auto period = static_cast<qint64>(std::floor(1000.0 / std::max(hz, 1.0)));
+        intervalMs = static_cast<int>(std::max<qint64>(0, period - m_frameStart.elapsed()));
+    }
+    if (intervalMs == 0)
+        update();  // late already: straight on, without a timer's round trip
+    else
+        m_frameTimer.start(intervalMs);
+}
+
+// --- Picking ---------------------------------------------------------------------------
+
+QPointF ViewportWidget::jointPosition(int joint) const {
+    if (!m_session || joint < 0 || joint >= m_session->pose().jointCount()) return {-1, -1};
+    const glm::vec3 p = m_camera.project(m_session->pose().positions[static_cast<size_t>(joint)],
+                                         deviceWidth(), deviceHeight());
+    const double dpr = devicePixelRatioF();
+    return {p.x / dpr, p.y / dpr};
+}
+
+QPointF ViewportWidget::vertexPosition(int vertex) const {
+    if (!m_session || !m_session->character()) return {-1, -1};
+    if (vertex < 0 || vertex >= m_session->character()->mesh.vertexCount()) return {-1, -1};
+    // The one vertex (the marker follows it every frame): not the whole mesh on the CPU.
+    const glm::vec3 p =
+        m_camera.project(m_session->deformedVertex(vertex), deviceWidth(), deviceHeight());
+    const double dpr = devicePixelRatioF();
+    return {p.x / dpr, p.y / dpr};
+}
+
+int ViewportWidget::jointAt(const QPoint& position) const {
+    if (!m_session || !m_session->character() || !m_session->isSkeletonVisible()) return -1;
+    const float radius = kPickRadiusPx * static_cast<float>(devicePixelRatioF());
+    return picking::pickJointOrBone(m_session->character()->skeleton, m_session->pose(), m_camera,
+                                    toDevice(position), deviceWidth(), deviceHeight(), radius);
+}
+
+int ViewportWidget::vertexAt(const QPoint& position) const {
+    if (!m_session || !m_session->character()) return -1;
+    const picking::Ray ray =
+        picking::rayThroughPixel(m_camera, toDevice(position), deviceWidth(), deviceHeight());
+    return picking::pickVertex(m_session->deformedPositions(),
+                               m_session->character()->mesh.triangles(), ray);
+}
+
+void ViewportWidget::pick(const QPoint& position) {
+    if (!m_session) return;
+    const int joint = jointAt(position);
+    if (joint >= 0) return m_session->setSelectedJoint(joint);
+    m_session->setSelectedVertex(vertexAt(position));
+}
+
+// --- Mouse and keyboard ----------------------------------------------------------------------
+
+void ViewportWidget::mousePressEvent(QMouseEvent* event) {
+    m_pressPosition = m_lastPosition = event->position().toPoint();
+    m_dragButton = event->button();
+    m_dragged = false;
+    event->accept();
+}
+
+void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
+    const QPoint position = event->position().toPoint();
+    if (m_dragButton == Qt::NoButton) return updateHover(position);
+    if ((position - m_pressPosition).manhattanLength() > kClickSlopPx) m_dragged = true;
+    if (!m_dragged) return;
+    const QPoint delta = position - m_lastPosition;
+    m_lastPosition = position;
+    const bool pan = m_dragButton != Qt::LeftButton || (event->modifiers() & Qt::ShiftModifier);
+    if (pan) {
+        const auto dpr = static_cast<float>(devicePixelRatioF());
+        m_camera.pan(static_cast<float>(delta.x()) * dpr, static_cast<float>(delta.y()) * dpr,
+                     static_cast<float>(deviceHeight()));
+    } else {
+        m_camera.orbit(-static_cast<float>(delta.x()) * kOrbitDegreesPerPixel,
+                       static_cast<float>(delta.y()) * kOrbitDegreesPerPixel);
+    }
+    m_needsFraming = false;
+    update();
+}
+
+void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
+    if (event->button() != m_dragButton) return;
+    if (!m_dragged && m_dragButton == Qt::LeftButton) pick(event->position().toPoint());
+    m_dragButton = Qt::NoButton;
+}
+
+void ViewportWidget::updateHover(const QPoint& position) {
+    // A pointing hand and the joint's name over what a click would select.
+    const int joint = jointAt(position);
+    if (joint == m_hoveredJoint) return;
+    m_hoveredJoint = joint;
+    setCursor(joint >= 0 ? Qt::PointingHandCursor : Qt::ArrowCursor);
+    if (joint >= 0 && m_session && m_session->character())
+        setToolTip(QStringLiteral("%1 #%2")
+                       .arg(jointName(m_session->character()->skeleton, joint))
+                       .arg(joint));
+    else
+        setToolTip(QString());
+}
+
+void ViewportWidget::wheelEvent(QWheelEvent* event) {
+    const float steps = static_cast<float>(event->angleDelta().y()) / 120.0f;
+    if (steps == 0.0f) return;
+    m_camera.zoom(std::pow(kZoomPerWheelStep, steps));
+    m_needsFraming = false;
+    update();
+    event->accept();
+}
+
+void ViewportWidget::keyPressEvent(QKeyEvent* event) {
+    if (event->key() == Qt::Key_Escape && m_session) {
+        m_session->setSelectedVertex(-1);
+        m_session->setSelectedJoint(-1);
+        return;
+    }
+    QOpenGLWidget::keyPressEvent(event);
+}
+
+}  // namespace ui
