@@ -2,6 +2,9 @@
 // carried down its subtree.
 #include "core/pose_edit.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/assert.h"
 
 namespace core {
@@ -12,6 +15,33 @@ glm::quat eulerEditRotation(const glm::vec3& degrees) {
     const glm::quat ry = glm::angleAxis(radians.y, glm::vec3(0.0f, 1.0f, 0.0f));
     const glm::quat rz = glm::angleAxis(radians.z, glm::vec3(0.0f, 0.0f, 1.0f));
     return glm::normalize(rx * ry * rz);
+}
+
+glm::vec3 eulerEditDegrees(const glm::quat& rotation) {
+    // R = Rx(a) Ry(b) Rz(c): row 0 is (cb cc, -cb sc, sb), row 1 ends in -sa cb, row 2 in
+    // ca cb. glm matrices are column-major: m[column][row].
+    const glm::dmat3 m = glm::mat3_cast(glm::normalize(glm::dquat(rotation)));
+    const double sinB = std::clamp(m[2][0], -1.0, 1.0);
+    double a, b = std::asin(sinB), c;
+    if (std::abs(sinB) < 1.0 - 1e-12) {
+        a = std::atan2(-m[2][1], m[2][2]);
+        c = std::atan2(-m[1][0], m[0][0]);
+    } else {  // gimbal lock: only a + c (or c - a) is defined; give it all to c
+        a = 0.0;
+        c = std::atan2(m[0][1], m[1][1]);
+    }
+    return glm::vec3(glm::degrees(glm::dvec3(a, b, c)));
+}
+
+glm::vec3 editAfterWorldRotation(const glm::quat& orientation, const glm::vec3& degrees,
+                                 const glm::quat& worldRotation) {
+    // orientation = base * r(degrees); the new one is worldRotation * orientation, so the
+    // new edit is base^-1 * worldRotation * orientation.
+    const glm::dquat edit(eulerEditRotation(degrees));
+    const glm::dquat current = glm::normalize(glm::dquat(orientation));
+    const glm::dquat base = current * glm::inverse(edit);
+    const glm::dquat next = glm::inverse(base) * glm::dquat(worldRotation) * current;
+    return eulerEditDegrees(glm::quat(glm::normalize(next)));
 }
 
 void applyJointEdits(const Skeleton& skeleton, std::span<const glm::vec3> degrees, Pose& pose) {

@@ -26,6 +26,17 @@ namespace core {
 // The rotation of Euler angles `degrees` (x, y, z), intrinsic X-Y-Z (see above); unit length.
 glm::quat eulerEditRotation(const glm::vec3& degrees);
 
+// The Euler angles (degrees, intrinsic X-Y-Z) of a unit rotation: eulerEditRotation() of the
+// result gives `rotation` back (to float rounding; either sign of the quaternion). X and Z in
+// (-180, 180], Y in [-90, 90]; at Y = +-90 (gimbal lock) Z takes the whole turn and X is 0.
+glm::vec3 eulerEditDegrees(const glm::quat& rotation);
+
+// The edit that turns a joint by `worldRotation` (about its own position, in world space) on
+// top of how it is posed now: `orientation` is its world orientation with its current edit
+// `degrees` applied. What dragging in the viewport about the view axis does.
+glm::vec3 editAfterWorldRotation(const glm::quat& orientation, const glm::vec3& degrees,
+                                 const glm::quat& worldRotation);
+
 // True when `degrees` is no edit at all (every angle exactly 0).
 inline bool isNoEdit(const glm::vec3& degrees) {
     return degrees == glm::vec3(0.0f);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "render/gl_buffer.h"
+#include "render/overlay_vertex.h"
 #include "render/shader_program.h"
 #include "render/vertex_array.h"
 
@@ -41,11 +42,7 @@ public:
     void draw(const glm::mat4& view, int width, int height);
 
 private:
-    struct Vertex {
-        float position[3];
-        float color[4];
-        float size;  // the tip disc's diameter in pixels
-    };
+    using Vertex = OverlayVertex;
     struct AxisRange {
         int line = 0, letter = 0, letterCount = 0, tip = 0;
     };

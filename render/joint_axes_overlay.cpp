@@ -28,15 +28,7 @@ bool JointAxesOverlay::create(std::span<const int> parents, float fallbackLength
     m_fallback = fallbackLength;
     m_maxLength = maxLength;
     m_vertices.assign(m_parents.size() * 6, Vertex{});
-    m_buffer.create(GL_ARRAY_BUFFER);
-    m_buffer.allocate(nullptr, m_vertices.size() * sizeof(Vertex), GL_STREAM_DRAW);
-    m_vao.create();
-    m_vao.bind();
-    m_buffer.bind();
-    VertexArray::floatAttribute(0, 3, GL_FLOAT, sizeof(Vertex), offsetof(Vertex, position));
-    VertexArray::floatAttribute(1, 4, GL_FLOAT, sizeof(Vertex), offsetof(Vertex, color));
-    VertexArray::floatAttribute(2, 1, GL_FLOAT, sizeof(Vertex), offsetof(Vertex, size));
-    VertexArray::unbind();
+    createOverlayVertexArray(m_buffer, m_vao, m_vertices.size());
     return true;
 }
 

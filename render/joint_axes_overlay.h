@@ -12,6 +12,7 @@
 
 #include "core/pose.h"
 #include "render/gl_buffer.h"
+#include "render/overlay_vertex.h"
 #include "render/overlay_view.h"
 #include "render/shader_program.h"
 #include "render/vertex_array.h"
@@ -33,11 +34,7 @@ public:
     void draw(const core::Pose& pose, const OverlayView& view, float widthPx);
 
 private:
-    struct Vertex {
-        float position[3];
-        float color[4];
-        float size;  // unused (lines.vert's layout)
-    };
+    using Vertex = OverlayVertex;
     void fill(const core::Pose& pose);
 
     std::vector<int> m_parents;

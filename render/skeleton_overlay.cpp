@@ -43,15 +43,7 @@ bool SkeletonOverlay::create(std::span<const int> parents, float maxBoneHalfWidt
         std::count_if(m_parents.begin(), m_parents.end(), [](int p) { return p >= 0; }));
     m_order.reserve(bones);
     m_vertices.assign(bones * kOctahedronVertices + m_parents.size(), Vertex{});
-    m_buffer.create(GL_ARRAY_BUFFER);
-    m_buffer.allocate(nullptr, m_vertices.size() * sizeof(Vertex), GL_STREAM_DRAW);
-    m_vao.create();
-    m_vao.bind();
-    m_buffer.bind();
-    VertexArray::floatAttribute(0, 3, GL_FLOAT, sizeof(Vertex), offsetof(Vertex, position));
-    VertexArray::floatAttribute(1, 4, GL_FLOAT, sizeof(Vertex), offsetof(Vertex, color));
-    VertexArray::floatAttribute(2, 1, GL_FLOAT, sizeof(Vertex), offsetof(Vertex, size));
-    VertexArray::unbind();
+    createOverlayVertexArray(m_buffer, m_vao, m_vertices.size());
     return true;
 }
 

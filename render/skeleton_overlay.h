@@ -16,6 +16,7 @@
 
 #include "core/pose.h"
 #include "render/gl_buffer.h"
+#include "render/overlay_vertex.h"
 #include "render/overlay_view.h"
 #include "render/shader_program.h"
 #include "render/vertex_array.h"
@@ -45,11 +46,7 @@ public:
     void draw(const core::Pose& pose, int selected, const OverlayView& view, float jointSizePx);
 
 private:
-    struct Vertex {
-        float position[3];
-        float color[4];
-        float size;
-    };
+    using Vertex = OverlayVertex;
     void fillBones(const core::Pose& pose, int selected, const glm::mat4& viewProj);
     void fillJoints(const core::Pose& pose, int selected, const OverlayView& view,
                     float jointSizePx);

@@ -265,6 +265,8 @@ void MainWindow::showControls() {
         tr("<table cellpadding=3>"
            "<tr><td><b>Left drag</b></td><td>orbit</td></tr>"
            "<tr><td><b>Right or middle drag, Shift+left drag</b></td><td>pan</td></tr>"
+           "<tr><td><b>Ctrl+left drag</b></td><td>turn the selected joint about the view axis "
+           "(pose mode)</td></tr>"
            "<tr><td><b>Wheel</b></td><td>zoom</td></tr>"
            "<tr><td><b>Click</b></td><td>pick the joint or bone under the cursor, else the "
            "vertex</td></tr>"

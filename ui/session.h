@@ -261,6 +261,9 @@ public slots:
     void setJointEdit(int joint, const glm::vec3& degrees);
     void resetJointEdit(int joint) { setJointEdit(joint, glm::vec3(0.0f)); }
     void resetAllEdits();
+    // Turns `joint` by `worldRotation` (about its own position, world space) on top of how it
+    // is posed now, through its edit (core::editAfterWorldRotation): the viewport's drag.
+    void turnJoint(int joint, const glm::quat& worldRotation);
     void setPoseOnBind(bool onBind);
 
     void setSelectedJoint(int joint);

@@ -35,6 +35,13 @@ void Session::setJointEdit(int joint, const glm::vec3& degrees) {
     emit poseEditsChanged();
 }
 
+void Session::turnJoint(int joint, const glm::quat& worldRotation) {
+    if (!m_character || joint < 0 || joint >= m_pose.jointCount()) return;
+    setJointEdit(joint,
+                 core::editAfterWorldRotation(m_pose.orientations[static_cast<size_t>(joint)],
+                                              jointEdit(joint), worldRotation));
+}
+
 void Session::resetAllEdits() {
     if (m_jointEdits.empty()) return;
     m_jointEdits.clear();

@@ -7,6 +7,7 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/quaternion.hpp>
 
 #include "render/renderer.h"
 #include "ui/internal/format.h"
@@ -130,7 +131,23 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event) {
     m_pressPosition = m_lastPosition = event->position().toPoint();
     m_dragButton = event->button();
     m_dragged = false;
+    // Ctrl + left drag turns the selected joint (pose mode) instead of the camera.
+    m_posing = m_dragButton == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier) &&
+               m_session && m_session->selectedJoint() >= 0;
     event->accept();
+}
+
+void ViewportWidget::turnSelectedJoint(const QPoint& from, const QPoint& to) {
+    // The angle swept about the joint's image, counter-clockwise on screen, becomes a turn
+    // about the view axis towards the eye (what Blender's R does).
+    const int joint = m_session->selectedJoint();
+    const QPointF centre = jointPosition(joint);
+    const QPointF a = QPointF(from) - centre, b = QPointF(to) - centre;
+    if (std::hypot(a.x(), a.y()) < 3.0 || std::hypot(b.x(), b.y()) < 3.0) return;
+    const double swept = std::atan2(-b.y(), b.x()) - std::atan2(-a.y(), a.x());
+    const double angle = std::remainder(swept, 2.0 * M_PI);
+    const glm::quat turn = glm::angleAxis(static_cast<float>(angle), -m_camera.forward());
+    m_session->turnJoint(joint, turn);
 }
 
 void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
@@ -139,6 +156,11 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
     if ((position - m_pressPosition).manhattanLength() > kClickSlopPx) m_dragged = true;
     if (!m_dragged) return;
     const QPoint delta = position - m_lastPosition;
+    if (m_posing) {
+        turnSelectedJoint(m_lastPosition, position);
+        m_lastPosition = position;
+        return;
+    }
     m_lastPosition = position;
     const bool pan = m_dragButton != Qt::LeftButton || (event->modifiers() & Qt::ShiftModifier);
     if (pan) {
@@ -155,8 +177,10 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
     if (event->button() != m_dragButton) return;
-    if (!m_dragged && m_dragButton == Qt::LeftButton) pick(event->position().toPoint());
+    if (!m_dragged && m_dragButton == Qt::LeftButton && !m_posing)
+        pick(event->position().toPoint());
     m_dragButton = Qt::NoButton;
+    m_posing = false;
 }
 
 void ViewportWidget::updateHover(const QPoint& position) {

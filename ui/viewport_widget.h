@@ -111,6 +111,9 @@ private:
     void scheduleNextFrame();
     void pick(const QPoint& position);
     void updateHover(const QPoint& position);
+    // Pose mode by mouse: turns the selected joint about the view axis by the angle the
+    // pointer swept around the joint's image from `from` to `to`.
+    void turnSelectedJoint(const QPoint& from, const QPoint& to);
     glm::vec2 toDevice(const QPointF& position) const;
     int deviceWidth() const;
     int deviceHeight() const;
@@ -130,6 +133,7 @@ private:
     QPoint m_lastPosition;
     Qt::MouseButton m_dragButton = Qt::NoButton;
     bool m_dragged = false;
+    bool m_posing = false;  // a Ctrl + left drag turning the selected joint
     int m_hoveredJoint = -1;
     render::JointLabels m_jointLabels;  // names of the character they were made for
     bool m_jointLabelsDirty = true;

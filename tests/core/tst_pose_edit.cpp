@@ -14,6 +14,8 @@
 
 using namespace core;
 
+Q_DECLARE_METATYPE(glm::vec3)
+
 namespace {
 
 Skeleton makeSkeleton(std::vector<int> parents) {
@@ -57,6 +59,9 @@ private slots:
     void middleEditMovesOnlyItsSubtree();
     void matchesLocalMatrixReference();
     void keepsScale();
+    void eulerDegreesRoundTrip_data();
+    void eulerDegreesRoundTrip();
+    void worldRotationBecomesAnEdit();
 };
 
 void TestPoseEdit::noEditLeavesThePoseBitForBit() {
@@ -164,6 +169,39 @@ void TestPoseEdit::keepsScale() {
     QCOMPARE(pose.scales[1], glm::mat3(0.5f));
     // The child rides on its parent's rotation about x: it stays on the x axis.
     QVERIFY(near(pose.positions[1], {1, 0, 0}));
+}
+
+void TestPoseEdit::eulerDegreesRoundTrip_data() {
+    QTest::addColumn<glm::vec3>("degrees");
+    QTest::newRow("zero") << glm::vec3(0.0f);
+    QTest::newRow("x") << glm::vec3(30.0f, 0.0f, 0.0f);
+    QTest::newRow("mixed") << glm::vec3(40.0f, -25.0f, 110.0f);
+    QTest::newRow("large") << glm::vec3(-170.0f, 80.0f, 175.0f);
+    QTest::newRow("gimbal") << glm::vec3(0.0f, 90.0f, 20.0f);
+}
+
+void TestPoseEdit::eulerDegreesRoundTrip() {
+    QFETCH(glm::vec3, degrees);
+    const glm::quat r = eulerEditRotation(degrees);
+    const glm::vec3 back = eulerEditDegrees(r);
+    QVERIFY2(sameRotation(eulerEditRotation(back), glm::dquat(r), 1e-6),
+             qPrintable(QString("%1 %2 %3").arg(back.x).arg(back.y).arg(back.z)));
+    // Away from the gimbal lock the angles themselves come back.
+    if (std::abs(degrees.y) < 89.0f) QVERIFY(near(back, degrees, 1e-3f));
+}
+
+void TestPoseEdit::worldRotationBecomesAnEdit() {
+    // A joint posed at orientation q (with edit e) turned by W in world space must end at
+    // W * q once the new edit is applied on its base orientation.
+    const glm::quat base = glm::normalize(glm::quat(0.8f, 0.1f, -0.5f, 0.3f));
+    const glm::vec3 edit(20.0f, -10.0f, 35.0f);
+    const glm::quat current = base * eulerEditRotation(edit);
+    const glm::quat world =
+        glm::angleAxis(glm::radians(50.0f), glm::normalize(glm::vec3(1, 2, -1)));
+    const glm::vec3 next = editAfterWorldRotation(current, edit, world);
+    QVERIFY(sameRotation(base * eulerEditRotation(next), glm::dquat(world * current), 1e-6));
+    // No world rotation: the same edit.
+    QVERIFY(near(editAfterWorldRotation(current, edit, glm::quat(1, 0, 0, 0)), edit, 1e-3f));
 }
 
 QTEST_APPLESS_MAIN(TestPoseEdit)

@@ -39,6 +39,7 @@ private slots:
     void flatSkeleton();
     void filter_data();
     void filter();
+    void editedJointsShowBold();
 };
 
 void TestJointTreeModel::empty() {
@@ -101,6 +102,27 @@ void TestJointTreeModel::filter() {
     proxy.setSourceModel(&model);
     proxy.setFilterText(text);
     QCOMPARE(visibleNames(proxy), visible);
+}
+
+// Pose mode's marks: bold italic names and a tooltip note, one dataChanged per changed
+// row; a new character clears them.
+void TestJointTreeModel::editedJointsShowBold() {
+    ui::JointTreeModel model;
+    model.setCharacter(load("arm.basemesh"));
+    const QModelIndex elbow = model.indexOfJoint(1);
+    QVERIFY(!elbow.data(Qt::FontRole).isValid());
+    QSignalSpy changed(&model, &QAbstractItemModel::dataChanged);
+    model.setEditedJoints({false, true});
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(ui::JointTreeModel::jointOf(changed.at(0).at(0).toModelIndex()), 1);
+    const QFont font = elbow.data(Qt::FontRole).value<QFont>();
+    QVERIFY(font.bold() && font.italic());
+    QVERIFY(elbow.data(Qt::ToolTipRole).toString().contains(QLatin1String("rotated by hand")));
+    QVERIFY(!model.indexOfJoint(0).data(Qt::FontRole).isValid());
+    model.setEditedJoints({false, true, false});  // no change
+    QCOMPARE(changed.count(), 1);
+    model.setCharacter(load("arm.basemesh"));
+    QVERIFY(!model.isEdited(1));
 }
 
 QTEST_GUILESS_MAIN(TestJointTreeModel)

@@ -29,6 +29,15 @@ QString shipped(const char* file) {
 
 constexpr int kUpperArm = 13;  // upperarm_l in body.skeleton: it swings in the walk
 
+// The window at 1280x800 with the shipped body and its walk loaded.
+bool showBodyWalking(ui::MainWindow& window) {
+    window.resize(1280, 800);
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window)) return false;
+    window.openFiles({shipped("mesh/body.basemesh"), shipped("anim/walk.animation")});
+    return window.session()->waitForIdle() && window.session()->hasCharacter();
+}
+
 }  // namespace
 
 class TestMainWindowKeys : public QObject {
@@ -51,12 +60,8 @@ void TestMainWindowKeys::initTestCase() {
 
 void TestMainWindowKeys::selectedJointsKeysAreShownAndClickable() {
     ui::MainWindow window;
-    window.resize(1280, 800);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    window.openFiles({shipped("mesh/body.basemesh"), shipped("anim/walk.animation")});
+    QVERIFY(showBodyWalking(window));
     ui::Session& session = *window.session();
-    QVERIFY(session.waitForIdle());
     session.setPlaying(true);
     auto* track = window.findChild<ui::TimelineDock*>()->keyTrack();
     QVERIFY(track && track->isVisible());
@@ -99,12 +104,8 @@ void TestMainWindowKeys::selectedJointsKeysAreShownAndClickable() {
 
 void TestMainWindowKeys::oneClockTickPerFrame() {
     ui::MainWindow window;
-    window.resize(1280, 800);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    window.openFiles({shipped("mesh/body.basemesh"), shipped("anim/walk.animation")});
+    QVERIFY(showBodyWalking(window));
     ui::Session& session = *window.session();
-    QVERIFY(session.waitForIdle());
     QVERIFY(session.isFrameDriven());
     session.setPlaying(true);
     QTest::qWait(200);

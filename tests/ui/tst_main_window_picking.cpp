@@ -37,6 +37,15 @@ int blockKind(const QImage& image, int x, int y, QRgb background) {
     return inside == 25 ? 1 : outside == 25 ? -1 : 0;
 }
 
+// The window at 1280x800 with the shipped body and its walk loaded.
+bool showBodyWalking(ui::MainWindow& window) {
+    window.resize(1280, 800);
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window)) return false;
+    window.openFiles({shipped("mesh/body.basemesh"), shipped("anim/walk.animation")});
+    return window.session()->waitForIdle() && window.session()->hasCharacter();
+}
+
 }  // namespace
 
 class TestMainWindowPicking : public QObject {
@@ -68,12 +77,8 @@ void TestMainWindowPicking::everyMeshPixelPicksAVertex() {
     QFETCH(double, time);
     QFETCH(float, yaw);
     ui::MainWindow window;
-    window.resize(1280, 800);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    window.openFiles({shipped("mesh/body.basemesh"), shipped("anim/walk.animation")});
+    QVERIFY(showBodyWalking(window));
     ui::Session& session = *window.session();
-    QVERIFY(session.waitForIdle());
     session.setPlaying(false);
     session.setTime(time);
     session.setSkeletonVisible(false);

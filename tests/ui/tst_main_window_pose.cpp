@@ -16,6 +16,7 @@
 #include <QSlider>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
+#include <QTreeView>
 #include <QtTest>
 
 #include <glm/geometric.hpp>
@@ -25,8 +26,10 @@
 #include "core/sampling.h"
 #include "test_config.h"
 #include "ui/docks/joint_inspector_dock.h"
+#include "ui/docks/skeleton_dock.h"
 #include "ui/internal/pose_editor.h"
 #include "ui/main_window.h"
+#include "ui/models/joint_tree_model.h"
 #include "ui/session.h"
 #include "ui/viewport_widget.h"
 #include "ui/window_test_setup.h"
@@ -73,6 +76,7 @@ private slots:
     void typedAngleTurnsTheJointAndItsSubtree();
     void resetAndBindPose();
     void exportsThePoseAsOneKey();
+    void ctrlDragTurnsTheJointAboutTheViewAxis();
 
 private:
     bool openBody();
@@ -123,6 +127,13 @@ void TestMainWindowPose::typedAngleTurnsTheJointAndItsSubtree() {
     QVERIFY(editor()->resetJointButton()->isEnabled());
     QVERIFY2(editor()->summaryText().contains(QLatin1String("1 joint")),
              qPrintable(editor()->summaryText()));
+    // The skeleton tree marks the joint (bold italics).
+    QAbstractItemModel* tree =
+        m_window->findChild<ui::SkeletonDock*>()->findChild<QTreeView*>()->model();
+    const QModelIndexList rows = tree->match(tree->index(0, 0), ui::JointTreeModel::JointRole,
+                                             kForearm, 1, Qt::MatchRecursive | Qt::MatchExactly);
+    QCOMPARE(rows.size(), 1);
+    QVERIFY(rows[0].data(Qt::FontRole).value<QFont>().bold());
 
     // The joint: the clip's world rotation, then 45 degrees about its own z axis.
     const auto f = static_cast<size_t>(kForearm);
@@ -238,6 +249,38 @@ void TestMainWindowPose::exportsThePoseAsOneKey() {
     QVERIFY2(m_window->exportPose(glb, &error), qPrintable(error));
     QVERIFY(QFileInfo(glb).size() > 1000);
 #endif
+    session.resetAllEdits();
+}
+
+// Ctrl + left drag a quarter turn counter-clockwise around the joint's image: the joint
+// turns 90 degrees about the view axis (towards the eye), the camera does not move, and the
+// Joint Inspector's boxes show the resulting edit.
+void TestMainWindowPose::ctrlDragTurnsTheJointAboutTheViewAxis() {
+    ui::Session& session = *m_window->session();
+    session.resetAllEdits();
+    session.setSelectedJoint(kForearm);
+    ui::ViewportWidget* viewport = m_window->viewport();
+    const render::OrbitCamera camera = viewport->camera();
+    const auto f = static_cast<size_t>(kForearm);
+    const glm::quat before = session.pose().orientations[f];
+    const QPoint centre = viewport->jointPosition(kForearm).toPoint();
+    const int r = 60;
+    QTest::mousePress(viewport, Qt::LeftButton, Qt::ControlModifier, centre + QPoint(r, 0));
+    for (int step = 1; step <= 9; ++step) {
+        const double a = step * M_PI / 18.0;  // 10 degrees a step, counter-clockwise on screen
+        QTest::mouseMove(viewport, centre + QPoint(int(std::lround(r * std::cos(a))),
+                                                   -int(std::lround(r * std::sin(a)))));
+    }
+    QTest::mouseRelease(viewport, Qt::LeftButton, Qt::ControlModifier, centre + QPoint(0, -r));
+    QCOMPARE(viewport->camera().yawDeg, camera.yawDeg);
+    QCOMPARE(viewport->camera().pitchDeg, camera.pitchDeg);
+    QCOMPARE(session.selectedJoint(), kForearm);  // not a pick
+    const glm::quat expected = glm::angleAxis(glm::radians(90.0f), -camera.forward()) * before;
+    QVERIFY2(rotationGap(session.pose().orientations[f], expected) < 2e-4,
+             qPrintable(QString::number(rotationGap(session.pose().orientations[f], expected))));
+    const glm::vec3 edit = session.jointEdit(kForearm);
+    QVERIFY(glm::length(edit) > 45.0f);
+    QCOMPARE(editor()->angleBox(0)->value(), std::round(double(edit.x) * 10.0) / 10.0);
     session.resetAllEdits();
 }
 

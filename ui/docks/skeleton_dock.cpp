@@ -8,6 +8,7 @@
 #include <QTreeView>
 #include <QVBoxLayout>
 
+#include "core/pose_edit.h"
 #include "ui/internal/format.h"
 #include "ui/internal/sized_widget.h"
 #include "ui/models/joint_filter_model.h"
@@ -84,13 +85,25 @@ void SkeletonDock::setSession(Session* session) {
         connect(m_session, &Session::characterChanged, this, &SkeletonDock::onCharacterChanged);
         connect(m_session, &Session::selectedJointChanged, this,
                 &SkeletonDock::onSelectedJointChanged);
+        connect(m_session, &Session::poseEditsChanged, this, &SkeletonDock::onPoseEditsChanged);
     }
     onCharacterChanged();
+}
+
+void SkeletonDock::onPoseEditsChanged() {
+    std::vector<bool> edited;
+    if (m_session && m_session->character()) {
+        edited.resize(static_cast<size_t>(m_session->character()->skeleton.jointCount()));
+        for (size_t j = 0; j < edited.size(); ++j)
+            edited[j] = !core::isNoEdit(m_session->jointEdit(static_cast<int>(j)));
+    }
+    m_model->setEditedJoints(edited);
 }
 
 void SkeletonDock::onCharacterChanged() {
     m_model->setCharacter(m_session ? m_session->character() : nullptr);
     m_tree->expandAll();
+    onPoseEditsChanged();
     updateSummary();
     onSelectedJointChanged(m_session ? m_session->selectedJoint() : -1);
 }
@@ -126,6 +139,7 @@ void SkeletonDock::onFilterChanged(const QString& text) {
             m_tree->selectionModel()->clear();
     }
     m_tree->expandAll();
+    onPoseEditsChanged();
     updateSummary();
     if (m_session) onSelectedJointChanged(m_session->selectedJoint());
 }

@@ -26,6 +26,7 @@ public:
 
 private:
     void onCharacterChanged();
+    void onPoseEditsChanged();
     void onSelectedJointChanged(int joint);
     void onCurrentRowChanged(const QModelIndex& current);
     void onFilterChanged(const QString& text);

@@ -148,7 +148,9 @@ void PoseEditor::refresh() {
     if (!hasCharacter)
         m_summary->setText(QString());
     else if (edited == 0)
-        m_summary->setText(tr("No joint rotated by hand."));
+        m_summary->setText(
+            tr("No joint rotated by hand. Ctrl + drag in the viewport turns the "
+               "selected joint about the view axis."));
     else
         m_summary->setText((edited == 1 ? tr("1 joint rotated by hand")
                                         : tr("%1 joints rotated by hand").arg(edited)) +

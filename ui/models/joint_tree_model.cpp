@@ -1,5 +1,7 @@
 #include "ui/models/joint_tree_model.h"
 
+#include <QFont>
+
 #include "ui/internal/format.h"
 
 namespace ui {
@@ -10,6 +12,7 @@ void JointTreeModel::setCharacter(std::shared_ptr<const core::Character> charact
     beginResetModel();
     m_character = std::move(character);
     m_row.clear();
+    m_edited.clear();
     if (const core::Skeleton* s = skeleton()) {
         m_row.assign(static_cast<size_t>(s->jointCount()), 0);
         for (int joint = -1; joint < s->jointCount(); ++joint) {
@@ -19,6 +22,25 @@ void JointTreeModel::setCharacter(std::shared_ptr<const core::Character> charact
         }
     }
     endResetModel();
+}
+
+void JointTreeModel::setEditedJoints(const std::vector<bool>& edited) {
+    const size_t count = m_row.size();
+    std::vector<bool> next(count, false);
+    for (size_t j = 0; j < std::min(count, edited.size()); ++j) next[j] = edited[j];
+    if (m_edited.size() != count) m_edited.assign(count, false);
+    for (size_t j = 0; j < count; ++j) {
+        if (next[j] == m_edited[j]) continue;
+        m_edited[j] = next[j];
+        const int joint = static_cast<int>(j);
+        emit dataChanged(indexOfJoint(joint, NameColumn), indexOfJoint(joint, IndexColumn),
+                         {Qt::FontRole, Qt::ToolTipRole});
+    }
+}
+
+bool JointTreeModel::isEdited(int joint) const {
+    return joint >= 0 && joint < static_cast<int>(m_edited.size()) &&
+           m_edited[static_cast<size_t>(joint)];
 }
 
 const core::Skeleton* JointTreeModel::skeleton() const {
@@ -77,10 +99,18 @@ QVariant JointTreeModel::data(const QModelIndex& index, int role) const {
                     ? tr("root")
                     : tr("child of %1").arg(QString::fromStdString(s->name(parentJoint)));
             const int children = static_cast<int>(s->children(joint).size());
-            return tr("Joint %1 \"%2\", %3, %4")
+            return tr("Joint %1 \"%2\", %3, %4%5")
                 .arg(joint)
                 .arg(QString::fromStdString(s->name(joint)), parentText,
-                     countOf(children, tr("child joint"), tr("child joints")));
+                     countOf(children, tr("child joint"), tr("child joints")),
+                     isEdited(joint) ? tr(", rotated by hand") : QString());
+        }
+        case Qt::FontRole: {
+            if (!isEdited(joint)) return {};
+            QFont font;
+            font.setBold(true);
+            font.setItalic(true);
+            return font;
         }
         case Qt::TextAlignmentRole:
             if (index.column() == IndexColumn) return int(Qt::AlignRight | Qt::AlignVCenter);

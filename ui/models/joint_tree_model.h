@@ -2,7 +2,8 @@
 // The joint hierarchy of a core::Skeleton as a Qt item model (Tiled's LayerModel pattern):
 // one row per joint under its parent, columns Name and Index. An index's internalId() is the
 // joint index, so views and proxies map to joints without lookups. The model keeps the
-// character alive through its shared_ptr and never changes it.
+// character alive through its shared_ptr and never changes it. Joints rotated by hand (pose
+// mode) show in bold italics, with "rotated by hand" in their tooltip.
 
 #include <QAbstractItemModel>
 #include <memory>
@@ -24,6 +25,11 @@ public:
     void setCharacter(std::shared_ptr<const core::Character> character);
     const core::Skeleton* skeleton() const;
 
+    // Marks the joints pose mode rotated by hand (one flag per joint; shorter: the rest are
+    // not). Emits dataChanged for the rows whose mark changed only.
+    void setEditedJoints(const std::vector<bool>& edited);
+    bool isEdited(int joint) const;
+
     // The name-column index of `joint`, invalid when out of range.
     QModelIndex indexOfJoint(int joint, int column = NameColumn) const;
     // The joint of an index of this model, -1 for an invalid one.
@@ -42,7 +48,8 @@ private:
     std::span<const int> childrenOf(int joint) const;  // -1: the roots
 
     std::shared_ptr<const core::Character> m_character;
-    std::vector<int> m_row;  // per joint, its row under its parent (or among the roots)
+    std::vector<int> m_row;      // per joint, its row under its parent (or among the roots)
+    std::vector<bool> m_edited;  // per joint: rotated by hand
 };
 
 }  // namespace ui
