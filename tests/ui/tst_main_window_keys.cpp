@@ -14,6 +14,7 @@
 
 #include "core/sampling.h"
 #include "test_config.h"
+#include "ui/body_window.h"
 #include "ui/docks/timeline_dock.h"
 #include "ui/internal/key_track.h"
 #include "ui/main_window.h"
@@ -23,20 +24,7 @@
 
 namespace {
 
-QString shipped(const char* file) {
-    return QStringLiteral(SKIN_SHIPPED_DATA_DIR "/") + QLatin1String(file);
-}
-
 constexpr int kUpperArm = 13;  // upperarm_l in body.skeleton: it swings in the walk
-
-// The window at 1280x800 with the shipped body and its walk loaded.
-bool showBodyWalking(ui::MainWindow& window) {
-    window.resize(1280, 800);
-    window.show();
-    if (!QTest::qWaitForWindowExposed(&window)) return false;
-    window.openFiles({shipped("mesh/body.basemesh"), shipped("anim/walk.animation")});
-    return window.session()->waitForIdle() && window.session()->hasCharacter();
-}
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include <QtTest>
 
 #include "test_config.h"
+#include "ui/body_window.h"
 #include "ui/main_window.h"
 #include "ui/session.h"
 #include "ui/view_overlays.h"
@@ -17,10 +18,6 @@
 #include "ui/window_test_setup.h"
 
 namespace {
-
-QString shipped(const char* file) {
-    return QStringLiteral(SKIN_SHIPPED_DATA_DIR "/") + QLatin1String(file);
-}
 
 bool isBackground(QRgb pixel, QRgb background) {
     return std::abs(qRed(pixel) - qRed(background)) + std::abs(qGreen(pixel) - qGreen(background)) +
@@ -35,15 +32,6 @@ int blockKind(const QImage& image, int x, int y, QRgb background) {
         for (int dx = -2; dx <= 2; ++dx)
             (isBackground(image.pixel(x + dx, y + dy), background) ? outside : inside)++;
     return inside == 25 ? 1 : outside == 25 ? -1 : 0;
-}
-
-// The window at 1280x800 with the shipped body and its walk loaded.
-bool showBodyWalking(ui::MainWindow& window) {
-    window.resize(1280, 800);
-    window.show();
-    if (!QTest::qWaitForWindowExposed(&window)) return false;
-    window.openFiles({shipped("mesh/body.basemesh"), shipped("anim/walk.animation")});
-    return window.session()->waitForIdle() && window.session()->hasCharacter();
 }
 
 }  // namespace

@@ -25,6 +25,7 @@
 #include "core/io/animation_io.h"
 #include "core/sampling.h"
 #include "test_config.h"
+#include "ui/body_window.h"
 #include "ui/docks/joint_inspector_dock.h"
 #include "ui/docks/skeleton_dock.h"
 #include "ui/internal/pose_editor.h"
@@ -35,10 +36,6 @@
 #include "ui/window_test_setup.h"
 
 namespace {
-
-QString shipped(const char* file) {
-    return QStringLiteral(SKIN_SHIPPED_DATA_DIR "/") + QLatin1String(file);
-}
 
 constexpr int kForearm = 15;  // forearm_l in body.skeleton
 
@@ -97,12 +94,8 @@ void TestMainWindowPose::initTestCase() {
 
 bool TestMainWindowPose::openBody() {
     m_window = std::make_unique<ui::MainWindow>();
-    m_window->resize(1280, 800);
-    m_window->show();
-    if (!QTest::qWaitForWindowExposed(m_window.get())) return false;
-    m_window->openFiles({shipped("mesh/body.basemesh"), shipped("anim/walk.animation")});
+    if (!showBodyWalking(*m_window)) return false;
     ui::Session& session = *m_window->session();
-    if (!session.waitForIdle() || !session.hasCharacter()) return false;
     session.setPlaying(false);
     session.setTime(0.5);
     session.setSelectedJoint(kForearm);
