@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include "core/mesh_stats.h"
 #include "render/color_ramps.h"
 
 #include <QElapsedTimer>
@@ -116,9 +117,13 @@ bool Renderer::setCharacter(const core::Character& character, QString* error) {
     const size_t n = static_cast<size_t>(character.mesh.vertexCount());
     m_positions.assign(n, glm::vec3(0.0f));
     m_normals.assign(n, glm::vec3(0.0f, 1.0f, 0.0f));
+    std::vector<int> influenced;
+    for (const core::JointWeightStats& stats :
+         core::jointWeightStats(character.mesh, character.skeleton.jointCount()))
+        influenced.push_back(stats.vertexCount);
     if (!m_mesh.create(character.mesh, error) ||
         !m_skeleton.create(character.skeleton.parents(), kMaxBoneHalfWidth * m_characterSize,
-                           error)) {
+                           influenced, error)) {
         clearCharacter();
         return false;
     }

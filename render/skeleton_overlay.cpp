@@ -15,6 +15,7 @@ namespace render {
 namespace {
 
 constexpr float kBone[4] = {0.20f, 0.62f, 1.0f, 1.0f};
+constexpr float kRelationship[4] = {0.62f, 0.66f, 0.72f, 0.6f};  // a link, not a bone
 constexpr float kJoint[4] = {0.98f, 0.88f, 0.30f, 1.0f};
 constexpr float kSelected[4] = {1.0f, 0.36f, 0.12f, 1.0f};
 
@@ -35,10 +36,12 @@ bool buildPrograms(ShaderProgram& bones, ShaderProgram& points, QString* error) 
 }
 }  // namespace
 
-bool SkeletonOverlay::create(std::span<const int> parents, float maxBoneHalfWidth, QString* error) {
+bool SkeletonOverlay::create(std::span<const int> parents, float maxBoneHalfWidth,
+                             std::span<const int> influencedVertices, QString* error) {
     if (!buildPrograms(m_bones, m_points, error)) return false;
     m_parents.assign(parents.begin(), parents.end());
     m_maxBoneHalfWidth = maxBoneHalfWidth;
+    m_relationship = relationshipBones(parents, influencedVertices);
     const auto bones = static_cast<size_t>(
         std::count_if(m_parents.begin(), m_parents.end(), [](int p) { return p >= 0; }));
     m_order.reserve(bones);
@@ -100,10 +103,12 @@ void SkeletonOverlay::fillBones(const core::Pose& pose, int selected, const glm:
     for (const auto& [depth, joint] : m_order) {
         const int parent = m_parents[size_t(joint)];
         const bool hot = joint == selected || parent == selected;
-        const float* c = hot ? kSelected : kBone;
+        const bool link = m_relationship[size_t(joint)] != 0;
+        const float* c = hot ? kSelected : link ? kRelationship : kBone;
+        const float cap = link ? m_maxBoneHalfWidth * kRelationshipWidthScale : m_maxBoneHalfWidth;
         const Octahedron o =
             boneOctahedron(pose.positions[size_t(parent)], pose.positions[size_t(joint)],
-                           pose.orientations[size_t(parent)], m_maxBoneHalfWidth);
+                           pose.orientations[size_t(parent)], cap);
         for (const glm::vec3& p : octahedronTriangles(o))
             m_vertices[i++] = {{p.x, p.y, p.z}, {c[0], c[1], c[2], c[3]}, 0.0f};
     }

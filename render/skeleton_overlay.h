@@ -34,8 +34,11 @@ std::vector<float> jointDotSizes(std::span<const glm::vec3> positions, std::span
 class SkeletonOverlay {
 public:
     // Compiles the programs and sizes the buffer for `parents.size()` joints; no bone is
-    // wider than 2 x maxBoneHalfWidth (metres; boneOctahedron()).
-    bool create(std::span<const int> parents, float maxBoneHalfWidth, QString* error);
+    // wider than 2 x maxBoneHalfWidth (metres; boneOctahedron()). influencedVertices: per
+    // joint, the vertices it weights; bones from a joint that weights none are drawn as thin
+    // grey relationship lines (relationshipBones()).
+    bool create(std::span<const int> parents, float maxBoneHalfWidth,
+                std::span<const int> influencedVertices, QString* error);
     void release();
     bool isCreated() const { return m_vao.isCreated(); }
 
@@ -54,6 +57,7 @@ private:
 
     std::vector<int> m_parents;
     float m_maxBoneHalfWidth = 0.0f;
+    std::vector<unsigned char> m_relationship;   // per joint: its bone is a relationship line
     std::vector<std::pair<float, int>> m_order;  // bones by depth (reused every frame)
     std::vector<Vertex> m_vertices;              // bones first (24 per non-root joint), then joints
     int m_boneVertices = 0;

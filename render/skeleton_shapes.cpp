@@ -72,4 +72,16 @@ std::vector<float> jointAxisLengths(std::span<const glm::vec3> positions,
     return out;
 }
 
+std::vector<unsigned char> relationshipBones(std::span<const int> parents,
+                                             std::span<const int> influencedVertices) {
+    std::vector<unsigned char> out(parents.size(), 0);
+    for (size_t j = 0; j < parents.size(); ++j) {
+        const int parent = parents[j];
+        if (parent < 0) continue;
+        const auto p = static_cast<size_t>(parent);
+        out[j] = p >= influencedVertices.size() || influencedVertices[p] == 0 ? 1 : 0;
+    }
+    return out;
+}
+
 }  // namespace render

@@ -40,6 +40,17 @@ Octahedron boneOctahedron(const glm::vec3& head, const glm::vec3& tail,
 inline constexpr int kOctahedronVertices = 24;
 std::array<glm::vec3, kOctahedronVertices> octahedronTriangles(const Octahedron& o);
 
+// Which bones are relationship lines rather than deforming bones: the bone of joint j (to
+// its parent) when the parent moves no vertex, as a root on the floor that only carries the
+// hips. They are drawn thin and grey, the way Blender links a bone to an unconnected
+// parent, so that such a root does not plant a long solid spike between the legs.
+// influencedVertices: per joint, how many vertices it weights (core::jointWeightStats()); a
+// joint past its end counts as weighting none. One entry per joint of `parents`.
+std::vector<unsigned char> relationshipBones(std::span<const int> parents,
+                                             std::span<const int> influencedVertices);
+// A relationship line's half-width, as a fraction of the bones' cap (boneOctahedron()).
+inline constexpr float kRelationshipWidthScale = 0.2f;
+
 // The length of each joint's axis lines: kJointAxisFraction of the shortest bone it ends
 // (to its parent or a child, world lengths) but at most maxLength, and `fallback` for a
 // joint with no bone longer than zero. positions: world, one per joint; parents: -1 for a

@@ -114,6 +114,17 @@ private slots:
         for (const glm::vec3& p : render::octahedronTriangles(o)) QVERIFY(near(p, {1, 2, 3}));
     }
 
+    void relationshipBonesLeaveAnUnweightedParent() {
+        // 0 (weights nothing) - 1 (10 vertices) - 2 (none) - 4; 1 - 3.
+        const std::vector<int> parents{-1, 0, 1, 1, 2};
+        const std::vector<int> influenced{0, 10, 0, 5, 7};
+        const std::vector<unsigned char> link = render::relationshipBones(parents, influenced);
+        QCOMPARE(link, (std::vector<unsigned char>{0, 1, 0, 0, 1}));
+        // Counts missing past the end weight nothing.
+        QCOMPARE(render::relationshipBones(parents, std::vector<int>{3}),
+                 (std::vector<unsigned char>{0, 0, 1, 1, 1}));
+    }
+
     void axisLengthsAreHalfTheShortestBone() {
         // 0 -> 1 (1 m) -> 2 (0.2 m); 3 alone; 4 a child of 0 in the same place (no length).
         const std::vector<glm::vec3> positions = {
