@@ -46,8 +46,8 @@ void KeyTrack::setTime(double seconds) {
     update();
 }
 
-int KeyTrack::xForTime(double seconds) const {
-    // The slider's own geometry: where its style puts the handle's centre for that value.
+KeyTrack::Placement KeyTrack::placement() const {
+    // The slider's own geometry: where its style puts the handle's centre for each value.
     QStyleOptionSlider option;
     option.initFrom(m_slider);
     option.orientation = m_slider->orientation();
@@ -61,16 +61,25 @@ int KeyTrack::xForTime(double seconds) const {
         style->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderGroove, m_slider);
     const QRect handle =
         style->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, m_slider);
+    Placement p;
+    p.left =
+        mapFromGlobal(m_slider->mapToGlobal(QPoint(groove.left() + handle.width() / 2, 0))).x();
+    p.span = std::max(1, groove.width() - handle.width());
+    p.minimum = option.minimum;
+    p.maximum = option.maximum;
+    return p;
+}
+
+int KeyTrack::xForTime(double seconds, const Placement& p) const {
     const double step = std::round(seconds * m_stepsPerSecond);
-    const int value =
-        std::isfinite(step)
-            ? static_cast<int>(std::clamp(step, double(option.minimum), double(option.maximum)))
-            : 0;
-    const int span = std::max(1, groove.width() - handle.width());
-    const int xInSlider =
-        groove.left() + handle.width() / 2 +
-        QStyle::sliderPositionFromValue(option.minimum, option.maximum, value, span);
-    return mapFromGlobal(m_slider->mapToGlobal(QPoint(xInSlider, 0))).x();
+    const int value = std::isfinite(step)
+                          ? static_cast<int>(std::clamp(step, double(p.minimum), double(p.maximum)))
+                          : 0;
+    return p.left + QStyle::sliderPositionFromValue(p.minimum, p.maximum, value, p.span);
+}
+
+int KeyTrack::xForTime(double seconds) const {
+    return xForTime(seconds, placement());
 }
 
 void KeyTrack::paintEvent(QPaintEvent*) {
@@ -82,8 +91,9 @@ void KeyTrack::paintEvent(QPaintEvent*) {
     const double r = (height() - 4) / 2.0;
     // Dense clips (a key every pixel or two) get ticks instead of diamonds.
     const bool dense = !m_keys.empty() && width() < static_cast<int>(m_keys.size()) * 2 * r;
+    const Placement place = placement();
     for (const core::JointKey& key : m_keys) {
-        const double x = xForTime(key.time) + 0.5;
+        const double x = xForTime(key.time, place) + 0.5;
         const QColor color = key.changes ? moving : holding;
         if (dense) {
             painter.setPen(QPen(color, 1.0));
@@ -101,7 +111,7 @@ void KeyTrack::paintEvent(QPaintEvent*) {
         painter.drawPath(diamond);
     }
     if (m_stepsPerSecond > 0.0) {
-        const double x = xForTime(m_time) + 0.5;
+        const double x = xForTime(m_time, place) + 0.5;
         painter.setPen(QPen(palette().color(QPalette::Text), 1.0));
         painter.drawLine(QPointF(x, 0), QPointF(x, height()));
     }
@@ -110,8 +120,9 @@ void KeyTrack::paintEvent(QPaintEvent*) {
 void KeyTrack::mousePressEvent(QMouseEvent* event) {
     const core::JointKey* nearest = nullptr;
     int best = kHitPx + 1;
+    const Placement place = placement();
     for (const core::JointKey& key : m_keys) {
-        const int distance = std::abs(xForTime(key.time) - event->position().toPoint().x());
+        const int distance = std::abs(xForTime(key.time, place) - event->position().toPoint().x());
         if (distance < best) {
             best = distance;
             nearest = &key;

@@ -41,6 +41,17 @@ protected:
     void mousePressEvent(QMouseEvent* event) override;
 
 private:
+    // Where the slider's values sit in this widget: x = left + span * (value - min) / range,
+    // from the slider's style once per paint (not once per key).
+    struct Placement {
+        int left = 0;
+        int span = 1;
+        int minimum = 0;
+        int maximum = 0;
+    };
+    Placement placement() const;
+    int xForTime(double seconds, const Placement& placement) const;
+
     static constexpr int kHeight = 14;
     static constexpr int kHitPx = 5;  // how near a click must be to a key
 
