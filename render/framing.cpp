@@ -2,11 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 #include <limits>
 
 namespace render {
+
+namespace {
+
+// SplitMix64's finaliser: consecutive counts to well-spread values.
+std::uint64_t scrambled(std::uint64_t x) {
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+    return x ^ (x >> 31);
+}
+
+}  // namespace
 
 PointFraming::PointFraming(const OrbitCamera& camera, float aspect, float margin)
     : m_right(camera.right()), m_up(camera.up()), m_forward(camera.forward()) {
@@ -35,8 +47,19 @@ void PointFraming::add(std::span<const glm::vec3> points) {
         m_min = glm::min(m_min, p);
         m_max = glm::max(m_max, p);
     }
-    m_count += static_cast<long long>(points.size());
-    m_points.insert(m_points.end(), points.begin(), points.end());
+    for (const glm::vec3& point : points) {
+        // A pseudo-random 1 in m_stride, not every m_stride-th: a stride would alias with a
+        // mesh's own vertex count (the same vertices kept at every key, the others never).
+        if (scrambled(static_cast<std::uint64_t>(m_count)) % static_cast<std::uint64_t>(m_stride) ==
+            0)
+            m_points.push_back(point);
+        ++m_count;
+        if (m_points.size() < kKeptPoints) continue;
+        // Full: keep every second point kept so far, and from now on half as many.
+        for (std::size_t i = 0; 2 * i < m_points.size(); ++i) m_points[i] = m_points[2 * i];
+        m_points.resize((m_points.size() + 1) / 2);
+        m_stride *= 2;
+    }
 }
 
 double PointFraming::centredOffset(const glm::vec3& axis, double eyeDepth) const {

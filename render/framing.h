@@ -11,8 +11,12 @@
 // (a + b) / 2. The eye takes the smaller depth of the two axes; the axis with room to spare
 // is then centred on screen: the eye's offset along it where the points' largest angles to
 // either side are equal, found by bisection (the two are monotonic in the offset). add()
-// keeps the points (12 bytes each), so a clip's keys can be fed one after another.
+// keeps the minimums of every point (so every point stays in view) and, for the centring, at
+// most kKeptPoints of them (12 bytes each: every point, then a pseudo-random half, quarter,
+// ... once a clip's keys on a large mesh pass that; the centring is then good to a few
+// pixels), so keys can be fed one after another.
 
+#include <cstddef>
 #include <glm/vec3.hpp>
 #include <span>
 #include <vector>
@@ -27,6 +31,8 @@ public:
     // leaves a border (1.05: the points fill 95 % of the frame's tighter side).
     PointFraming(const OrbitCamera& camera, float aspect, float margin = kTightMargin);
     static constexpr float kTightMargin = 1.05f;
+    static constexpr std::size_t kKeptPoints = std::size_t(1) << 20;
+    std::size_t keptPointCount() const { return m_points.size(); }
 
     void add(std::span<const glm::vec3> points);
     bool empty() const { return m_count == 0; }
@@ -48,6 +54,7 @@ private:
     glm::dvec3 m_min, m_max;  // the points' box, for the degenerate case
     long long m_count = 0;
     std::vector<glm::vec3> m_points;  // for centring the axis with room to spare
+    long long m_stride = 1;           // keep 1 in m_stride of the points added
 };
 
 }  // namespace render

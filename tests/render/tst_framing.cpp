@@ -123,6 +123,28 @@ private slots:
                  qPrintable(QString("%1 vs %2 px").arg(tightHeight).arg(boxHeight)));
     }
 
+    void manyPointsKeepABoundedSample() {
+        // 3 million points (a clip's 64 keys on a large mesh): a bounded sample is kept for
+        // the centring, every point still lands in the frame, and the slack axis stays
+        // centred to a few pixels.
+        std::vector<glm::vec3> cloud = figure();
+        std::vector<glm::vec3> many;
+        many.reserve(3'000'000);
+        while (many.size() < 3'000'000) many.insert(many.end(), cloud.begin(), cloud.end());
+        render::OrbitCamera c;
+        c.yawDeg = 30.0f;
+        c.pitchDeg = 15.0f;
+        render::PointFraming framing(c, 960.0f / 720.0f);
+        framing.add(many);
+        QVERIFY(framing.keptPointCount() <= render::PointFraming::kKeptPoints);
+        QVERIFY(framing.keptPointCount() > render::PointFraming::kKeptPoints / 4);
+        QVERIFY(framing.applyTo(c));
+        const Extent e = extentOf(c, cloud, 960, 720);
+        QVERIFY(e.allInside);
+        QVERIFY2(std::abs(e.minX - (960 - e.maxX)) < 3.0f,
+                 qPrintable(QString("%1 %2").arg(e.minX).arg(960 - e.maxX)));
+    }
+
     void batchesGiveTheSameCamera() {
         const std::vector<glm::vec3> points = figure();
         render::OrbitCamera one, two;
