@@ -14,9 +14,15 @@
 #include <QtTest>
 
 #include <cstdlib>
+#include <optional>
+#include <string>
 #include "render/gpu_methods.h"
 
+#include "core/character.h"
+#include "core/io/animation_io.h"
+#include "core/sampling.h"
 #include "render/offscreen.h"
+#include "test_config.h"
 
 namespace gltest {
 
@@ -34,6 +40,25 @@ inline bool& displayPromised() {
 inline void preparePlatform() {
     displayPromised() = hasEnv("DISPLAY") || hasEnv("WAYLAND_DISPLAY") || hasEnv("QT_QPA_PLATFORM");
     if (!displayPromised()) qputenv("QT_QPA_PLATFORM", "offscreen");
+}
+
+// The arm fixture (tests/data/arm.basemesh) and its bend clip sampled at `time`: what the
+// image tests draw. False, with the readers' messages in *why, when a file does not read.
+inline bool loadBentArm(double time, std::optional<core::Character>& arm, core::Pose& pose,
+                        std::string* why) {
+    core::Report report;
+    arm = core::loadCharacter(std::string(SKIN_TEST_DATA_DIR) + "/arm.basemesh", report);
+    if (arm) {
+        const auto clip =
+            core::io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation",
+                                        arm->skeleton.jointCount(), report);
+        if (clip) {
+            core::sample(*clip, time, {}, pose);
+            return true;
+        }
+    }
+    if (why) *why = report.text();
+    return false;
 }
 
 }  // namespace gltest

@@ -83,14 +83,9 @@ class TstRenderImage : public QObject {
 private slots:
     void initTestCase() {
         SKIN_REQUIRE_GL(m_context);
-        core::Report report;
-        m_arm = core::loadCharacter(std::string(SKIN_TEST_DATA_DIR) + "/arm.basemesh", report);
-        QVERIFY2(m_arm, report.text().c_str());
-        auto anim =
-            core::io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation",
-                                        m_arm->skeleton.jointCount(), report);
-        QVERIFY2(anim, report.text().c_str());
-        core::sample(*anim, 0.23, {}, m_bent);  // between keys: slerped joints
+        std::string why;
+        // Between keys: slerped joints.
+        QVERIFY2(gltest::loadBentArm(0.23, m_arm, m_bent, &why), why.c_str());
     }
 
     void gpuMatchesCpu_data() {

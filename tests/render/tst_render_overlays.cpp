@@ -62,14 +62,9 @@ class TstRenderOverlays : public QObject {
 private slots:
     void initTestCase() {
         SKIN_REQUIRE_GL(m_context);
+        std::string why;
+        QVERIFY2(gltest::loadBentArm(0.3, m_arm, m_bent, &why), why.c_str());
         core::Report report;
-        m_arm = core::loadCharacter(std::string(SKIN_TEST_DATA_DIR) + "/arm.basemesh", report);
-        QVERIFY2(m_arm, report.text().c_str());
-        auto anim =
-            core::io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation",
-                                        m_arm->skeleton.jointCount(), report);
-        QVERIFY2(anim, report.text().c_str());
-        core::sample(*anim, 0.3, {}, m_bent);
         m_body =
             core::loadCharacter(std::string(SKIN_SHIPPED_DATA_DIR) + "/mesh/body.basemesh", report);
         QVERIFY2(m_body, report.text().c_str());

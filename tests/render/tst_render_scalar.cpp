@@ -96,14 +96,8 @@ class TstRenderScalar : public QObject {
 private slots:
     void initTestCase() {
         SKIN_REQUIRE_GL(m_context);
-        core::Report report;
-        m_arm = core::loadCharacter(std::string(SKIN_TEST_DATA_DIR) + "/arm.basemesh", report);
-        QVERIFY2(m_arm, report.text().c_str());
-        auto anim =
-            core::io::readAnimationFile(std::string(SKIN_TEST_DATA_DIR) + "/arm_bend.animation",
-                                        m_arm->skeleton.jointCount(), report);
-        QVERIFY2(anim, report.text().c_str());
-        core::sample(*anim, 0.23, {}, m_bent);
+        std::string why;
+        QVERIFY2(gltest::loadBentArm(0.23, m_arm, m_bent, &why), why.c_str());
         m_bentPositions = skinOnCpu(m_bent);
         QCOMPARE(m_bentPositions.size(), size_t(m_arm->mesh.vertexCount()));
     }

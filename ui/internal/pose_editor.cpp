@@ -120,8 +120,7 @@ void PoseEditor::writeAngle(int axis, double degrees) {
     if (joint < 0) return;
     glm::vec3 edit = m_session->jointEdit(joint);
     edit[axis] = static_cast<float>(degrees);
-    m_session->setJointEdit(joint, edit);
-    refresh();  // the other control of the axis follows
+    m_session->setJointEdit(joint, edit);  // poseEditsChanged: refresh() moves the other control
 }
 
 QString PoseEditor::summaryText() const {
