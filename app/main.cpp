@@ -137,11 +137,12 @@ void applyOptions(ui::MainWindow& window, const Options& options) {
     if (options.mode) session.setDisplayMode(*options.mode);
     if (!options.backend.isEmpty()) session.setBackendName(options.backend);
     if (options.noSkeleton) session.setSkeletonVisible(false);
-    if (!options.joint.isEmpty() && session.character()) {
+    if (!options.joint.isEmpty() && session.document()->character()) {
         bool isIndex = false;
         const int index = options.joint.toInt(&isIndex);
-        session.setSelectedJoint(
-            isIndex ? index : session.character()->skeleton.findJoint(options.joint.toStdString()));
+        session.setSelectedJoint(isIndex ? index
+                                         : session.document()->character()->skeleton.findJoint(
+                                               options.joint.toStdString()));
     }
     if (options.vertex >= 0) session.setSelectedVertex(options.vertex);
     if (options.time) session.setTime(*options.time);
@@ -182,7 +183,7 @@ int main(int argc, char** argv) {
     if (files.isEmpty() && !data.isEmpty()) files = defaultFiles(data);
     if (!files.isEmpty()) {
         QObject::connect(
-            window.session(), &ui::Session::loadSucceeded, &window,
+            window.session()->document(), &ui::Document::loadSucceeded, &window,
             [&window, options] { applyOptions(window, options); }, Qt::SingleShotConnection);
         window.openFiles(files);
     } else {
@@ -193,7 +194,7 @@ int main(int argc, char** argv) {
     window.show();
     if (!options.grabPath.isEmpty()) {
         if (files.isEmpty()) return 1;
-        window.session()->waitForIdle();
+        window.session()->document()->waitForIdle();
         grabAndQuit(window, options.grabPath);
     }
     return app.exec();

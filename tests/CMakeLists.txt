@@ -113,10 +113,10 @@ if(TARGET skinspect_render)
     endif()
 endif()
 
-# ui: the Session and the models need no display (label ui); the main window tests drive
+# ui: the Document, the Session and the models need no display (label ui); the main window tests drive
 # the real window with QTest input events and need one (labels ui;gl, xvfb-run in CI).
 if(TARGET skinspect_ui)
-    foreach(unit session session_playback joint_tree_model)
+    foreach(unit document session session_playback joint_tree_model)
         skin_add_test(ui ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_${unit}.cpp skinspect_ui)
     endforeach()
     file(GLOB SKIN_UI_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/tst_main_window*.cpp)
@@ -151,7 +151,7 @@ if(TARGET skinspect_ui)
         endif()
     endforeach()
     if(TARGET skinspect_import)  # SKIN_HAVE_IMPORT comes with skinspect_ui
-        foreach(target tst_session tst_main_window tst_main_window_workbench tst_joint_mapping_dialog
+        foreach(target tst_document tst_session tst_main_window tst_main_window_workbench tst_joint_mapping_dialog
                        tst_compare_dock)
             target_compile_definitions(${target} PRIVATE SKIN_HAVE_IMPORT=1
                                        SKIN_ASSIMP_MODELS_DIR="/usr/share/assimp/models"

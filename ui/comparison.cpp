@@ -165,7 +165,7 @@ void Comparison::updateActive() {
 // --- Recomputation ------------------------------------------------------------------------
 
 void Comparison::onCharacterChanged() {
-    m_volume->setCharacter(m_session->character());
+    m_volume->setCharacter(m_session->document()->character());
     emit volumeChanged();
     invalidate();
 }
@@ -233,7 +233,7 @@ void Comparison::recompute() {
     m_version = nextVersion();
     m_error.clear();
     m_blendIgnored = false;
-    if (!m_session->character()) return clearResults();
+    if (!m_session->document()->character()) return clearResults();
     const core::Pose* poseA = nullptr;
     const core::Pose* poseB = nullptr;
     m_blendIgnored = choosePoses(poseA, poseB);
@@ -288,7 +288,7 @@ double Comparison::displayMaxMetres() {
 }
 
 double Comparison::modelSize() const {
-    const auto character = m_session->character();
+    const auto character = m_session->document()->character();
     return character ? static_cast<double>(character->mesh.size()) : 0.0;
 }
 

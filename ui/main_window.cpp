@@ -185,7 +185,7 @@ void MainWindow::createStatusBar() {
     m_cancelButton->setText(tr("Cancel"));
     m_cancelButton->setToolTip(tr("Stop the import (the current character stays)"));
     m_cancelButton->setVisible(false);
-    connect(m_cancelButton, &QToolButton::clicked, m_session, &Session::cancelLoading);
+    connect(m_cancelButton, &QToolButton::clicked, m_session->document(), &Document::cancelLoading);
     m_progressTimer = new QTimer(this);
     m_progressTimer->setInterval(100);
     connect(m_progressTimer, &QTimer::timeout, this, &MainWindow::updateProgress);
@@ -205,7 +205,7 @@ void MainWindow::createStatusBar() {
 }
 
 void MainWindow::connectSession() {
-    connect(m_session, &Session::loadingChanged, this, [this](bool loading) {
+    connect(m_session->document(), &Document::loadingChanged, this, [this](bool loading) {
         m_progress->setRange(0, 0);
         m_progress->setVisible(loading);
         m_cancelButton->setVisible(loading);
@@ -221,14 +221,14 @@ void MainWindow::connectSession() {
     });
     // The import report is offered (status bar, File menu), never forced on the user.
     // (On loadSucceeded: the Session has this load's report, or none, by then.)
-    connect(m_session, &Session::loadSucceeded, this, &MainWindow::offerImportReport);
-    connect(m_session, &Session::loadStarted, this,
+    connect(m_session->document(), &Document::loadSucceeded, this, &MainWindow::offerImportReport);
+    connect(m_session->document(), &Document::loadStarted, this,
             [this](const QString& what) { statusBar()->showMessage(what); });
     connect(m_session, &Session::backendNoticeChanged, this, [this](const QString& notice) {
         if (!notice.isEmpty()) statusBar()->showMessage(notice, 2 * kStatusMessageMs);
     });
-    connect(m_session, &Session::loadFailed, this, &MainWindow::showLoadError);
-    connect(m_session, &Session::loadSucceeded, this,
+    connect(m_session->document(), &Document::loadFailed, this, &MainWindow::showLoadError);
+    connect(m_session->document(), &Document::loadSucceeded, this,
             [this](const QString& what, const QString& warnings) {
                 const QString first = warnings.section('\n', 0, 0);
                 statusBar()->showMessage(
@@ -242,10 +242,11 @@ void MainWindow::connectSession() {
     connect(m_session, &Session::clipsChanged, this, &MainWindow::updateActions);
     // Open Recent lists what the user opened: the mesh of a character (not every clip
     // that came with it), or the animations added to one.
-    connect(m_session, &Session::loadSucceeded, this, [this] {
+    connect(m_session->document(), &Document::loadSucceeded, this, [this] {
         for (const QString& path : std::exchange(m_pendingRecent, {})) m_recent->add(path);
     });
-    connect(m_session, &Session::loadFailed, this, [this] { m_pendingRecent.clear(); });
+    connect(m_session->document(), &Document::loadFailed, this,
+            [this] { m_pendingRecent.clear(); });
     connect(m_session, &Session::displayModeChanged, this, [this](Session::DisplayMode mode) {
         for (QAction* action : m_modeGroup->actions())
             action->setChecked(action->data().toInt() == int(mode));
@@ -257,14 +258,14 @@ void MainWindow::connectSession() {
 }
 
 void MainWindow::updateTitle() {
-    const auto character = m_session->character();
+    const auto character = m_session->document()->character();
     setWindowTitle(character ? tr("%1 — Skinspect").arg(QString::fromStdString(character->name))
                              : tr("Skinspect"));
     m_summary->setText(character ? describeCharacter(*character) : tr("No character"));
 }
 
 void MainWindow::updateActions() {
-    const bool has = m_session->hasCharacter();
+    const bool has = m_session->document()->hasCharacter();
     for (QAction* action : {m_reloadAction, m_openAnimationAction, m_exportAction,
                             m_exportPoseAction, m_frameAction, m_frameSelectedAction})
         action->setEnabled(has);
@@ -359,7 +360,7 @@ void MainWindow::openFiles(const QStringList& paths) {
     for (const QString& path : paths) {
         if (internal::isImportFile(path)) {
             // Motion capture drives the current character; any other scene is a character.
-            if (internal::isMotionFile(path) && m_session->hasCharacter())
+            if (internal::isMotionFile(path) && m_session->document()->hasCharacter())
                 animations << path;
             else if (mesh.isEmpty())
                 mesh = path;
@@ -389,11 +390,11 @@ void MainWindow::openFiles(const QStringList& paths) {
     if (!mesh.isEmpty()) {
         rememberDirectory(mesh);
         m_pendingRecent = {mesh};
-        m_session->openCharacter(mesh, animations);
+        m_session->document()->openCharacter(mesh, animations);
     } else if (!animations.isEmpty()) {
         rememberDirectory(animations.front());
         m_pendingRecent = animations;
-        m_session->openAnimations(animations);
+        m_session->document()->openAnimations(animations);
     }
 }
 
@@ -409,7 +410,7 @@ void MainWindow::showLoadError(const QString& file, const QString& message) {
     QString info = shown;
     if (truncated)
         info += '\n' + tr("… and %1 more (see details).").arg(lines.size() - kErrorLinesShown);
-    if (m_session->hasCharacter())
+    if (m_session->document()->hasCharacter())
         info += QStringLiteral("\n\n") + tr("The current character and its clips are unchanged.");
     box->setInformativeText(info);
     if (truncated) box->setDetailedText(message);
@@ -426,7 +427,7 @@ void MainWindow::showLoadError(const QString& file, const QString& message) {
 namespace ui {
 
 void MainWindow::updateProgress() {
-    const double fraction = m_session->loadProgress();
+    const double fraction = m_session->document()->loadProgress();
     if (fraction < 0.0) {
         m_progress->setRange(0, 0);  // busy indicator
     } else {
@@ -436,7 +437,7 @@ void MainWindow::updateProgress() {
 }
 
 void MainWindow::offerImportReport() {
-    const QString report = m_session->lastImportReport();
+    const QString report = m_session->document()->lastImportReport();
     const bool available = !report.isEmpty();
     m_importReportAction->setEnabled(available);
     m_reportButton->setVisible(available);
@@ -449,7 +450,7 @@ void MainWindow::offerImportReport() {
 }
 
 void MainWindow::showImportReport() {
-    const QString report = m_session->lastImportReport();
+    const QString report = m_session->document()->lastImportReport();
     if (report.isEmpty()) return;
     if (!m_reportDialog) {
         auto* dialog = new QDialog(this);

@@ -4,7 +4,8 @@
 // File / View / Playback / Help menus,
 // drag and drop of files, and the window geometry and dock layout kept in QSettings.
 //
-// The window owns the Session; docks and viewport only talk to it. Errors while loading
+// The window owns the Session (and through it the Document); docks and viewport only talk
+// to them. Errors while loading
 // are shown in a window-modal, non-blocking QMessageBox named "loadErrorDialog"; the report
 // of an imported file, on request, in a non-modal dialog named "importReportDialog". While
 // loading, the status bar shows a progress bar and a Cancel button ("cancelLoadButton").

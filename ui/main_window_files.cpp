@@ -48,7 +48,7 @@ void MainWindow::rememberDirectory(const QString& file) {
 }
 
 QString MainWindow::suggestedName(prefs::SaveKind kind, const QString& suffix) const {
-    const auto character = m_session->character();
+    const auto character = m_session->document()->character();
     QString name =
         character ? QString::fromStdString(character->name) : QStringLiteral("skinspect");
     if (const core::Animation* clip = m_session->currentAnimation())
@@ -65,11 +65,12 @@ void MainWindow::openCharacterDialog() {
 }
 
 void MainWindow::openCharacterFile(const QString& path) {
-    if (!internal::isMotionFile(path) || !m_session->hasCharacter()) return openFiles({path});
+    if (!internal::isMotionFile(path) || !m_session->document()->hasCharacter())
+        return openFiles({path});
     // Motion capture has a skeleton and its motion but no mesh: as a character it is a stick
     // figure; it can also drive the character already open. Ask, rather than pick silently.
     const QString name = QFileInfo(path).fileName();
-    const QString current = QString::fromStdString(m_session->character()->name);
+    const QString current = QString::fromStdString(m_session->document()->character()->name);
     auto* box =
         new QMessageBox(QMessageBox::Question, tr("Open %1").arg(name),
                         tr("%1 is motion capture: a skeleton and its motion, no mesh.").arg(name),
@@ -91,9 +92,9 @@ void MainWindow::openCharacterFile(const QString& path) {
         rememberDirectory(path);
         m_pendingRecent = {path};
         if (b == own)
-            m_session->openCharacter(path, {});
+            m_session->document()->openCharacter(path, {});
         else if (b == add)
-            m_session->openAnimations({path});
+            m_session->document()->openAnimations({path});
         else
             m_pendingRecent.clear();
     });
@@ -120,7 +121,7 @@ void MainWindow::exportDialog() {
 }
 
 void MainWindow::exportGltfDialog() {
-    const auto character = m_session->character();
+    const auto character = m_session->document()->character();
     const QString name =
         character ? QString::fromStdString(character->name) : QStringLiteral("skinspect");
     const QString path = QFileDialog::getSaveFileName(
@@ -152,14 +153,14 @@ void MainWindow::screenshotDialog() {
 
 bool MainWindow::refusesToOverwriteAnInput(const QString& path, QString* error) const {
     std::vector<std::filesystem::path> inputs;
-    if (!m_session->characterPath().isEmpty()) {
-        inputs.push_back(internal::toPath(m_session->characterPath()));
+    if (!m_session->document()->characterPath().isEmpty()) {
+        inputs.push_back(internal::toPath(m_session->document()->characterPath()));
         inputs.push_back(core::skeletonPathFor(inputs.back()));
     }
-    for (const Clip& clip : m_session->clips())
+    for (const Clip& clip : m_session->document()->clips())
         if (!clip.path.isEmpty()) inputs.push_back(internal::toPath(clip.path));
-    if (!m_session->texturePath().isEmpty())
-        inputs.push_back(internal::toPath(m_session->texturePath()));
+    if (!m_session->document()->texturePath().isEmpty())
+        inputs.push_back(internal::toPath(m_session->document()->texturePath()));
     if (!core::io::isSameFile(internal::toPath(path), inputs)) return false;
     setError(
         error,
@@ -170,7 +171,7 @@ bool MainWindow::refusesToOverwriteAnInput(const QString& path, QString* error) 
 }
 
 bool MainWindow::exportDeformedMesh(const QString& path, QString* error) {
-    const auto character = m_session->character();
+    const auto character = m_session->document()->character();
     if (!character) {
         setError(error, tr("No character is loaded."));
         return false;
@@ -194,7 +195,7 @@ bool MainWindow::exportDeformedMesh(const QString& path, QString* error) {
 }
 
 bool MainWindow::exportCharacterGltf(const QString& path, QString* error) {
-    const auto character = m_session->character();
+    const auto character = m_session->document()->character();
     if (!character) {
         setError(error, tr("No character is loaded."));
         return false;
@@ -212,7 +213,7 @@ bool MainWindow::exportCharacterGltf(const QString& path, QString* error) {
             error))
         return false;
     std::vector<const core::Animation*> clips;
-    for (const Clip& clip : m_session->clips()) clips.push_back(clip.animation.get());
+    for (const Clip& clip : m_session->document()->clips()) clips.push_back(clip.animation.get());
     core::Report report;
     const bool ok = import::exportGltf(internal::toPath(path), *character, clips, report);
     if (!ok || report.hasWarnings())

@@ -49,7 +49,7 @@ bool MainWindow::exportPose(const QString& path, QString* error) {
         if (error) *error = text;
         return false;
     };
-    const auto character = m_session->character();
+    const auto character = m_session->document()->character();
     if (!character) return fail(tr("No character is loaded."));
     const QString suffix = QFileInfo(path).suffix().toLower();
     const bool gltf = suffix == QLatin1String("gltf") || suffix == QLatin1String("glb");

@@ -1,23 +1,23 @@
 #pragma once
-// The inspector's central state (Tiled's MapDocument, RenderDoc's CaptureContext).
+// The editor's state over one Document (Tiled separates its MapDocument, editor and
+// preferences the same way; settings live in ui/preferences.h).
 //
-// One Session holds everything the docks and the viewport show: the loaded character and
-// its clips, the playback clock, the selection, the display options and the skinning
-// backend. Docks and the viewport never talk to each other: they read from the Session and
+// The Session owns the Document (the character and clips the user opened, and their
+// loading) and holds what the user does with it: the clip shown and the playback clock, the
+// selection, pose-mode edits, display options and the skinning backend. Docks and the
+// viewport never talk to each other: they read from the Session (and its document()) and
 // write to it through its setters. Every setter emits its …Changed signal only when the
 // value actually changes, so two widgets showing the same value cannot ping-pong.
 //
-// Loading runs on a worker thread (QtConcurrent) and posts the result back; a request is
-// all or nothing: when any file of it fails, the character and clips stay exactly as they
-// were and loadFailed() carries the reader's message.
+// The Session hears of the Document's changes first (it connects in its constructor): it
+// resets the indices that mean nothing for a new character, then emits its own
+// characterChanged() / clipsChanged(), which is what the docks listen to, so that a dock
+// never sees the new content with the old selection.
 
 #include <QElapsedTimer>
-#include <QFutureWatcher>
 #include <QHash>
-#include <QImage>
 #include <QObject>
 #include <QString>
-#include <QStringList>
 #include <QTimer>
 #include <functional>
 #include <memory>
@@ -32,33 +32,12 @@
 #include "core/sampling.h"
 #include "core/skinning_backend.h"
 #include "render/render_options.h"
+#include "ui/document.h"
 #include "ui/view_overlays.h"
 
 namespace ui {
 
-// A clip loaded for the current character, with the file it came from.
-struct Clip {
-    std::shared_ptr<const core::Animation> animation;
-    QString path;
-};
-
-// What a worker thread produced for one load request (internal, public for QFutureWatcher).
-struct LoadOutcome {
-    bool ok = false;
-    std::shared_ptr<const core::Character> character;  // set when a mesh was requested
-    QString characterPath;                             // absolute, with `character`
-    QImage texture;                                    // the colour map found beside the mesh
-    QString texturePath;
-    std::vector<Clip> clips;
-    std::shared_ptr<const core::Character> clipsCheckedAgainst;  // for animation-only requests
-    QString failedFile;                                          // the first file that failed
-    QString message;  // the reader's diagnostics ("file:line: field …"), one per line
-    QString warnings;
-    QString importReport;  // import::formatImportReport() of each imported file
-};
-
 namespace internal {
-struct LoadControl;
 class DeformationProbe;
 }  // namespace internal
 class Comparison;
@@ -81,40 +60,12 @@ public:
     explicit Session(QObject* parent = nullptr);
     ~Session() override;
 
-    // --- Loading (asynchronous) ------------------------------------------------------
-    // Loads a mesh (with the .skeleton beside it) and, with it, `animations`. On success the
-    // new character replaces the old one and its clips replace the old clips.
-    void openCharacter(const QString& meshPath, const QStringList& animations = {});
-    // Adds clips for the current character (a path already loaded is replaced by the new
-    // read). Fails when there is no character or a clip's joint count does not match.
-    void openAnimations(const QStringList& paths);
-    // Reads the character and every clip again from their files, keeping the current clip,
-    // time, playing state and selection (indices the new files no longer have are dropped).
+    // What the user opened (never null; owned by the Session).
+    Document* document() const { return m_document; }
+    // Reads the character and every clip again from their files (Document::reload), keeping
+    // the current clip, time, playing state, selection and pose edits (indices the new
+    // files no longer have are dropped; edits are kept when the joint count is the same).
     void reload();
-    bool isLoading() const { return m_pending > 0; }
-    // Cancels every pending request: an import stops at its next check (Assimp's parse
-    // itself runs to its end) and the request fails with "import cancelled", changing
-    // nothing. Seed files are read to the end, then dropped the same way.
-    void cancelLoading();
-    // Progress of the running import, 0..1; -1 when not known (seed files, Assimp's parse).
-    double loadProgress() const;
-    // The import report (import::formatImportReport) of the last successful request that
-    // imported a file; empty when it read seed files only.
-    QString lastImportReport() const { return m_lastImportReport; }
-    // Blocks (processing events) until no load is pending or `timeoutMs` passed; for tests
-    // and the command line. True when idle.
-    bool waitForIdle(int timeoutMs = 30000);
-
-    // --- Character and clips ---------------------------------------------------------
-    std::shared_ptr<const core::Character> character() const { return m_character; }
-    bool hasCharacter() const { return m_character != nullptr; }
-    QString characterPath() const { return m_characterPath; }
-    // The character's colour map (null when none was found: the viewport draws a checker).
-    // Looked up beside the mesh: <stem>.png, texture.png, ../texture/<stem>.png,
-    // ../texture/texture.png (the shipped layout).
-    const QImage& texture() const { return m_texture; }
-    QString texturePath() const { return m_texturePath; }
-    const std::vector<Clip>& clips() const { return m_clips; }
     int currentClip() const { return m_currentClip; }  // -1 when there is no clip
     const core::Animation* currentAnimation() const;
 
@@ -279,7 +230,10 @@ public slots:
     void setRendererInfo(const QString& info);
 
 signals:
+    // The document's character was replaced and the editor state reset for it (selection,
+    // edits, refusals; the first clip current).
     void characterChanged();
+    // Clips were added to the document; the current clip is valid for the new list.
     void clipsChanged();
     void currentClipChanged(int index);
     void timeChanged(double seconds);
@@ -305,23 +259,11 @@ signals:
     void frameStatsChanged();
     void rendererInfoChanged(const QString& info);
 
-    void loadingChanged(bool loading);
-    void loadStarted(const QString& description);
-    // The whole request failed; nothing changed. `file` is the first file that failed,
-    // `message` the reader's diagnostics.
-    void loadFailed(const QString& file, const QString& message);
-    // The request succeeded (`warnings` may hold the readers' warnings).
-    void loadSucceeded(const QString& description, const QString& warnings);
-    // After loadSucceeded, when the request imported a file: the import report's text.
-    void importReportReady(const QString& report);
-
 private:
-    using LoadWork = std::function<LoadOutcome(internal::LoadControl*)>;
-    void startLoad(const QString& description, LoadWork work,
-                   std::function<void()> afterSuccess = {});
-    bool applyOutcome(LoadOutcome outcome, int characterRequest, bool cancelled);
-    void applyCharacter(LoadOutcome& outcome);
-    void mergeClips(std::vector<Clip> clips);
+    void onCharacterReplaced();
+    void onClipsAdded(int firstNew);
+    const core::Character* character() const { return m_document->character().get(); }
+    const std::vector<Clip>& clips() const { return m_document->clips(); }
     void syncPlaybackClip();
     void afterClockChange(double previousTime, bool previouslyPlaying);
     void updatePose();
@@ -335,11 +277,7 @@ private:
     void ensureDeformed();
     double now() const;
 
-    std::shared_ptr<const core::Character> m_character;
-    QString m_characterPath;
-    QImage m_texture;
-    QString m_texturePath;
-    std::vector<Clip> m_clips;
+    Document* m_document = nullptr;  // child QObject
     int m_currentClip = -1;
 
     core::Playback m_playback;
@@ -384,14 +322,6 @@ private:
     int m_antialiasing = kAutoAntialiasing;
     render::FrameStats m_frameStats;
     QString m_rendererInfo;
-
-    int m_pending = 0;
-    std::vector<std::shared_ptr<internal::LoadControl>> m_controls;  // of the pending requests
-    QString m_lastImportReport;
-    int m_characterRequests = 0;  // numbers character requests; older results are dropped
 };
-
-// Short human description of a loaded character: "arm · 3 joints · 106 vertices · …".
-QString describeCharacter(const core::Character& character);
 
 }  // namespace ui

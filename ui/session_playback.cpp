@@ -21,7 +21,7 @@ void Session::syncPlaybackClip() {
 }
 
 void Session::setCurrentClip(int index) {
-    if (index < -1 || index >= static_cast<int>(m_clips.size()) || index == m_currentClip) return;
+    if (index < -1 || index >= static_cast<int>(clips().size()) || index == m_currentClip) return;
     const bool wasPlaying = isPlaying();
     m_currentClip = index;
     if (m_blendClip == index) clearBlend();
@@ -168,12 +168,12 @@ void Session::goToLastKey() {
 // --- Blending ---------------------------------------------------------------------------
 
 const core::Animation* Session::blendAnimation() const {
-    if (m_blendClip < 0 || m_blendClip >= static_cast<int>(m_clips.size())) return nullptr;
-    return m_clips[static_cast<size_t>(m_blendClip)].animation.get();
+    if (m_blendClip < 0 || m_blendClip >= static_cast<int>(clips().size())) return nullptr;
+    return clips()[static_cast<size_t>(m_blendClip)].animation.get();
 }
 
 void Session::setBlendClip(int index) {
-    if (index < -1 || index >= static_cast<int>(m_clips.size()) || index == m_currentClip)
+    if (index < -1 || index >= static_cast<int>(clips().size()) || index == m_currentClip)
         index = -1;
     if (index == m_blendClip) return;
     m_crossfadeSeconds = 0.0;
@@ -192,7 +192,7 @@ void Session::setBlendWeight(double weight) {
 }
 
 void Session::crossfadeTo(int index, double seconds) {
-    if (index < 0 || index >= static_cast<int>(m_clips.size()) || index == m_currentClip) return;
+    if (index < 0 || index >= static_cast<int>(clips().size()) || index == m_currentClip) return;
     if (!(seconds > 0.0) || !std::isfinite(seconds) || !currentAnimation()) {
         const double t = time();
         setCurrentClip(index);
@@ -240,7 +240,7 @@ void Session::clearBlend() {
 // --- Sampling ---------------------------------------------------------------------------
 
 void Session::updatePose() {
-    if (!m_character) {
+    if (!character()) {
         m_pose = core::Pose();
     } else if (const core::Animation* animation = m_poseOnBind ? nullptr : currentAnimation()) {
         const core::SampleOptions options{isLooping(), m_interpolation, m_interpolationSpace};
@@ -249,14 +249,14 @@ void Session::updatePose() {
             // Both clips into buffers kept across frames, then the blend: nothing allocates.
             core::sample(*animation, time(), options, m_clipPose);
             core::sample(*other, time(), options, m_blendPose);
-            const core::Skeleton& s = m_character->skeleton;
+            const core::Skeleton& s = character()->skeleton;
             core::blendPoses(s.parents(), s.topologicalOrder(), m_clipPose, m_blendPose,
                              static_cast<float>(m_blendWeight), m_pose);
         } else {
             core::sample(*animation, time(), options, m_pose);
         }
     } else {
-        m_pose = m_character->bindPose;
+        m_pose = character()->bindPose;
     }
     applyPoseEdits();
     m_deformedDirty = true;
@@ -268,17 +268,17 @@ void Session::updatePose() {
 void Session::checkBackendFitsClip() {
     const core::Animation* animation = currentAnimation();
     const core::BackendInfo* chosen = backends().find(m_backendName.toStdString());
-    if (!m_character || !animation || !chosen || !chosen->module) return;
+    if (!character() || !animation || !chosen || !chosen->module) return;
     // The check of core::acceptsClip(), done here to name the joint in the notice.
     if (!chosen->module->rigidJointsOnly) return;
-    const std::optional<core::ScaledJoint> scaled = core::findScaledJoint(*m_character, *animation);
+    const std::optional<core::ScaledJoint> scaled = core::findScaledJoint(*character(), *animation);
     if (!scaled) return;
     // A seed-formula backend on a clip that scales joints: the matrix palette of the same
     // device plays it exactly. The notice leads with what happened (it is shown on one line).
     const char* fallback =
         chosen->device == core::SkinningDevice::Gpu ? "gpu-lbs-palette" : "cpu-lbs-palette";
     if (!backends().find(fallback)) return;
-    const QString joint = QString::fromStdString(m_character->skeleton.name(scaled->joint));
+    const QString joint = QString::fromStdString(character()->skeleton.name(scaled->joint));
     m_backendNotice =
         tr("Switched to %1: clip '%2' scales joint '%3' (by up to %4 at %5 s) and %6 (%7) assumes "
            "rigid joints.")

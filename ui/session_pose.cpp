@@ -23,11 +23,11 @@ int Session::editedJointCount() const {
 }
 
 void Session::setJointEdit(int joint, const glm::vec3& degrees) {
-    if (!m_character || joint < 0 || joint >= m_character->skeleton.jointCount()) return;
+    if (!character() || joint < 0 || joint >= character()->skeleton.jointCount()) return;
     if (!std::isfinite(degrees.x) || !std::isfinite(degrees.y) || !std::isfinite(degrees.z)) return;
     if (jointEdit(joint) == degrees) return;
     if (m_jointEdits.empty())
-        m_jointEdits.assign(static_cast<size_t>(m_character->skeleton.jointCount()),
+        m_jointEdits.assign(static_cast<size_t>(character()->skeleton.jointCount()),
                             glm::vec3(0.0f));
     m_jointEdits[static_cast<size_t>(joint)] = degrees;
     if (!hasPoseEdits()) m_jointEdits.clear();
@@ -36,7 +36,7 @@ void Session::setJointEdit(int joint, const glm::vec3& degrees) {
 }
 
 void Session::turnJoint(int joint, const glm::quat& worldRotation) {
-    if (!m_character || joint < 0 || joint >= m_pose.jointCount()) return;
+    if (!character() || joint < 0 || joint >= m_pose.jointCount()) return;
     setJointEdit(joint,
                  core::editAfterWorldRotation(m_pose.orientations[static_cast<size_t>(joint)],
                                               jointEdit(joint), worldRotation));
@@ -57,17 +57,17 @@ void Session::setPoseOnBind(bool onBind) {
 }
 
 void Session::applyPoseEdits() {
-    if (m_character && !m_jointEdits.empty())
-        core::applyJointEdits(m_character->skeleton, m_jointEdits, m_pose);
+    if (character() && !m_jointEdits.empty())
+        core::applyJointEdits(character()->skeleton, m_jointEdits, m_pose);
 }
 
 std::shared_ptr<const core::Animation> Session::poseAsClip(const std::string& name) const {
-    if (!m_character) return nullptr;
+    if (!character()) return nullptr;
     core::RawAnimation raw;
     raw.name = name;
     raw.keys.push_back(m_pose);
     core::Report report;
-    auto clip = core::buildAnimation(std::move(raw), m_character->skeleton.parents(), report);
+    auto clip = core::buildAnimation(std::move(raw), character()->skeleton.parents(), report);
     // The pose came from a built clip or bind pose and unit rotations: it always builds.
     if (!clip) return nullptr;
     return std::make_shared<const core::Animation>(std::move(*clip));

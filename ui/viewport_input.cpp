@@ -94,8 +94,9 @@ QPointF ViewportWidget::jointPosition(int joint) const {
 }
 
 QPointF ViewportWidget::vertexPosition(int vertex) const {
-    if (!m_session || !m_session->character()) return {-1, -1};
-    if (vertex < 0 || vertex >= m_session->character()->mesh.vertexCount()) return {-1, -1};
+    if (!m_session || !m_session->document()->character()) return {-1, -1};
+    if (vertex < 0 || vertex >= m_session->document()->character()->mesh.vertexCount())
+        return {-1, -1};
     // The one vertex (the marker follows it every frame): not the whole mesh on the CPU.
     const glm::vec3 p =
         m_camera.project(m_session->deformedVertex(vertex), deviceWidth(), deviceHeight());
@@ -104,18 +105,20 @@ QPointF ViewportWidget::vertexPosition(int vertex) const {
 }
 
 int ViewportWidget::jointAt(const QPoint& position) const {
-    if (!m_session || !m_session->character() || !m_session->isSkeletonVisible()) return -1;
+    if (!m_session || !m_session->document()->character() || !m_session->isSkeletonVisible())
+        return -1;
     const float radius = kPickRadiusPx * static_cast<float>(devicePixelRatioF());
-    return picking::pickJointOrBone(m_session->character()->skeleton, m_session->pose(), m_camera,
-                                    toDevice(position), deviceWidth(), deviceHeight(), radius);
+    return picking::pickJointOrBone(m_session->document()->character()->skeleton, m_session->pose(),
+                                    m_camera, toDevice(position), deviceWidth(), deviceHeight(),
+                                    radius);
 }
 
 int ViewportWidget::vertexAt(const QPoint& position) const {
-    if (!m_session || !m_session->character()) return -1;
+    if (!m_session || !m_session->document()->character()) return -1;
     const picking::Ray ray =
         picking::rayThroughPixel(m_camera, toDevice(position), deviceWidth(), deviceHeight());
     return picking::pickVertex(m_session->deformedPositions(),
-                               m_session->character()->mesh.triangles(), ray);
+                               m_session->document()->character()->mesh.triangles(), ray);
 }
 
 void ViewportWidget::pick(const QPoint& position) {
@@ -189,9 +192,9 @@ void ViewportWidget::updateHover(const QPoint& position) {
     if (joint == m_hoveredJoint) return;
     m_hoveredJoint = joint;
     setCursor(joint >= 0 ? Qt::PointingHandCursor : Qt::ArrowCursor);
-    if (joint >= 0 && m_session && m_session->character())
+    if (joint >= 0 && m_session && m_session->document()->character())
         setToolTip(QStringLiteral("%1 #%2")
-                       .arg(jointName(m_session->character()->skeleton, joint))
+                       .arg(jointName(m_session->document()->character()->skeleton, joint))
                        .arg(joint));
     else
         setToolTip(QString());

@@ -201,7 +201,7 @@ void ViewportWidget::onCharacterChanged() {
     m_backendDirty = true;
     m_jointLabelsDirty = true;
     // Reload keeps the view; another character is framed.
-    const QString path = m_session ? m_session->characterPath() : QString();
+    const QString path = m_session ? m_session->document()->characterPath() : QString();
     if (path != m_framedPath) m_needsFraming = true;
     m_framedPath = path;
     update();
@@ -214,7 +214,7 @@ void ViewportWidget::setCamera(const render::OrbitCamera& camera) {
 }
 
 void ViewportWidget::frameAll() {
-    if (!m_session || !m_session->character()) return;
+    if (!m_session || !m_session->document()->character()) return;
     const float aspect =
         static_cast<float>(deviceWidth()) / static_cast<float>(std::max(deviceHeight(), 1));
     // The whole current clip is framed, so that it stays in view while it plays.
@@ -223,13 +223,14 @@ void ViewportWidget::frameAll() {
     // view a box's corners left the figure well inside the frame.
     render::PointFraming framing(m_camera, aspect);
     const bool clipFramed =
-        clip && clip->jointCount() == m_session->character()->skeleton.jointCount() &&
-        core::visitClipKeys(*m_session->character(), *clip,
+        clip && clip->jointCount() == m_session->document()->character()->skeleton.jointCount() &&
+        core::visitClipKeys(*m_session->document()->character(), *clip,
                             [&framing](std::span<const glm::vec3> p) { framing.add(p); }) > 0 &&
         framing.applyTo(m_camera);
     if (!clipFramed) {
-        const render::OrbitCamera framed = render::frameCharacter(
-            *m_session->character(), m_session->pose(), m_camera.yawDeg, m_camera.pitchDeg, aspect);
+        const render::OrbitCamera framed =
+            render::frameCharacter(*m_session->document()->character(), m_session->pose(),
+                                   m_camera.yawDeg, m_camera.pitchDeg, aspect);
         m_camera.target = framed.target;
         m_camera.distance = framed.distance;
     }
@@ -238,8 +239,8 @@ void ViewportWidget::frameAll() {
 }
 
 void ViewportWidget::frameSelected() {
-    if (!m_session || !m_session->character()) return;
-    const core::Character& character = *m_session->character();
+    if (!m_session || !m_session->document()->character()) return;
+    const core::Character& character = *m_session->document()->character();
     const core::Pose& pose = m_session->pose();
     glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
     const auto grow = [&](const glm::vec3& p) {
@@ -323,13 +324,14 @@ void ViewportWidget::resizeGL(int, int) {
 }
 
 bool ViewportWidget::syncRenderer() {
-    const auto character = m_session ? m_session->character() : nullptr;
+    const auto character = m_session ? m_session->document()->character() : nullptr;
     if (m_characterDirty) {
         m_characterDirty = false;
         m_backendDirty = true;
         m_renderer->clearCharacter();
         if (character && !m_renderer->setCharacter(*character, &m_error)) return false;
-        m_renderer->setTexture(m_session ? m_session->texture() : QImage());  // null: checker
+        m_renderer->setTexture(m_session ? m_session->document()->texture()
+                                         : QImage());  // null: checker
         m_error.clear();
     }
     if (m_backendDirty && character) {
@@ -410,7 +412,7 @@ void ViewportWidget::paintGL() {
         m_painting = false;
     }
     const bool ready = syncRenderer();
-    const bool hasCharacter = ready && m_session && m_session->character();
+    const bool hasCharacter = ready && m_session && m_session->document()->character();
     if (hasCharacter && m_needsFraming) frameAll();
     m_drawn = m_session ? drawOptions() : render::DrawOptions{};
     m_renderer->setSamples(samples());
@@ -441,7 +443,7 @@ void ViewportWidget::paintMessage(QPainter& painter, const QString& text) {
 
 void ViewportWidget::paintOverlay(QPainter& painter) {
     painter.setRenderHint(QPainter::Antialiasing);
-    const core::Character& character = *m_session->character();
+    const core::Character& character = *m_session->document()->character();
     const int joint = m_session->selectedJoint();
     const bool names = m_session->overlays()->areJointNamesVisible();
     if (names) paintJointNames(painter);  // the selected one among them, bold
@@ -469,7 +471,7 @@ void ViewportWidget::paintOverlay(QPainter& painter) {
 }
 
 void ViewportWidget::paintJointNames(QPainter& painter) {
-    const core::Skeleton& skeleton = m_session->character()->skeleton;
+    const core::Skeleton& skeleton = m_session->document()->character()->skeleton;
     if (m_jointLabelsDirty) {
         std::vector<QString> names;
         for (int j = 0; j < skeleton.jointCount(); ++j) names.push_back(jointName(skeleton, j));

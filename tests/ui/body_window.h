@@ -19,5 +19,6 @@ inline bool showBodyWalking(ui::MainWindow& window) {
     window.show();
     if (!QTest::qWaitForWindowExposed(&window)) return false;
     window.openFiles({shippedFile("mesh/body.basemesh"), shippedFile("anim/walk.animation")});
-    return window.session()->waitForIdle() && window.session()->hasCharacter();
+    return window.session()->document()->waitForIdle() &&
+           window.session()->document()->hasCharacter();
 }

@@ -60,7 +60,8 @@ inline std::unique_ptr<ui::MainWindow> openWindow(const QStringList& files,
     QApplication::setActiveWindow(window.get());
     if (!files.isEmpty()) {
         window->openFiles(files);
-        if (!window->session()->waitForIdle(120000) || !window->session()->hasCharacter()) {
+        if (!window->session()->document()->waitForIdle(120000) ||
+            !window->session()->document()->hasCharacter()) {
             qWarning("could not load %s", qPrintable(files.join(' ')));
             return nullptr;
         }

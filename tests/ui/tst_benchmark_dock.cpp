@@ -136,8 +136,9 @@ bool TestBenchmarkDock::openArm(ui::Session& session, ui::BenchmarkDock& dock) {
     dock.resize(1200, 360);
     dock.show();
     if (!QTest::qWaitForWindowExposed(&dock)) return false;
-    session.openCharacter(data("arm.basemesh"), {data("arm_bend.animation")});
-    return session.waitForIdle() && session.hasCharacter() && session.currentClip() == 0;
+    session.document()->openCharacter(data("arm.basemesh"), {data("arm_bend.animation")});
+    return session.document()->waitForIdle() && session.document()->hasCharacter() &&
+           session.currentClip() == 0;
 }
 
 bool TestBenchmarkDock::runToEnd(ui::BenchmarkDock& dock) {
@@ -155,7 +156,9 @@ std::unique_ptr<ui::MainWindow> TestBenchmarkDock::openWindow() {
     window->show();
     if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
     window->openFiles({data("arm.basemesh"), data("arm_bend.animation")});
-    if (!window->session()->waitForIdle() || !window->session()->hasCharacter()) return nullptr;
+    if (!window->session()->document()->waitForIdle() ||
+        !window->session()->document()->hasCharacter())
+        return nullptr;
     if (window->viewport()->grabFramebuffer().isNull()) return nullptr;  // initialises GL
     window->benchmarkDock()->toggleViewAction()->trigger();              // View ▸ Benchmark
     return window;
@@ -175,12 +178,12 @@ void TestBenchmarkDock::runDisabledWithoutCharacter() {
     QVERIFY(hint->text().contains(QStringLiteral("Open a character")));
     QVERIFY(!dock.run());
 
-    session.openCharacter(data("arm.basemesh"));
-    QVERIFY(session.waitForIdle() && session.hasCharacter());
+    session.document()->openCharacter(data("arm.basemesh"));
+    QVERIFY(session.document()->waitForIdle() && session.document()->hasCharacter());
     QVERIFY(dock.runButton()->isEnabled());
     QVERIFY(!hint->isVisible());
     QVERIFY(dock.sizeList()->item(0)->text().contains(
-        QString::number(session.character()->mesh.vertexCount())));
+        QString::number(session.document()->character()->mesh.vertexCount())));
     // Nothing to run: Run goes off again.
     choose(dock, {}, {});
     QVERIFY(!dock.runButton()->isEnabled());
@@ -216,7 +219,8 @@ void TestBenchmarkDock::runFillsTableAndChart() {
     ui::Session session;
     ui::BenchmarkDock dock;
     QVERIFY(openArm(session, dock));
-    const auto vertices = static_cast<std::size_t>(session.character()->mesh.vertexCount());
+    const auto vertices =
+        static_cast<std::size_t>(session.document()->character()->mesh.vertexCount());
     choose(dock, {QStringLiteral("cpu-lbs-seed")}, {0});
     dock.framesSpin()->setValue(5);
     dock.runsSpin()->setValue(3);
@@ -411,8 +415,8 @@ void TestBenchmarkDock::newCharacterCancelsRun() {
     dock.framesSpin()->setValue(100'000);
     QSignalSpy finished(&dock, &ui::BenchmarkDock::runFinished);
     QVERIFY(dock.run());
-    session.openCharacter(data("arm_flat.basemesh"));
-    QVERIFY(session.waitForIdle());
+    session.document()->openCharacter(data("arm_flat.basemesh"));
+    QVERIFY(session.document()->waitForIdle());
     QVERIFY(finished.count() == 1 || finished.wait(30000));
     QVERIFY(finished.front().at(0).toBool());
     QVERIFY(dock.runButton()->isEnabled());
@@ -442,7 +446,9 @@ void TestBenchmarkDock::gpuBackendRunsWithContext() {
     QVERIFY(row);
     QCOMPARE(row->device, core::SkinningDevice::Gpu);
     verifyPlausible(
-        *row, static_cast<std::size_t>(window->session()->character()->mesh.vertexCount()), 2, 4);
+        *row,
+        static_cast<std::size_t>(window->session()->document()->character()->mesh.vertexCount()), 2,
+        4);
     QVERIFY(row->simdTarget.empty());
     QCOMPARE(row->ratioToBound, 0.0);  // no bandwidth bound for GPU backends
     // The viewport still draws after the worker's context came and went.

@@ -147,7 +147,9 @@ std::unique_ptr<ui::MainWindow> TestCompareDock::openWindow(const QStringList& f
     window->show();
     if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
     window->openFiles(files);
-    if (!window->session()->waitForIdle() || !window->session()->hasCharacter()) return nullptr;
+    if (!window->session()->document()->waitForIdle() ||
+        !window->session()->document()->hasCharacter())
+        return nullptr;
     window->session()->setPlaying(false);
     if (window->viewport()->grabFramebuffer().isNull()) return nullptr;  // initialises GL
     // View ▸ Compare, as a user finds it.
@@ -201,8 +203,8 @@ void TestCompareDock::disabledWithoutCharacterOrClip() {
     QVERIFY(!dock.scan());
     QCOMPARE(dock.maxLabel()->text(), QStringLiteral("–"));
     // A character without a clip: the bind pose is compared, the scan needs a clip.
-    session.openCharacter(shipped("mesh/body.basemesh"));
-    QVERIFY(session.waitForIdle() && session.hasCharacter());
+    session.document()->openCharacter(shipped("mesh/body.basemesh"));
+    QVERIFY(session.document()->waitForIdle() && session.document()->hasCharacter());
     QVERIFY(!hint->isVisible());
     QVERIFY(dock.backendComboA()->isEnabled());
     QVERIFY(!dock.scanButton()->isEnabled());
@@ -342,7 +344,7 @@ void TestCompareDock::differenceColoursViewport() {
     const render::DrawOptions& drawn = window->viewport()->drawnOptions();
     QCOMPARE(drawn.mode, render::DisplayMode::Scalar);
     QCOMPARE(drawn.scalarRamp, render::ScalarRamp::Sequential);
-    QCOMPARE(int(drawn.scalars.size()), session.character()->mesh.vertexCount());
+    QCOMPARE(int(drawn.scalars.size()), session.document()->character()->mesh.vertexCount());
     QCOMPARE(drawn.scalarMax, float(session.comparison()->stats().maxDistance));
     const double share = differingShare(shaded, difference);
     QVERIFY2(share > 0.03, qPrintable(QString::number(share)));
@@ -381,7 +383,7 @@ void TestCompareDock::volumeChangeColoursViewport() {
     QCOMPARE(drawn.mode, render::DisplayMode::Scalar);
     QCOMPARE(drawn.scalarRamp, render::ScalarRamp::Diverging);
     QCOMPARE(drawn.scalarMin, -ui::Comparison::kVolumeRangeLog2);
-    QCOMPARE(int(drawn.scalars.size()), session.character()->mesh.vertexCount());
+    QCOMPARE(int(drawn.scalars.size()), session.document()->character()->mesh.vertexCount());
     QVERIFY2(differingShare(shaded, volume) > 0.03,
              qPrintable(QString::number(differingShare(shaded, volume))));
     QVERIFY(differingShare(difference, volume) > 0.03);
@@ -406,7 +408,7 @@ void TestCompareDock::ghostDrawsB() {
     QVERIFY(window->session()->comparison()->isGhostVisible());
     const QImage ghost = window->viewport()->grabFramebuffer();
     QCOMPARE(int(window->viewport()->drawnOptions().ghostPositions.size()),
-             window->session()->character()->mesh.vertexCount());
+             window->session()->document()->character()->mesh.vertexCount());
     QVERIFY(differingShare(plain, ghost) > 0.005);
 }
 
@@ -497,8 +499,8 @@ void TestCompareDock::chartAndFindingsSeek() {
     QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(item).center());
     QCOMPARE(session.time(), item->data(ui::CompareDock::kTimeRole).toDouble());
     QCOMPARE(session.selectedJoint(), item->data(ui::CompareDock::kJointRole).toInt());
-    QVERIFY(item->text().startsWith(
-        QString::fromStdString(session.character()->skeleton.name(session.selectedJoint()))));
+    QVERIFY(item->text().startsWith(QString::fromStdString(
+        session.document()->character()->skeleton.name(session.selectedJoint()))));
 }
 
 // Defect seen on Testwuson (0.967 s): ticks at 0.24, 0.48, … labelled "0.2", "0.5", ….
@@ -527,7 +529,7 @@ void TestCompareDock::cpuVersusGpu() {
     ui::CompareDock& dock = *window->compareDock();
     ui::Comparison& c = *window->session()->comparison();
     QVERIFY2(c.errorString().isEmpty(), qPrintable(c.errorString()));
-    QCOMPARE(c.stats().vertexCount, window->session()->character()->mesh.vertexCount());
+    QCOMPARE(c.stats().vertexCount, window->session()->document()->character()->mesh.vertexCount());
     QVERIFY2(c.stats().maxDistance < 1e-4, qPrintable(QString::number(c.stats().maxDistance)));
     QTRY_VERIFY(dock.maxLabel()->text() != QStringLiteral("–"));
     QVERIFY(leadingNumber(dock.maxLabel()) < 0.1);  // mm
@@ -570,7 +572,7 @@ void TestCompareDock::importedModelGetsFigures() {
     auto window = openWindow({QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/X/Testwuson.X")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    QCOMPARE(session.character()->skeleton.jointCount(), 37);
+    QCOMPARE(session.document()->character()->skeleton.jointCount(), 37);
     ui::CompareDock& dock = *window->compareDock();
     choose(dock.backendComboA(), QStringLiteral("cpu-lbs-palette"));
     choose(dock.backendComboB(), QStringLiteral("cpu-dqs"));
@@ -578,7 +580,8 @@ void TestCompareDock::importedModelGetsFigures() {
     QTRY_VERIFY(dock.maxLabel()->text() != QStringLiteral("–"));
     QVERIFY2(dock.errorLabel()->isHidden(), qPrintable(dock.errorLabel()->text()));
     QVERIFY(std::isfinite(leadingNumber(dock.maxLabel())));
-    QCOMPARE(session.comparison()->stats().vertexCount, session.character()->mesh.vertexCount());
+    QCOMPARE(session.comparison()->stats().vertexCount,
+             session.document()->character()->mesh.vertexCount());
     QVERIFY(dock.scanButton()->isEnabled());
 }
 #endif

@@ -35,8 +35,10 @@ QString data(const char* file) {
 }
 
 bool openTwist(ui::Session& session) {
-    session.openCharacter(shipped("mesh/body.basemesh"), {shipped("anim/twist.animation")});
-    return session.waitForIdle() && session.hasCharacter() && session.currentClip() == 0;
+    session.document()->openCharacter(shipped("mesh/body.basemesh"),
+                                      {shipped("anim/twist.animation")});
+    return session.document()->waitForIdle() && session.document()->hasCharacter() &&
+           session.currentClip() == 0;
 }
 
 // The largest |a - b| over the vertices, in double.
@@ -51,8 +53,9 @@ std::vector<glm::vec3> skinHere(const ui::Session& session, const char* name,
                                 const core::Pose& pose) {
     auto backend = session.backends().create(name);
     core::Report report;
-    if (!backend || !backend->prepare(*session.character(), report)) return {};
-    std::vector<glm::vec3> out(static_cast<std::size_t>(session.character()->mesh.vertexCount()));
+    if (!backend || !backend->prepare(*session.document()->character(), report)) return {};
+    std::vector<glm::vec3> out(
+        static_cast<std::size_t>(session.document()->character()->mesh.vertexCount()));
     if (!backend->skin(pose, out, {})) return {};
     return out;
 }
@@ -172,7 +175,7 @@ void TestComparison::idleUntilNeeded() {
     session.setDisplayMode(Mode::Difference);  // the heatmap needs it
     QVERIFY(c.isActive());
     QTRY_COMPARE(results.count(), 1);
-    QCOMPARE(c.stats().vertexCount, session.character()->mesh.vertexCount());
+    QCOMPARE(c.stats().vertexCount, session.document()->character()->mesh.vertexCount());
     session.setDisplayMode(Mode::Shaded);
     QVERIFY(!c.isActive());
     c.setPanelVisible(true);
@@ -187,7 +190,7 @@ void TestComparison::lbsVersusDqsMatchesReferences() {
     session.setTime(2.0);  // both forearms twisted by 180 degrees
     const core::DifferenceStats s = c.stats();
     QVERIFY2(c.errorString().isEmpty(), qPrintable(c.errorString()));
-    QCOMPARE(s.vertexCount, session.character()->mesh.vertexCount());
+    QCOMPARE(s.vertexCount, session.document()->character()->mesh.vertexCount());
     QVERIFY2(s.maxDistance > 0.01, qPrintable(QString::number(s.maxDistance)));
     qInfo(
         "twist at 2 s, cpu-lbs-seed vs cpu-dqs: max %.2f mm at vertex %d, RMS %.2f mm, %d above 1 "
@@ -195,8 +198,8 @@ void TestComparison::lbsVersusDqsMatchesReferences() {
         s.maxDistance * 1e3, s.worstVertex, s.rmsDistance * 1e3, s.aboveThreshold);
     // The methods' references, in double, agree to float precision.
     std::vector<glm::dvec3> lbs, dqs;
-    core::kLbsSeedMethod.reference(*session.character(), session.pose(), lbs, nullptr);
-    core::kDqsMethod.reference(*session.character(), session.pose(), dqs, nullptr);
+    core::kLbsSeedMethod.reference(*session.document()->character(), session.pose(), lbs, nullptr);
+    core::kDqsMethod.reference(*session.document()->character(), session.pose(), dqs, nullptr);
     QVERIFY(std::abs(s.maxDistance - maxDistance(lbs, dqs)) < 1e-4);
     // And the worst vertex is the one the references put farthest apart (within float).
     const auto w = static_cast<std::size_t>(s.worstVertex);
@@ -276,9 +279,10 @@ void TestComparison::oneBurstOneRecomputation() {
 
 void TestComparison::spacesSampleTheClipAlone() {
     ui::Session session;
-    session.openCharacter(shipped("mesh/body.basemesh"),
-                          {shipped("anim/twist.animation"), shipped("anim/wave.animation")});
-    QVERIFY(session.waitForIdle() && session.clips().size() == 2);
+    session.document()->openCharacter(
+        shipped("mesh/body.basemesh"),
+        {shipped("anim/twist.animation"), shipped("anim/wave.animation")});
+    QVERIFY(session.document()->waitForIdle() && session.document()->clips().size() == 2);
     session.setCurrentClip(1);  // wave: its arm swings, where world and local slerp part
     ui::Comparison& c = *session.comparison();
     c.setPanelVisible(true);
@@ -317,8 +321,8 @@ void TestComparison::refusalIsAnErrorNotACrash() {
     const QString scattered = writeScatteredArm(dir);
     QVERIFY(!scattered.isEmpty());
     ui::Session session;  // its influences disagree with one bind position: DQS refuses
-    session.openCharacter(scattered, {data("arm_bend.animation")});
-    QVERIFY(session.waitForIdle() && session.hasCharacter());
+    session.document()->openCharacter(scattered, {data("arm_bend.animation")});
+    QVERIFY(session.document()->waitForIdle() && session.document()->hasCharacter());
     ui::Comparison& c = *session.comparison();
     c.setPanelVisible(true);
     QCOMPARE(c.backendB(), QStringLiteral("cpu-dqs"));
@@ -329,7 +333,7 @@ void TestComparison::refusalIsAnErrorNotACrash() {
     QVERIFY(c.distances().empty() && c.positionsB().empty());
     c.setBackendB(QStringLiteral("cpu-lbs-seed-scalar"));  // the seed form deforms it
     QVERIFY(c.errorString().isEmpty());
-    QCOMPARE(c.stats().vertexCount, session.character()->mesh.vertexCount());
+    QCOMPARE(c.stats().vertexCount, session.document()->character()->mesh.vertexCount());
 }
 
 void TestComparison::cpuVersusGpuReadBack() {
@@ -342,7 +346,7 @@ void TestComparison::cpuVersusGpuReadBack() {
     session.setTime(2.0);
     QVERIFY2(c.errorString().isEmpty(), qPrintable(c.errorString()));
     QVERIFY(session.deformationProbe().isGpu("gpu-lbs-seed"));
-    QCOMPARE(c.stats().vertexCount, session.character()->mesh.vertexCount());
+    QCOMPARE(c.stats().vertexCount, session.document()->character()->mesh.vertexCount());
     QVERIFY2(c.stats().maxDistance < 1e-4, qPrintable(QString::number(c.stats().maxDistance)));
     qInfo("twist at 2 s, cpu-lbs-seed vs gpu-lbs-seed: max %.3g mm, RMS %.3g mm",
           c.stats().maxDistance * 1e3, c.stats().rmsDistance * 1e3);
@@ -351,7 +355,7 @@ void TestComparison::cpuVersusGpuReadBack() {
     const auto w = static_cast<std::size_t>(c.stats().worstVertex);
     QVERIFY(glm::length(c.positionsB()[w] - cpu[w]) < 1e-4f);
     double moved = 0.0;
-    const auto bind = session.character()->mesh.positions();
+    const auto bind = session.document()->character()->mesh.positions();
     for (std::size_t i = 0; i < bind.size(); ++i)
         moved = std::max(moved, double(glm::length(c.positionsB()[i] - bind[i])));
     QVERIFY(moved > 0.01);
@@ -365,7 +369,7 @@ void TestComparison::volumeFieldOfTheActiveMethod() {
     ui::Session session;
     QVERIFY(openTwist(session));
     ui::Comparison& c = *session.comparison();
-    const auto n = static_cast<std::size_t>(session.character()->mesh.vertexCount());
+    const auto n = static_cast<std::size_t>(session.document()->character()->mesh.vertexCount());
     session.setTime(0.0);
     const std::span<const float> bind = c.volumeLogRatio();
     QCOMPARE(bind.size(), n);
@@ -375,7 +379,7 @@ void TestComparison::volumeFieldOfTheActiveMethod() {
     session.setTime(2.0);
     QVERIFY(c.volumeVersion() != version);
     // The field of the active method's CPU deformation, measured another way here.
-    core::VolumeMeter meter(*session.character());
+    core::VolumeMeter meter(*session.document()->character());
     std::vector<float> expected(n);
     meter.measureVertices(skinHere(session, "cpu-lbs-seed", session.pose()), expected);
     const std::span<const float> lbs = c.volumeLogRatio();

@@ -129,8 +129,8 @@ void TestCurvesDock::saysWhyNothingIsPlotted() {
     ui::Session& session = *window->session();
     session.setSelectedJoint(1);
     QVERIFY(dock->message().contains(QStringLiteral("No clip")));
-    session.openAnimations({shipped("anim/twist.animation")});
-    QVERIFY(session.waitForIdle());
+    session.document()->openAnimations({shipped("anim/twist.animation")});
+    QVERIFY(session.document()->waitForIdle());
     QVERIFY(dock->isChartShown());  // the joint stayed selected
     session.setSelectedJoint(-1);
     QVERIFY(!dock->isChartShown());
@@ -143,7 +143,7 @@ void TestCurvesDock::plotsTheSelectedJoint() {
     QVERIFY(window);
     ui::Session& session = *window->session();
     ui::CurvesDock* dock = showDock(*window);
-    const int forearm = session.character()->skeleton.findJoint("forearm_l");
+    const int forearm = session.document()->character()->skeleton.findJoint("forearm_l");
     session.setSelectedJoint(forearm);
     QVERIFY(dock->isChartShown());
     QVERIFY(dock->title().contains(QStringLiteral("forearm_l")));
@@ -179,7 +179,7 @@ void TestCurvesDock::overlaysAndQuantitySwitch() {
     QVERIFY(window);
     ui::Session& session = *window->session();
     ui::CurvesDock* dock = showDock(*window);
-    session.setSelectedJoint(session.character()->skeleton.findJoint("forearm_l"));
+    session.setSelectedJoint(session.document()->character()->skeleton.findJoint("forearm_l"));
     const Chart& chart = *dock->chart();
     QVERIFY(shown(chart, "clipAngle") && shown(chart, "angleKeys"));
     for (const char* name :
@@ -211,7 +211,7 @@ void TestCurvesDock::timeLineFollowsAndClickSeeks() {
     QVERIFY(window);
     ui::Session& session = *window->session();
     ui::CurvesDock* dock = showDock(*window);
-    session.setSelectedJoint(session.character()->skeleton.findJoint("forearm_l"));
+    session.setSelectedJoint(session.document()->character()->skeleton.findJoint("forearm_l"));
     Chart& chart = *dock->chart();
     session.setTime(1.25);
     const QXYSeries* line = chart.series(QStringLiteral("timeLine"));
@@ -321,7 +321,7 @@ void TestCurvesDock::angleAxisFitsTheHalfTurn() {
     QVERIFY(window);
     ui::Session& session = *window->session();
     ui::CurvesDock* dock = showDock(*window);
-    session.setSelectedJoint(session.character()->skeleton.findJoint("forearm_l"));
+    session.setSelectedJoint(session.document()->character()->skeleton.findJoint("forearm_l"));
     const Chart& chart = *dock->chart();
     QTRY_VERIFY(chart.chart()->plotArea().height() > 100);
     QCOMPARE(chart.yRange().x(), 0.0);
@@ -339,7 +339,7 @@ void TestCurvesDock::keyDotsLeaveTheCurveVisible() {
     QVERIFY(window);
     ui::Session& session = *window->session();
     ui::CurvesDock* dock = showDock(*window);
-    session.setSelectedJoint(session.character()->skeleton.findJoint("forearm_l"));
+    session.setSelectedJoint(session.document()->character()->skeleton.findJoint("forearm_l"));
     const Chart& chart = *dock->chart();
     const auto* keys =
         qobject_cast<const QScatterSeries*>(chart.series(QStringLiteral("angleKeys")));

@@ -111,7 +111,7 @@ void TestJointInspector::forearmTwistAndChain() {
     auto window = openWindow({shipped("mesh/body.basemesh"), shipped("anim/twist.animation")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const core::Character& c = *session.character();
+    const core::Character& c = *session.document()->character();
     const int forearm = c.skeleton.findJoint("forearm_l");
     QVERIFY(forearm >= 0);
     session.setSelectedJoint(forearm);
@@ -157,7 +157,7 @@ void TestJointInspector::chainFollowsTimeAndBackend() {
     auto window = openWindow({shipped("mesh/body.basemesh"), shipped("anim/twist.animation")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const int forearm = session.character()->skeleton.findJoint("forearm_l");
+    const int forearm = session.document()->character()->skeleton.findJoint("forearm_l");
     session.setSelectedJoint(forearm);
     const ui::internal::JointChainView& view = *window->jointInspectorDock()->chainView();
     // The clip turns the forearm 0 -> 180 -> 0 over 4 s: a quarter turn at 1 s, none at 0.
@@ -184,7 +184,7 @@ void TestJointInspector::chainFollowsTimeAndBackend() {
     QVERIFY(view.isPartShown(QStringLiteral("dualQuaternion")));
     const QVector<double> dq = numbers(view.partText(QStringLiteral("dualQuaternion")));
     QCOMPARE(dq.size(), 8);
-    const core::Character& c = *session.character();
+    const core::Character& c = *session.document()->character();
     const glm::quat r = session.pose().orientations[size_t(forearm)] *
                         glm::conjugate(c.bindPose.orientations[size_t(forearm)]);
     const double dot = dq[0] * r.x + dq[1] * r.y + dq[2] * r.z + dq[3] * r.w;
@@ -199,7 +199,7 @@ void TestJointInspector::copyPutsTheChainOnTheClipboard() {
     auto window = openWindow({shipped("mesh/body.basemesh"), shipped("anim/twist.animation")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    session.setSelectedJoint(session.character()->skeleton.findJoint("forearm_l"));
+    session.setSelectedJoint(session.document()->character()->skeleton.findJoint("forearm_l"));
     session.setTime(2.0);
     QGuiApplication::clipboard()->setText(QStringLiteral("before"));
     const ui::internal::JointChainView& view = *window->jointInspectorDock()->chainView();
@@ -217,7 +217,7 @@ void TestJointInspector::copyStaysInViewInANarrowDock() {
     auto window = openWindow({shipped("mesh/body.basemesh"), shipped("anim/twist.animation")});
     QVERIFY(window);
     window->session()->setSelectedJoint(
-        window->session()->character()->skeleton.findJoint("forearm_l"));
+        window->session()->document()->character()->skeleton.findJoint("forearm_l"));
     ui::JointInspectorDock* dock = window->jointInspectorDock();
     dock->setFloating(true);
     dock->resize(200, 700);
@@ -297,7 +297,7 @@ void TestJointInspector::importedModelsShowNumbers() {
     auto window = openWindow({file});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const core::Character& c = *session.character();
+    const core::Character& c = *session.document()->character();
     // A joint with a parent and children, in the middle of the clip.
     int joint = -1;
     for (int j = 0; j < c.skeleton.jointCount() && joint < 0; ++j)

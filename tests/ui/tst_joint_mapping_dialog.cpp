@@ -36,7 +36,8 @@ JointMappingDialog* waitForDialog(int timeoutMs = 30000) {
 
 QStringList clipNames(const ui::Session& session) {
     QStringList names;
-    for (const ui::Clip& c : session.clips()) names << QString::fromStdString(c.animation->name());
+    for (const ui::Clip& c : session.document()->clips())
+        names << QString::fromStdString(c.animation->name());
     return names;
 }
 
@@ -78,22 +79,22 @@ void TestJointMappingDialog::initTestCase() {
 // Each test starts from the figure opened as the character, with its own clip.
 void TestJointMappingDialog::init() {
     m_session = std::make_unique<ui::Session>();
-    QSignalSpy ok(m_session.get(), &ui::Session::loadSucceeded);
-    m_session->openCharacter(m_figure);
-    QVERIFY(m_session->waitForIdle());
+    QSignalSpy ok(m_session->document(), &ui::Document::loadSucceeded);
+    m_session->document()->openCharacter(m_figure);
+    QVERIFY(m_session->document()->waitForIdle());
     QCOMPARE(ok.count(), 1);
-    QCOMPARE(int(m_session->clips().size()), 1);
+    QCOMPARE(int(m_session->document()->clips().size()), 1);
 }
 
 // The table lists every character joint with the file joint it follows and how; the filter
 // leaves the unmatched ones; the file's unused joints are listed below.
 void TestJointMappingDialog::dialogShowsTheMapping() {
-    m_session->openAnimations({m_partial});
+    m_session->document()->openAnimations({m_partial});
     JointMappingDialog* dialog = waitForDialog();
     QVERIFY(dialog);
     QVERIFY(dialog->windowTitle().contains("partial.bvh"));
     QTableWidget* table = dialog->table();
-    const int joints = m_session->character()->skeleton.jointCount();
+    const int joints = m_session->document()->character()->skeleton.jointCount();
     QCOMPARE(table->rowCount(), joints);
     int hipsRow = -1, matchedRows = 0;
     for (int row = 0; row < table->rowCount(); ++row) {
@@ -119,50 +120,51 @@ void TestJointMappingDialog::dialogShowsTheMapping() {
     QVERIFY(
         dialog->findChild<QLabel*>("mappingSummary")->text().contains("mixamorig:Hips -&gt; Hips"));
     QTest::mouseClick(dialog->cancelButton(), Qt::LeftButton);
-    QVERIFY(m_session->waitForIdle());
+    QVERIFY(m_session->document()->waitForIdle());
 }
 
 void TestJointMappingDialog::applyAddsTheClips() {
-    QSignalSpy ok(m_session.get(), &ui::Session::loadSucceeded);
-    m_session->openAnimations({m_partial});
+    QSignalSpy ok(m_session->document(), &ui::Document::loadSucceeded);
+    m_session->document()->openAnimations({m_partial});
     JointMappingDialog* dialog = waitForDialog();
     QVERIFY(dialog);
     QTest::mouseClick(dialog->applyButton(), Qt::LeftButton);
-    QVERIFY(m_session->waitForIdle());
+    QVERIFY(m_session->document()->waitForIdle());
     QCOMPARE(ok.count(), 1);
-    QCOMPARE(int(m_session->clips().size()), 2);
-    const ui::Clip& added = m_session->clips().back();
+    QCOMPARE(int(m_session->document()->clips().size()), 2);
+    const ui::Clip& added = m_session->document()->clips().back();
     QCOMPARE(added.path, QFileInfo(m_partial).absoluteFilePath());
-    QCOMPARE(added.animation->jointCount(), m_session->character()->skeleton.jointCount());
+    QCOMPARE(added.animation->jointCount(),
+             m_session->document()->character()->skeleton.jointCount());
 }
 
 void TestJointMappingDialog::cancelKeepsEverything() {
-    const auto character = m_session->character();
-    const auto clip = m_session->clips().front().animation;
-    QSignalSpy failed(m_session.get(), &ui::Session::loadFailed);
+    const auto character = m_session->document()->character();
+    const auto clip = m_session->document()->clips().front().animation;
+    QSignalSpy failed(m_session->document(), &ui::Document::loadFailed);
     QSignalSpy clipsChanged(m_session.get(), &ui::Session::clipsChanged);
-    m_session->openAnimations({m_partial});
+    m_session->document()->openAnimations({m_partial});
     JointMappingDialog* dialog = waitForDialog();
     QVERIFY(dialog);
     QTest::mouseClick(dialog->cancelButton(), Qt::LeftButton);
-    QVERIFY(m_session->waitForIdle());
+    QVERIFY(m_session->document()->waitForIdle());
     QCOMPARE(failed.count(), 1);
     const QString message = failed.front().at(1).toString();
     QVERIFY2(message.contains("not applied: the joint mapping was not confirmed"),
              qPrintable(message));
     QCOMPARE(clipsChanged.count(), 0);
-    QCOMPARE(m_session->character(), character);
-    QCOMPARE(int(m_session->clips().size()), 1);
-    QCOMPARE(m_session->clips().front().animation, clip);
+    QCOMPARE(m_session->document()->character(), character);
+    QCOMPARE(int(m_session->document()->clips().size()), 1);
+    QCOMPARE(m_session->document()->clips().front().animation, clip);
 }
 
 // Prefixed names match by suggestion (all of them): no question; two files of one request
 // holding a clip "Motion" each, beside the "Motion" already loaded, are listed as
 // "Motion (2)" and "Motion (3)".
 void TestJointMappingDialog::wellMatchedFileIsNotAsked() {
-    QSignalSpy ok(m_session.get(), &ui::Session::loadSucceeded);
-    m_session->openAnimations({m_mixamo, m_armature});
-    QVERIFY(m_session->waitForIdle());
+    QSignalSpy ok(m_session->document(), &ui::Document::loadSucceeded);
+    m_session->document()->openAnimations({m_mixamo, m_armature});
+    QVERIFY(m_session->document()->waitForIdle());
     QCOMPARE(ok.count(), 1);
     QVERIFY(!waitForDialog(200));
     const QStringList names = clipNames(*m_session);

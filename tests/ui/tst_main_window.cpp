@@ -144,7 +144,9 @@ std::unique_ptr<ui::MainWindow> TestMainWindow::openWindow(const QStringList& fi
     QApplication::setActiveWindow(window.get());
     if (!files.isEmpty()) {
         window->openFiles(files);
-        if (!window->session()->waitForIdle() || !window->session()->hasCharacter()) return nullptr;
+        if (!window->session()->document()->waitForIdle() ||
+            !window->session()->document()->hasCharacter())
+            return nullptr;
     }
     // The first frame initialises GL; a failure here is a failure of the test.
     const QImage first = window->viewport()->grabFramebuffer();
@@ -280,7 +282,8 @@ void TestMainWindow::pickInViewport() {
     ui::ViewportWidget* viewport = window->viewport();
     // Click the middle of the triangle nearest to the eye: its vertices are the candidates.
     const std::span<const glm::vec3> positions = session.deformedPositions();
-    const std::span<const std::uint32_t> triangles = session.character()->mesh.triangles();
+    const std::span<const std::uint32_t> triangles =
+        session.document()->character()->mesh.triangles();
     const glm::vec3 eye = viewport->camera().eye();
     size_t nearest = 0;
     float nearestDistance = std::numeric_limits<float>::max();
@@ -391,10 +394,10 @@ void TestMainWindow::badFileShowsDialog() {
     auto window = openWindow({data("arm.basemesh"), data("arm_bend.animation")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const auto character = session.character();
-    const auto clip = session.clips().front().animation;
+    const auto character = session.document()->character();
+    const auto clip = session.document()->clips().front().animation;
     window->openFiles({data(file)});
-    QVERIFY(session.waitForIdle());
+    QVERIFY(session.document()->waitForIdle());
 
     QTRY_VERIFY(window->errorDialog() && window->errorDialog()->isVisible());
     QMessageBox* box = window->errorDialog();
@@ -413,9 +416,9 @@ void TestMainWindow::badFileShowsDialog() {
     }
 
     // Everything as it was.
-    QCOMPARE(session.character(), character);
-    QCOMPARE(int(session.clips().size()), 1);
-    QCOMPARE(session.clips().front().animation, clip);
+    QCOMPARE(session.document()->character(), character);
+    QCOMPARE(int(session.document()->clips().size()), 1);
+    QCOMPARE(session.document()->clips().front().animation, clip);
     QCOMPARE(window->skeletonDock()->treeView()->model()->rowCount(), 1);
     QCOMPARE(window->timelineDock()->clipCombo()->count(), 1);
     QTest::keyClick(box, Qt::Key_Escape);
@@ -499,9 +502,9 @@ void TestMainWindow::dropFilesOpensThem() {
     QVERIFY(enter.isAccepted());
     QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(window.get(), &drop);
-    QVERIFY(window->session()->waitForIdle());
-    QVERIFY(window->session()->hasCharacter());
-    QCOMPARE(int(window->session()->clips().size()), 1);
+    QVERIFY(window->session()->document()->waitForIdle());
+    QVERIFY(window->session()->document()->hasCharacter());
+    QCOMPARE(int(window->session()->document()->clips().size()), 1);
     // Open Recent now lists the character's mesh.
     const QStringList recent = ui::prefs::read(ui::prefs::kRecentFiles);
     QCOMPARE(recent, QStringList{QFileInfo(data("arm.basemesh")).absoluteFilePath()});
@@ -574,19 +577,19 @@ void TestMainWindow::importShowsReportAndCancels() {
     ui::Session& session = *window->session();
     const QString wuson = QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/X/Testwuson.X");
     // Cancelled: the previous character stays, the error says why.
-    const auto arm = session.character();
+    const auto arm = session.document()->character();
     window->openFiles({wuson});
     auto* cancel = window->findChild<QToolButton*>(QStringLiteral("cancelLoadButton"));
     QVERIFY(cancel);
     QVERIFY(cancel->isVisible());
     QVERIFY(window->findChild<QProgressBar*>(QStringLiteral("loadProgress"))->isVisible());
     cancel->click();
-    QVERIFY(session.waitForIdle());
+    QVERIFY(session.document()->waitForIdle());
     QVERIFY(!cancel->isVisible());
     QTRY_VERIFY(window->errorDialog() && window->errorDialog()->isVisible());
     QVERIFY2(window->errorDialog()->informativeText().contains(QStringLiteral("import cancelled")),
              qPrintable(window->errorDialog()->informativeText()));
-    QCOMPARE(session.character(), arm);
+    QCOMPARE(session.document()->character(), arm);
     QVERIFY(!window->importReportDialog());
     window->errorDialog()->close();
     // Dropped: accepted, opened with its clips, the report offered in a non-modal dialog.
@@ -598,8 +601,8 @@ void TestMainWindow::importShowsReportAndCancels() {
     QVERIFY(enter.isAccepted());
     QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(window.get(), &drop);
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(session.character()->skeleton.jointCount(), 37);
+    QVERIFY(session.document()->waitForIdle());
+    QCOMPARE(session.document()->character()->skeleton.jointCount(), 37);
     QCOMPARE(window->timelineDock()->clipCombo()->count(), 3);
     // The report is offered, not forced (tst_main_window_workbench): open it from the menu.
     QVERIFY(!window->importReportDialog());
@@ -609,7 +612,7 @@ void TestMainWindow::importShowsReportAndCancels() {
     auto* text = window->importReportDialog()->findChild<QPlainTextEdit*>(
         QStringLiteral("importReportText"));
     QVERIFY(text && text->isReadOnly());
-    QCOMPARE(text->toPlainText(), session.lastImportReport());
+    QCOMPARE(text->toPlainText(), session.document()->lastImportReport());
     QVERIFY(text->toPlainText().contains(QStringLiteral("Testwuson.X")));
 }
 #endif

@@ -59,7 +59,9 @@ std::unique_ptr<ui::MainWindow> TestMainWindowClips::openWindow(const QStringLis
     window->show();
     if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
     window->openFiles(files);
-    if (!window->session()->waitForIdle() || !window->session()->hasCharacter()) return nullptr;
+    if (!window->session()->document()->waitForIdle() ||
+        !window->session()->document()->hasCharacter())
+        return nullptr;
     return window;
 }
 

@@ -56,8 +56,8 @@ void TestMainWindowGl33::refusedBackendIsRevertedDisabledAndSaid() {
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     window.openFiles({data("arm.basemesh")});
     ui::Session& session = *window.session();
-    QVERIFY(session.waitForIdle());
-    QVERIFY(session.hasCharacter());
+    QVERIFY(session.document()->waitForIdle());
+    QVERIFY(session.document()->hasCharacter());
     QTRY_VERIFY(session.rendererInfo().contains(QStringLiteral("OpenGL 3.3")));
     QCOMPARE(session.backendName(), QStringLiteral("gpu-lbs-seed"));
     auto* combo = window.backendDock()->findChild<QComboBox*>(QStringLiteral("backendCombo"));
@@ -91,7 +91,7 @@ void TestMainWindowGl33::refusedBackendIsRevertedDisabledAndSaid() {
     QVERIFY(notice->isHidden());
     // A new character may take what the old one could not: refusals are forgotten.
     window.openFiles({data("arm.basemesh")});
-    QVERIFY(session.waitForIdle());
+    QVERIFY(session.document()->waitForIdle());
     QVERIFY(session.backendRefusal(QStringLiteral("gpu-lbs-compute")).isEmpty());
     QVERIFY(model->item(compute)->isEnabled());
 }

@@ -104,7 +104,7 @@ bool TestMainWindowPose::openBody() {
 
 void TestMainWindowPose::typedAngleTurnsTheJointAndItsSubtree() {
     ui::Session& session = *m_window->session();
-    const core::Character& body = *session.character();
+    const core::Character& body = *session.document()->character();
     // The clip's pose at this time, evaluated apart from the Session.
     core::Pose clip;
     core::sample(*session.currentAnimation(), session.time(), {}, clip);
@@ -185,7 +185,7 @@ void TestMainWindowPose::typedAngleTurnsTheJointAndItsSubtree() {
 
 void TestMainWindowPose::resetAndBindPose() {
     ui::Session& session = *m_window->session();
-    const core::Character& body = *session.character();
+    const core::Character& body = *session.document()->character();
     session.setJointEdit(kForearm, {0, 0, 30});
     session.setJointEdit(3, {10, 0, 0});
     QCOMPARE(session.editedJointCount(), 2);
@@ -221,9 +221,9 @@ void TestMainWindowPose::exportsThePoseAsOneKey() {
     QString error;
     QVERIFY2(m_window->exportPose(path, &error), qPrintable(error));
     core::Report report;
-    const auto read =
-        core::io::readAnimationFile(path.toStdString(), session.character()->skeleton.jointCount(),
-                                    report, session.character()->skeleton.parents());
+    const auto read = core::io::readAnimationFile(
+        path.toStdString(), session.document()->character()->skeleton.jointCount(), report,
+        session.document()->character()->skeleton.parents());
     QVERIFY2(read, report.text().c_str());
     QCOMPARE(read->frameCount(), 1);
     core::Pose key;

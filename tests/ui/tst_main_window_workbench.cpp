@@ -128,7 +128,9 @@ std::unique_ptr<ui::MainWindow> TestMainWindowWorkbench::openWindow(const QStrin
     QApplication::setActiveWindow(window.get());
     if (!files.isEmpty()) {
         window->openFiles(files);
-        if (!window->session()->waitForIdle() || !window->session()->hasCharacter()) return nullptr;
+        if (!window->session()->document()->waitForIdle() ||
+            !window->session()->document()->hasCharacter())
+            return nullptr;
     }
     QTest::qWait(50);  // the default sizes are applied once the window is laid out
     return window;
@@ -217,7 +219,7 @@ void TestMainWindowWorkbench::saveFoldersArePerKindAndNotTheOpenFolder() {
     QCOMPARE(ui::prefs::saveDirectory(SaveKind::BenchmarkCsv), documents);
     // Opening another file moves the open folder only.
     window->openFiles({data("arm_bend.animation")});
-    QVERIFY(window->session()->waitForIdle());
+    QVERIFY(window->session()->document()->waitForIdle());
     QCOMPARE(ui::prefs::saveDirectory(SaveKind::Screenshot),
              QFileInfo(shots.path()).absoluteFilePath());
     // A remembered folder that has gone falls back to the default.
@@ -258,7 +260,7 @@ void TestMainWindowWorkbench::filteringKeepsTheSelectedJoint() {
     auto window = openWindow({shipped("mesh/body.basemesh")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const int hand = session.character()->skeleton.findJoint("hand_l");
+    const int hand = session.document()->character()->skeleton.findJoint("hand_l");
     QVERIFY(hand > 0);
     session.setSelectedJoint(hand);
     auto* filter = window->skeletonDock()->findChild<QLineEdit*>(QStringLiteral("jointFilter"));
@@ -285,7 +287,7 @@ void TestMainWindowWorkbench::dominantLegendListsEveryJoint() {
     window->session()->setDisplayMode(ui::Session::DisplayMode::DominantJoint);
     auto* legend = window->findChild<ui::ColorLegend*>(QStringLiteral("colorLegend"));
     QVERIFY(legend);
-    const core::Character& c = *window->session()->character();
+    const core::Character& c = *window->session()->document()->character();
     std::set<std::uint32_t> dominating;  // counted here from the mesh itself
     for (int v = 0; v < c.mesh.vertexCount(); ++v)
         dominating.insert(c.mesh.influences(v)[size_t(c.mesh.dominantSlot(v))].joint);
@@ -376,7 +378,7 @@ void TestMainWindowWorkbench::frameSelectedFramesTheJointInContext() {
     ui::ViewportWidget& view = *window->viewport();
     view.frameAll();
     const render::OrbitCamera all = view.camera();
-    const int hand = session.character()->skeleton.findJoint("hand_l");
+    const int hand = session.document()->character()->skeleton.findJoint("hand_l");
     session.setSelectedJoint(hand);
     view.setFocus();
     QTest::keyClick(&view, Qt::Key_F, Qt::ShiftModifier);
@@ -391,7 +393,7 @@ void TestMainWindowWorkbench::frameSelectedFramesTheJointInContext() {
     // Every finger joint is in view.
     for (int j = 0; j < session.pose().jointCount(); ++j) {
         int up = j;
-        while (up >= 0 && up != hand) up = session.character()->skeleton.parent(up);
+        while (up >= 0 && up != hand) up = session.document()->character()->skeleton.parent(up);
         if (up != hand) continue;
         const QPointF p = view.jointPosition(j);
         QVERIFY2(view.rect().contains(p.toPoint()), qPrintable(QString::number(j)));
@@ -442,9 +444,9 @@ void TestMainWindowWorkbench::importReportIsOfferedNotForced() {
     QVERIFY(button);
     QVERIFY(!button->isVisible());
     window->openFiles({QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/X/Testwuson.X")});
-    QVERIFY(window->session()->waitForIdle());
-    QVERIFY(window->session()->hasCharacter());
-    QVERIFY(!window->session()->lastImportReport().isEmpty());
+    QVERIFY(window->session()->document()->waitForIdle());
+    QVERIFY(window->session()->document()->hasCharacter());
+    QVERIFY(!window->session()->document()->lastImportReport().isEmpty());
     QTest::qWait(100);
     QVERIFY(!window->importReportDialog());  // not forced on the user
     QVERIFY(window->importReportAction()->isEnabled());
@@ -457,7 +459,7 @@ void TestMainWindowWorkbench::importReportIsOfferedNotForced() {
     auto* text = dialog->findChild<QPlainTextEdit*>(QStringLiteral("importReportText"));
     QVERIFY(text);
     QCOMPARE(text->lineWrapMode(), QPlainTextEdit::WidgetWidth);
-    QCOMPARE(text->toPlainText(), window->session()->lastImportReport());
+    QCOMPARE(text->toPlainText(), window->session()->document()->lastImportReport());
     // Nothing is cut off sideways: no horizontal scroll range at any width.
     dialog->resize(360, 400);
     QTest::qWait(50);
@@ -466,12 +468,12 @@ void TestMainWindowWorkbench::importReportIsOfferedNotForced() {
     QTRY_VERIFY(!window->importReportDialog());
     // A seed character has no report: the offer goes.
     window->openFiles({data("arm.basemesh")});
-    QVERIFY(window->session()->waitForIdle());
+    QVERIFY(window->session()->document()->waitForIdle());
     QVERIFY(!window->importReportAction()->isEnabled());
     QVERIFY(!button->isVisible());
     // From the File menu after the next import.
     window->openFiles({QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/X/Testwuson.X")});
-    QVERIFY(window->session()->waitForIdle());
+    QVERIFY(window->session()->document()->waitForIdle());
     window->importReportAction()->trigger();
     QTRY_VERIFY(window->importReportDialog() && window->importReportDialog()->isVisible());
 }
@@ -482,8 +484,8 @@ void TestMainWindowWorkbench::openCharacterOnMotionCaptureAsks() {
     auto window = openWindow({data("arm.basemesh")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const auto arm = session.character();
-    const int clips = int(session.clips().size());
+    const auto arm = session.document()->character();
+    const int clips = int(session.document()->clips().size());
     const auto question = [&] {
         return window->findChild<QMessageBox*>(QStringLiteral("motionFileDialog"));
     };
@@ -493,29 +495,30 @@ void TestMainWindowWorkbench::openCharacterOnMotionCaptureAsks() {
     QVERIFY(question()->text().contains(QStringLiteral("01_01.bvh")));
     question()->button(QMessageBox::Cancel)->click();
     QTRY_VERIFY(!question());
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(session.character(), arm);
-    QCOMPARE(int(session.clips().size()), clips);
+    QVERIFY(session.document()->waitForIdle());
+    QCOMPARE(session.document()->character(), arm);
+    QCOMPARE(int(session.document()->clips().size()), clips);
     // Add to the current character: one more clip on the same character.
     window->openCharacterFile(bvh);
     QTRY_VERIFY(question());
     auto* add = question()->findChild<QPushButton*>(QStringLiteral("addAsClipButton"));
     QVERIFY(add && add->text().contains(QString::fromStdString(arm->name)));
     add->click();
-    QVERIFY(session.waitForIdle());
+    QVERIFY(session.document()->waitForIdle());
     // (The arm's joints share no name with the BVH's: the session asks about the mapping,
     // or refuses; either way the arm stays the character.)
-    QCOMPARE(session.character(), arm);
+    QCOMPARE(session.document()->character(), arm);
     for (QWidget* w : QApplication::topLevelWidgets())
         if (auto* box = qobject_cast<QDialog*>(w); box && box->isVisible()) box->close();
     // Open as its own character: the stick figure replaces the arm.
     window->openCharacterFile(bvh);
     QTRY_VERIFY(question());
     question()->findChild<QPushButton*>(QStringLiteral("openAsCharacterButton"))->click();
-    QVERIFY(session.waitForIdle());
-    QVERIFY(session.character() != arm);
-    QVERIFY(session.character()->skeleton.jointCount() > 20);  // the CMU skeleton: 31 joints
-    QCOMPARE(int(session.clips().size()), 1);
+    QVERIFY(session.document()->waitForIdle());
+    QVERIFY(session.document()->character() != arm);
+    QVERIFY(session.document()->character()->skeleton.jointCount() >
+            20);  // the CMU skeleton: 31 joints
+    QCOMPARE(int(session.document()->clips().size()), 1);
 }
 #endif
 

@@ -1,5 +1,6 @@
-// ui::Session without a display: asynchronous loading (all or nothing), setters that emit
-// only on change, the playback clock, key stepping and the deformed mesh.
+// ui::Session without a display: the editor state over its Document (reset for a new
+// character, kept on a failed load and across a reload), setters that emit only on change,
+// the playback clock, key stepping and the deformed mesh. The loading itself: tst_document.
 
 #include <QSignalSpy>
 #include <QtTest>
@@ -22,9 +23,9 @@ QString model(const QString& file) {
 
 // Opens the arm with its bend clip and waits for the result.
 bool openArm(ui::Session& session) {
-    QSignalSpy ok(&session, &ui::Session::loadSucceeded);
-    session.openCharacter(data("arm.basemesh"), {data("arm_bend.animation")});
-    return session.waitForIdle() && ok.count() == 1;
+    QSignalSpy ok(session.document(), &ui::Document::loadSucceeded);
+    session.document()->openCharacter(data("arm.basemesh"), {data("arm_bend.animation")});
+    return session.document()->waitForIdle() && ok.count() == 1;
 }
 
 }  // namespace
@@ -38,23 +39,13 @@ private slots:
     void selectionNeedsCharacter();
     // Loading.
     void openCharacterAsync();
-    void badMeshKeepsEverything_data();
-    void badMeshKeepsEverything();
-    void mismatchedAnimationKeepsClips();
-    void animationWithoutCharacterFails();
+    void failedLoadKeepsEditorState();
     void openAnimationsAddsAndReplaces();
     void reloadKeepsClipAndTime();
-    void textureBesideMesh();
     void newCharacterResetsSelection();
 #if SKIN_HAVE_IMPORT
     // Imported files (skinspect_import).
     void importCharacterWithClips();
-    void brokenImportKeepsCharacter_data();
-    void brokenImportKeepsCharacter();
-    void cancelledImportKeepsCharacter();
-    void motionAppliedByJointName();
-    void hostileImportIsAnError();
-    void importedTexture();
 #endif
     // Playback.
     void seekShowsKey();
@@ -68,7 +59,7 @@ private slots:
 
 void TestSession::emptySession() {
     ui::Session session;
-    QVERIFY(!session.hasCharacter());
+    QVERIFY(!session.document()->hasCharacter());
     QCOMPARE(session.currentClip(), -1);
     QCOMPARE(session.time(), 0.0);
     QVERIFY(session.pose().positions.empty());
@@ -129,93 +120,54 @@ void TestSession::selectionNeedsCharacter() {
 
 void TestSession::openCharacterAsync() {
     ui::Session session;
-    QSignalSpy loading(&session, &ui::Session::loadingChanged);
+    QSignalSpy loading(session.document(), &ui::Document::loadingChanged);
     QSignalSpy character(&session, &ui::Session::characterChanged);
-    session.openCharacter(data("arm.basemesh"), {data("arm_bend.animation")});
-    QVERIFY(session.isLoading());
-    QVERIFY(!session.hasCharacter());  // nothing changes until the worker is done
-    QVERIFY(session.waitForIdle());
+    session.document()->openCharacter(data("arm.basemesh"), {data("arm_bend.animation")});
+    QVERIFY(session.document()->isLoading());
+    QVERIFY(!session.document()->hasCharacter());  // nothing changes until the worker is done
+    QVERIFY(session.document()->waitForIdle());
     QCOMPARE(loading.count(), 2);
     QCOMPARE(character.count(), 1);
-    QCOMPARE(session.character()->skeleton.jointCount(), 3);
-    QCOMPARE(int(session.clips().size()), 1);
+    QCOMPARE(session.document()->character()->skeleton.jointCount(), 3);
+    QCOMPARE(int(session.document()->clips().size()), 1);
     QCOMPARE(session.currentClip(), 0);
     QCOMPARE(session.pose().jointCount(), 3);
-    QVERIFY(session.characterPath().endsWith(QStringLiteral("arm.basemesh")));
-    QVERIFY(QFileInfo(session.characterPath()).isAbsolute());
+    QVERIFY(session.document()->characterPath().endsWith(QStringLiteral("arm.basemesh")));
+    QVERIFY(QFileInfo(session.document()->characterPath()).isAbsolute());
 }
 
-void TestSession::badMeshKeepsEverything_data() {
-    QTest::addColumn<QString>("file");
-    QTest::addColumn<QString>("expected");  // part of the reader's message
-    QTest::newRow("face-index") << "bad/face_index_out_of_range.basemesh"
-                                << "face_index_out_of_range.basemesh:";
-    QTest::newRow("not-a-number") << "bad/not_a_number.basemesh"
-                                  << "not_a_number.basemesh:";
-    QTest::newRow("wrong-magic") << "bad/wrong_magic.basemesh"
-                                 << "wrong_magic.basemesh:1";
-    QTest::newRow("missing") << "no_such_file.basemesh"
-                             << "no_such_file.basemesh";
-}
-
-void TestSession::badMeshKeepsEverything() {
-    QFETCH(QString, file);
-    QFETCH(QString, expected);
+// The document keeps its content on a failed load (tst_document); the editor keeps its state.
+void TestSession::failedLoadKeepsEditorState() {
     ui::Session session;
     QVERIFY(openArm(session));
     session.setTime(0.2);
     session.setSelectedJoint(1);
-    const auto before = session.character();
-    const auto clipBefore = session.clips().front().animation;
-    QSignalSpy failed(&session, &ui::Session::loadFailed);
+    session.setJointEdit(2, glm::vec3(0.0f, 0.0f, 30.0f));
+    QSignalSpy failed(session.document(), &ui::Document::loadFailed);
     QSignalSpy changed(&session, &ui::Session::characterChanged);
-    session.openCharacter(data(file.toUtf8().constData()), {data("arm_bend.animation")});
-    QVERIFY(session.waitForIdle());
+    QSignalSpy selection(&session, &ui::Session::selectedJointChanged);
+    session.document()->openCharacter(data("bad/not_a_number.basemesh"),
+                                      {data("arm_bend.animation")});
+    QVERIFY(session.document()->waitForIdle());
     QCOMPARE(failed.count(), 1);
-    QVERIFY(failed.front().at(0).toString().endsWith(file.section('/', -1)));
-    QVERIFY2(failed.front().at(1).toString().contains(expected),
-             qPrintable(failed.front().at(1).toString()));
     QCOMPARE(changed.count(), 0);
-    QCOMPARE(session.character(), before);
-    QCOMPARE(session.clips().front().animation, clipBefore);
+    QCOMPARE(selection.count(), 0);
     QCOMPARE(session.time(), 0.2);
     QCOMPARE(session.selectedJoint(), 1);
-}
-
-void TestSession::mismatchedAnimationKeepsClips() {
-    ui::Session session;
-    QVERIFY(openArm(session));
-    QSignalSpy failed(&session, &ui::Session::loadFailed);
-    QSignalSpy clips(&session, &ui::Session::clipsChanged);
-    // A good clip and a 60-joint one in one request: all or nothing.
-    session.openAnimations({data("good/two_frames.animation"), data("bad/sixty_joints.animation")});
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(failed.count(), 1);
-    QVERIFY(failed.front().at(0).toString().endsWith(QStringLiteral("sixty_joints.animation")));
-    QVERIFY2(failed.front().at(1).toString().contains(QStringLiteral("60")),
-             qPrintable(failed.front().at(1).toString()));
-    QCOMPARE(clips.count(), 0);
-    QCOMPARE(int(session.clips().size()), 1);
-}
-
-void TestSession::animationWithoutCharacterFails() {
-    ui::Session session;
-    QSignalSpy failed(&session, &ui::Session::loadFailed);
-    session.openAnimations({data("arm_bend.animation")});
-    QCOMPARE(failed.count(), 1);
-    QVERIFY(!session.isLoading());
+    QCOMPARE(session.jointEdit(2), glm::vec3(0.0f, 0.0f, 30.0f));
 }
 
 void TestSession::openAnimationsAddsAndReplaces() {
     ui::Session session;
     QVERIFY(openArm(session));
-    session.openAnimations({data("good/two_frames.animation")});
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(int(session.clips().size()), 2);
-    QCOMPARE(session.currentClip(), 1);                    // the new clip is shown
-    session.openAnimations({data("arm_bend.animation")});  // already loaded: replaced in place
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(int(session.clips().size()), 2);
+    session.document()->openAnimations({data("good/two_frames.animation")});
+    QVERIFY(session.document()->waitForIdle());
+    QCOMPARE(int(session.document()->clips().size()), 2);
+    QCOMPARE(session.currentClip(), 1);  // the new clip is shown
+    session.document()->openAnimations(
+        {data("arm_bend.animation")});  // already loaded: replaced in place
+    QVERIFY(session.document()->waitForIdle());
+    QCOMPARE(int(session.document()->clips().size()), 2);
     QCOMPARE(session.currentClip(), 0);
 }
 
@@ -226,39 +178,17 @@ void TestSession::reloadKeepsClipAndTime() {
     session.setSelectedJoint(2);
     session.setHeatmapJoint(1);
     session.setSelectedVertex(17);
-    const auto before = session.character();
+    session.setJointEdit(1, glm::vec3(10.0f, 0.0f, 0.0f));
+    const auto before = session.document()->character();
     session.reload();
-    QVERIFY(session.waitForIdle());
-    QVERIFY(session.character() != before);  // read again
+    QVERIFY(session.document()->waitForIdle());
+    QVERIFY(session.document()->character() != before);  // read again
     QCOMPARE(session.currentClip(), 0);
     QCOMPARE(session.time(), 0.12);
     QCOMPARE(session.selectedJoint(), 2);
     QCOMPARE(session.heatmapJoint(), 1);
     QCOMPARE(session.selectedVertex(), 17);
-}
-
-void TestSession::textureBesideMesh() {
-    // The shipped layout: mesh/<stem>.basemesh and texture/texture.png.
-    QTemporaryDir dir;
-    QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("mesh")) &&
-            QDir(dir.path()).mkpath(QStringLiteral("texture")));
-    for (const char* file : {"arm.basemesh", "arm.skeleton"})
-        QVERIFY(
-            QFile::copy(data(file), dir.filePath(QStringLiteral("mesh/")) + QLatin1String(file)));
-    QImage image(4, 4, QImage::Format_RGB32);
-    image.fill(Qt::red);
-    QVERIFY(image.save(dir.filePath(QStringLiteral("texture/texture.png"))));
-    ui::Session session;
-    session.openCharacter(dir.filePath(QStringLiteral("mesh/arm.basemesh")));
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(session.texturePath(),
-             QDir::cleanPath(dir.filePath(QStringLiteral("texture/texture.png"))));
-    QCOMPARE(session.texture().size(), QSize(4, 4));
-    // No image anywhere: a null texture (the viewport draws its checker).
-    session.openCharacter(data("arm.basemesh"));
-    QVERIFY(session.waitForIdle());
-    QVERIFY(session.texture().isNull());
-    QVERIFY(session.texturePath().isEmpty());
+    QCOMPARE(session.jointEdit(1), glm::vec3(10.0f, 0.0f, 0.0f));  // same skeleton: kept
 }
 
 void TestSession::newCharacterResetsSelection() {
@@ -272,147 +202,50 @@ void TestSession::newCharacterResetsSelection() {
     connect(&session, &ui::Session::characterChanged, this,
             [&] { jointSeen = session.selectedJoint(); });
     QSignalSpy playing(&session, &ui::Session::playingChanged);
-    session.openCharacter(data("good/quad.basemesh"));
-    QVERIFY(session.waitForIdle());
+    session.document()->openCharacter(data("good/quad.basemesh"));
+    QVERIFY(session.document()->waitForIdle());
     QCOMPARE(jointSeen, -1);
     QCOMPARE(session.selectedVertex(), -1);
     QCOMPARE(session.currentClip(), -1);
     QVERIFY(!session.isPlaying());  // no clip: nothing plays
     QCOMPARE(playing.count(), 1);
-    QCOMPARE(session.pose().jointCount(), session.character()->skeleton.jointCount());
+    QCOMPARE(session.pose().jointCount(), session.document()->character()->skeleton.jointCount());
 }
 
 #if SKIN_HAVE_IMPORT
 void TestSession::importCharacterWithClips() {
     ui::Session session;
-    QSignalSpy ok(&session, &ui::Session::loadSucceeded);
-    QSignalSpy report(&session, &ui::Session::importReportReady);
-    session.openCharacter(model("X/Testwuson.X"));
-    QVERIFY(session.waitForIdle());
+    QSignalSpy ok(session.document(), &ui::Document::loadSucceeded);
+    QSignalSpy report(session.document(), &ui::Document::importReportReady);
+    session.document()->openCharacter(model("X/Testwuson.X"));
+    QVERIFY(session.document()->waitForIdle());
     QCOMPARE(ok.count(), 1);
-    QCOMPARE(session.character()->skeleton.jointCount(), 37);
+    QCOMPARE(session.document()->character()->skeleton.jointCount(), 37);
     QStringList names;
-    for (const ui::Clip& clip : session.clips())
+    for (const ui::Clip& clip : session.document()->clips())
         names << QString::fromStdString(clip.animation->name());
     QCOMPARE(names, QStringList({"Wuson_Run", "Wuson_Walk", "Wuson_Bind"}));
     QCOMPARE(session.currentClip(), 0);
     QCOMPARE(report.count(), 1);
-    QVERIFY(!session.lastImportReport().isEmpty());
-    QCOMPARE(report.front().at(0).toString(), session.lastImportReport());
+    QVERIFY(!session.document()->lastImportReport().isEmpty());
+    QCOMPARE(report.front().at(0).toString(), session.document()->lastImportReport());
     // A reload reads the scene once: its clips are not added twice.
     session.setCurrentClip(1);
     session.reload();
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(int(session.clips().size()), 3);
+    QVERIFY(session.document()->waitForIdle());
+    QCOMPARE(int(session.document()->clips().size()), 3);
     QCOMPARE(session.currentClip(), 1);
     // Seed files read nothing through the importer: no report.
     QVERIFY(openArm(session));
-    QVERIFY(session.lastImportReport().isEmpty());
+    QVERIFY(session.document()->lastImportReport().isEmpty());
 }
 
-void TestSession::brokenImportKeepsCharacter_data() {
-    QTest::addColumn<QString>("file");
-    QTest::newRow("empty-x") << "invalid/empty.x";
-    QTest::newRow("malformed-obj") << "invalid/malformed.obj";
-    QTest::newRow("empty-smd") << "invalid/empty.smd";
-}
-
-void TestSession::brokenImportKeepsCharacter() {
-    QFETCH(QString, file);
-    ui::Session session;
-    QVERIFY(openArm(session));
-    const auto before = session.character();
-    QSignalSpy failed(&session, &ui::Session::loadFailed);
-    QSignalSpy changed(&session, &ui::Session::characterChanged);
-    session.openCharacter(model(file));
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(failed.count(), 1);
-    QVERIFY2(failed.front().at(1).toString().contains(file.section('/', -1)),
-             qPrintable(failed.front().at(1).toString()));
-    QCOMPARE(changed.count(), 0);
-    QCOMPARE(session.character(), before);
-    QCOMPARE(int(session.clips().size()), 1);
-}
-
-void TestSession::cancelledImportKeepsCharacter() {
-    ui::Session session;
-    QVERIFY(openArm(session));
-    const auto before = session.character();
-    QSignalSpy failed(&session, &ui::Session::loadFailed);
-    session.openCharacter(model("X/Testwuson.X"));
-    session.cancelLoading();  // before the conversion (at worst after it: dropped the same)
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(failed.count(), 1);
-    QVERIFY2(failed.front().at(1).toString().contains("import cancelled"),
-             qPrintable(failed.front().at(1).toString()));
-    QCOMPARE(session.character(), before);
-    QCOMPARE(int(session.clips().size()), 1);
-    QCOMPARE(session.loadProgress(), -1.0);
-}
-
-void TestSession::motionAppliedByJointName() {
-    const QString bvh = model("BVH/01_01.bvh");
-    ui::Session session;
-    QSignalSpy failed(&session, &ui::Session::loadFailed);
-    session.openAnimations({bvh});  // no character: refused at once
-    QCOMPARE(failed.count(), 1);
-    // The arm has none of the BVH's joints: an error, the clips stay.
-    QVERIFY(openArm(session));
-    session.openAnimations({bvh});
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(failed.count(), 2);
-    QCOMPARE(int(session.clips().size()), 1);
-    // BVH opened as a character (Assimp's stick figure), then applied to it: all match.
-    session.openCharacter(bvh);
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(failed.count(), 2);
-    const int clips = int(session.clips().size());
-    QVERIFY(clips >= 1);
-    QSignalSpy ok(&session, &ui::Session::loadSucceeded);
-    session.openAnimations({bvh});  // the same path: its clips are replaced, not added
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(ok.count(), 1);
-    QCOMPARE(int(session.clips().size()), clips);
-    QCOMPARE(session.clips().front().animation->jointCount(),
-             session.character()->skeleton.jointCount());
-}
-
-// invalid/OutOfMemory.off makes Assimp ask for ~16 GB: the import worker process hits its
-// memory limit and the load fails with that message; the character stays.
-void TestSession::hostileImportIsAnError() {
-    qputenv("SKINSPECT_IMPORT_WORKER", SKIN_IMPORT_WORKER);  // not beside the test executable
-    ui::Session session;
-    QVERIFY(openArm(session));
-    const auto before = session.character();
-    QSignalSpy failed(&session, &ui::Session::loadFailed);
-    session.openCharacter(model("invalid/OutOfMemory.off"));
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(failed.count(), 1);
-    const QString message = failed.front().at(1).toString();
-    QVERIFY2(message.contains("the importer ran out of memory (limit ") &&
-                 message.contains("reading OutOfMemory.off"),
-             qPrintable(message));
-    QCOMPARE(session.character(), before);
-}
-
-// An imported model's own texture replaces the checker (man.mdl embeds its texels).
-void TestSession::importedTexture() {
-    qputenv("SKINSPECT_IMPORT_WORKER", SKIN_IMPORT_WORKER);
-    ui::Session session;
-    QSignalSpy ok(&session, &ui::Session::loadSucceeded);
-    session.openCharacter(model("MDL/MDL (HL1)/man.mdl"));
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(ok.count(), 1);
-    QVERIFY(!session.texture().isNull());
-    QCOMPARE(session.texture().size(), QSize(28, 32));
-    QVERIFY2(session.texturePath().contains("Material2.bmp"), qPrintable(session.texturePath()));
-}
 #endif
 
 void TestSession::seekShowsKey() {
     ui::Session session;
     QVERIFY(openArm(session));
-    const core::Animation& clip = *session.clips().front().animation;
+    const core::Animation& clip = *session.document()->clips().front().animation;
     QSignalSpy pose(&session, &ui::Session::poseChanged);
     session.setTime(4.0 / clip.keyRate());
     QCOMPARE(pose.count(), 1);
@@ -426,7 +259,7 @@ void TestSession::seekShowsKey() {
 void TestSession::stepKeys() {
     ui::Session session;
     QVERIFY(openArm(session));
-    const core::Animation& clip = *session.clips().front().animation;
+    const core::Animation& clip = *session.document()->clips().front().animation;
     const int last = clip.frameCount() - 1;
     session.setPlaying(true);
     session.stepKey(1);
@@ -472,7 +305,7 @@ void TestSession::playbackFollowsWallClock() {
 void TestSession::interpolationNearest() {
     ui::Session session;
     QVERIFY(openArm(session));
-    const core::Animation& clip = *session.clips().front().animation;
+    const core::Animation& clip = *session.document()->clips().front().animation;
     session.setTime(3.6 / clip.keyRate());
     QVERIFY(!(session.pose() == clip.key(3)));
     session.setInterpolation(core::Interpolation::Nearest);
@@ -484,7 +317,7 @@ void TestSession::deformedMatchesReference() {
     QVERIFY(openArm(session));
     session.setTime(0.17);
     std::vector<glm::dvec3> reference;
-    core::referenceSkinLbs(session.character()->mesh, session.pose(), reference);
+    core::referenceSkinLbs(session.document()->character()->mesh, session.pose(), reference);
     const std::span<const glm::vec3> deformed = session.deformedPositions();
     QCOMPARE(deformed.size(), reference.size());
     for (size_t v = 0; v < deformed.size(); ++v)

@@ -23,10 +23,12 @@ QString shipped(const char* file) {
 
 // The shipped body with walk and wave, on a fake wall clock.
 bool openBody(ui::Session& session) {
-    QSignalSpy ok(&session, &ui::Session::loadSucceeded);
-    session.openCharacter(shipped("mesh/body.basemesh"),
-                          {shipped("anim/walk.animation"), shipped("anim/wave.animation")});
-    return session.waitForIdle() && ok.count() == 1 && session.clips().size() == 2;
+    QSignalSpy ok(session.document(), &ui::Document::loadSucceeded);
+    session.document()->openCharacter(
+        shipped("mesh/body.basemesh"),
+        {shipped("anim/walk.animation"), shipped("anim/wave.animation")});
+    return session.document()->waitForIdle() && ok.count() == 1 &&
+           session.document()->clips().size() == 2;
 }
 
 core::Pose sampled(const core::Animation& clip, double t, core::InterpolationSpace space) {
@@ -109,7 +111,7 @@ void TestSessionPlayback::oneClockWhenFrameDriven() {
 void TestSessionPlayback::interpolationSpace() {
     ui::Session session;
     QVERIFY(openBody(session));
-    const core::Animation& walk = *session.clips()[0].animation;
+    const core::Animation& walk = *session.document()->clips()[0].animation;
     QCOMPARE(session.interpolationSpace(), core::InterpolationSpace::Local);
     const double mid = 10.5 / walk.keyRate();
     session.setTime(mid);
@@ -128,9 +130,9 @@ void TestSessionPlayback::interpolationSpace() {
 void TestSessionPlayback::blendByWeight() {
     ui::Session session;
     QVERIFY(openBody(session));
-    const core::Animation& walk = *session.clips()[0].animation;
-    const core::Animation& wave = *session.clips()[1].animation;
-    const core::Skeleton& s = session.character()->skeleton;
+    const core::Animation& walk = *session.document()->clips()[0].animation;
+    const core::Animation& wave = *session.document()->clips()[1].animation;
+    const core::Skeleton& s = session.document()->character()->skeleton;
     session.setTime(0.73);
     QSignalSpy blend(&session, &ui::Session::blendChanged);
     session.setBlendClip(0);  // the current clip itself: no blend
@@ -162,8 +164,8 @@ void TestSessionPlayback::blendEndsWithTheClipList() {
     QCOMPARE(session.blendClip(), -1);
     session.setBlendClip(0);
     QSignalSpy blend(&session, &ui::Session::blendChanged);
-    session.openAnimations({shipped("anim/jump.animation")});  // indices may move
-    QVERIFY(session.waitForIdle());
+    session.document()->openAnimations({shipped("anim/jump.animation")});  // indices may move
+    QVERIFY(session.document()->waitForIdle());
     QCOMPARE(session.blendClip(), -1);
     QVERIFY(blend.count() >= 1);
 }
@@ -173,7 +175,7 @@ void TestSessionPlayback::crossfadeFollowsTheWallClock() {
     double wall = 5.0;
     session.setWallClock([&wall] { return wall; });
     QVERIFY(openBody(session));
-    const core::Animation& wave = *session.clips()[1].animation;
+    const core::Animation& wave = *session.document()->clips()[1].animation;
     session.setTime(0.5);
     session.crossfadeTo(1, 2.0);
     QVERIFY(session.isCrossfading());
@@ -197,15 +199,15 @@ void TestSessionPlayback::clipNamesStayUniqueAcrossRequests() {
     QTemporaryDir dir;
     const QString copy = dir.filePath(QStringLiteral("walk.animation"));  // another walk
     QVERIFY(QFile::copy(shipped("anim/walk.animation"), copy));
-    session.openAnimations({copy});
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(session.clips().size(), size_t(3));
-    QCOMPARE(session.clips()[0].animation->name(), std::string("walk"));
-    QCOMPARE(session.clips()[2].animation->name(), std::string("walk (2)"));
-    session.openAnimations({copy});  // read again: replaces itself, keeps its name
-    QVERIFY(session.waitForIdle());
-    QCOMPARE(session.clips().size(), size_t(3));
-    QCOMPARE(session.clips()[2].animation->name(), std::string("walk (2)"));
+    session.document()->openAnimations({copy});
+    QVERIFY(session.document()->waitForIdle());
+    QCOMPARE(session.document()->clips().size(), size_t(3));
+    QCOMPARE(session.document()->clips()[0].animation->name(), std::string("walk"));
+    QCOMPARE(session.document()->clips()[2].animation->name(), std::string("walk (2)"));
+    session.document()->openAnimations({copy});  // read again: replaces itself, keeps its name
+    QVERIFY(session.document()->waitForIdle());
+    QCOMPARE(session.document()->clips().size(), size_t(3));
+    QCOMPARE(session.document()->clips()[2].animation->name(), std::string("walk (2)"));
 }
 
 #if SKIN_HAVE_IMPORT
@@ -219,9 +221,9 @@ void TestSessionPlayback::seedBackendFallsBackOnAScaledClip() {
     ui::Session session;
     session.setBackendName(QStringLiteral("gpu-lbs-seed"));
     QSignalSpy notice(&session, &ui::Session::backendNoticeChanged);
-    QSignalSpy ok(&session, &ui::Session::loadSucceeded);
-    session.openCharacter(file);
-    QVERIFY(session.waitForIdle());
+    QSignalSpy ok(session.document(), &ui::Document::loadSucceeded);
+    session.document()->openCharacter(file);
+    QVERIFY(session.document()->waitForIdle());
     QCOMPARE(ok.count(), 1);
     QVERIFY(session.currentAnimation() && session.currentAnimation()->hasScale());
     QCOMPARE(session.backendName(), QStringLiteral("gpu-lbs-palette"));

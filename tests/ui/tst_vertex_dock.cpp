@@ -73,7 +73,8 @@ int blendedVertexOf(const core::Character& c, int joint) {
 int clickNearestTriangle(ui::MainWindow& window) {
     ui::Session& session = *window.session();
     const std::span<const glm::vec3> positions = session.deformedPositions();
-    const std::span<const std::uint32_t> triangles = session.character()->mesh.triangles();
+    const std::span<const std::uint32_t> triangles =
+        session.document()->character()->mesh.triangles();
     const glm::vec3 eye = window.viewport()->camera().eye();
     size_t nearest = 0;
     float nearestDistance = std::numeric_limits<float>::max();
@@ -168,7 +169,7 @@ void TestVertexDock::pickedVertexSumsAndMatchesTheGpu() {
     const int picked = clickNearestTriangle(*window);
     QVERIFY(picked >= 0);
     QCOMPARE(dock->derivation().vertex, picked);
-    const core::Character& c = *session.character();
+    const core::Character& c = *session.document()->character();
     QCOMPARE(dock->model()->rowCount(), nonZeroInfluences(c, picked));
 
     // The contributions as shown (4 decimals) sum to the position shown.
@@ -198,7 +199,7 @@ void TestVertexDock::followsTheTimeline() {
     auto window = openWindow({shipped("mesh/body.basemesh"), shipped("anim/twist.animation")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const core::Character& c = *session.character();
+    const core::Character& c = *session.document()->character();
     const int vertex = blendedVertexOf(c, c.skeleton.findJoint("forearm_l"));
     QVERIFY(vertex >= 0);
     ui::VertexDock* dock = showDock(*window);
@@ -219,7 +220,7 @@ void TestVertexDock::otherMethodsFindTheirGpuBackend() {
     auto window = openWindow({shipped("mesh/body.basemesh"), shipped("anim/twist.animation")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const core::Character& c = *session.character();
+    const core::Character& c = *session.document()->character();
     const int vertex = blendedVertexOf(c, c.skeleton.findJoint("forearm_l"));
     ui::VertexDock* dock = showDock(*window);
     session.setSelectedVertex(vertex);
@@ -246,7 +247,7 @@ void TestVertexDock::dualQuaternionShowsTheBlend() {
     auto window = openWindow({shipped("mesh/body.basemesh"), shipped("anim/twist.animation")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const core::Character& c = *session.character();
+    const core::Character& c = *session.document()->character();
     const int vertex = blendedVertexOf(c, c.skeleton.findJoint("forearm_l"));
     ui::VertexDock* dock = showDock(*window);
     session.setBackendName(QStringLiteral("gpu-dqs"));
@@ -291,7 +292,7 @@ void TestVertexDock::copyPutsTheDerivationOnTheClipboard() {
     auto window = openWindow({shipped("mesh/body.basemesh"), shipped("anim/twist.animation")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const core::Character& c = *session.character();
+    const core::Character& c = *session.document()->character();
     const int vertex = blendedVertexOf(c, c.skeleton.findJoint("forearm_l"));
     ui::VertexDock* dock = showDock(*window);
     session.setSelectedVertex(vertex);
@@ -316,7 +317,7 @@ void TestVertexDock::dualQuaternionColumnsFitTheDock() {
     auto window = openWindow({shipped("mesh/body.basemesh"), shipped("anim/twist.animation")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const core::Character& c = *session.character();
+    const core::Character& c = *session.document()->character();
     ui::VertexDock* dock = showDock(*window);
     session.setBackendName(QStringLiteral("gpu-dqs"));
     session.setSelectedVertex(blendedVertexOf(c, c.skeleton.findJoint("forearm_l")));
@@ -348,7 +349,7 @@ void TestVertexDock::differenceShowsMicrometres() {
     auto window = openWindow({shipped("mesh/body.basemesh"), shipped("anim/twist.animation")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const core::Character& c = *session.character();
+    const core::Character& c = *session.document()->character();
     ui::VertexDock* dock = showDock(*window);
     session.setSelectedVertex(blendedVertexOf(c, c.skeleton.findJoint("forearm_l")));
     session.setTime(1.3);
@@ -364,7 +365,7 @@ void TestVertexDock::sumsSitUnderTheTerms() {
     auto window = openWindow({shipped("mesh/body.basemesh"), shipped("anim/twist.animation")});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const core::Character& c = *session.character();
+    const core::Character& c = *session.document()->character();
     ui::VertexDock* dock = showDock(*window);
     session.setSelectedVertex(blendedVertexOf(c, c.skeleton.findJoint("forearm_l")));
     QTRY_VERIFY(dock->gpuDifferenceMm() >= 0.0);
@@ -391,7 +392,7 @@ void TestVertexDock::importedModelsShowNumbers() {
     auto window = openWindow({file});
     QVERIFY(window);
     ui::Session& session = *window->session();
-    const core::Character& c = *session.character();
+    const core::Character& c = *session.document()->character();
     int vertex = 0;
     while (vertex < c.mesh.vertexCount() && nonZeroInfluences(c, vertex) < 2) ++vertex;
     if (vertex == c.mesh.vertexCount()) vertex = 0;

@@ -82,7 +82,9 @@ std::unique_ptr<ui::MainWindow> TestViewOverlays::openWindow(const QStringList& 
     if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
     if (!files.isEmpty()) {
         window->openFiles(files);
-        if (!window->session()->waitForIdle() || !window->session()->hasCharacter()) return nullptr;
+        if (!window->session()->document()->waitForIdle() ||
+            !window->session()->document()->hasCharacter())
+            return nullptr;
     }
     window->session()->setPlaying(false);
     return window;

@@ -308,7 +308,7 @@ void BenchmarkDock::updateGpuAvailability() {
 
 void BenchmarkDock::onCharacterChanged() {
     cancel();  // the cases under way would be for the character that is gone
-    const auto character = m_session ? m_session->character() : nullptr;
+    const auto character = m_session ? m_session->document()->character() : nullptr;
     {
         const QSignalBlocker block(m_sizes);
         m_sizes->item(0)->setText(
@@ -321,7 +321,7 @@ void BenchmarkDock::onCharacterChanged() {
 }
 
 void BenchmarkDock::updateEnabled() {
-    const bool has = m_session && m_session->hasCharacter();
+    const bool has = m_session && m_session->document()->hasCharacter();
     const bool running = isRunning();
     m_hint->setVisible(!has);
     m_controls->setEnabled(has && !running);

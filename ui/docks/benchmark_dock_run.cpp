@@ -79,7 +79,7 @@ QString gigabytesPerSecond(double bytesPerSecond) {
 }  // namespace
 
 std::vector<core::BenchConfig> BenchmarkDock::makeConfigs() const {
-    const auto character = m_session->character();
+    const auto character = m_session->document()->character();
     core::BenchConfig base;  // warm-up, pose cycle and baseline stay the runner's defaults
     base.backends = checkedBackends(m_backends);
     base.vertexCounts =
@@ -95,16 +95,17 @@ std::vector<core::BenchConfig> BenchmarkDock::makeConfigs() const {
 }
 
 bool BenchmarkDock::run() {
-    if (!m_session || !m_session->hasCharacter() || isRunning()) return false;
+    if (!m_session || !m_session->document()->hasCharacter() || isRunning()) return false;
     internal::BenchmarkJob job;
     job.configs = makeConfigs();
     if (job.configs.empty()) {
         m_status->setText(tr("Choose at least one backend, size and thread count."));
         return false;
     }
-    job.character = m_session->character();
+    job.character = m_session->document()->character();
     const int clip = m_session->currentClip();
-    if (clip >= 0) job.clip = m_session->clips()[static_cast<std::size_t>(clip)].animation;
+    if (clip >= 0)
+        job.clip = m_session->document()->clips()[static_cast<std::size_t>(clip)].animation;
     job.registry = m_session->backends();
     for (const std::string& name : job.configs.front().backends)
         if (const core::BackendInfo* info = job.registry.find(name);
@@ -201,7 +202,7 @@ bool BenchmarkDock::exportCsv(const QString& path, QString* error) const {
 }
 
 void BenchmarkDock::exportDialog() {
-    const auto character = m_session ? m_session->character() : nullptr;
+    const auto character = m_session ? m_session->document()->character() : nullptr;
     const QString directory = prefs::saveDirectory(prefs::SaveKind::BenchmarkCsv);
     const QString name =
         (character ? QString::fromStdString(character->name) : QStringLiteral("skinspect")) +

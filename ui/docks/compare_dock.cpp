@@ -357,7 +357,7 @@ void CompareDock::onCharacterChanged() {
 void CompareDock::updateFigures() {
     if (!m_session || !isVisible()) return;
     Comparison& c = *m_session->comparison();
-    const bool has = m_session->hasCharacter();
+    const bool has = m_session->document()->hasCharacter();
     const core::DifferenceStats& s = c.stats();
     const QString error = c.errorString();
     m_figures->setTitle(has ? tr("At %1 s").arg(m_session->time(), 0, 'f', 3) : tr("Now"));
@@ -375,15 +375,15 @@ void CompareDock::updateFigures() {
     m_rmsLabel->setText(result ? formatMillimetres(s.rmsDistance) : QStringLiteral("–"));
     const bool worst = result && s.worstVertex >= 0 && s.maxDistance > 0.0;
     if (worst) {
-        const core::SkinnedMesh& mesh = m_session->character()->mesh;
+        const core::SkinnedMesh& mesh = m_session->document()->character()->mesh;
         const auto joint =
             mesh.influences(
                     s.worstVertex)[static_cast<std::size_t>(mesh.dominantSlot(s.worstVertex))]
                 .joint;
-        m_worstVertex->setText(
-            tr("vertex %1 (%2)")
-                .arg(s.worstVertex)
-                .arg(jointName(m_session->character()->skeleton, static_cast<int>(joint))));
+        m_worstVertex->setText(tr("vertex %1 (%2)")
+                                   .arg(s.worstVertex)
+                                   .arg(jointName(m_session->document()->character()->skeleton,
+                                                  static_cast<int>(joint))));
     } else {
         m_worstVertex->setText(QStringLiteral("–"));
     }
@@ -397,8 +397,8 @@ void CompareDock::updateFigures() {
 }
 
 void CompareDock::updateLegend() {
-    const bool shown =
-        m_session && m_session->hasCharacter() && m_session->displayMode() == Mode::Difference;
+    const bool shown = m_session && m_session->document()->hasCharacter() &&
+                       m_session->displayMode() == Mode::Difference;
     m_legend->setVisible(shown);
     if (!shown || !isVisible()) return;
     LegendContent content = differenceLegend(*m_session->comparison());
@@ -410,7 +410,7 @@ void CompareDock::updateLegend() {
 }
 
 void CompareDock::updateEnabled() {
-    const bool has = m_session && m_session->hasCharacter();
+    const bool has = m_session && m_session->document()->hasCharacter();
     const bool clip = has && m_session->currentAnimation();
     const bool running = isScanning();
     m_hint->setVisible(!has);

@@ -110,14 +110,14 @@ bool CompareDock::isScanning() const {
 bool CompareDock::scan() {
     if (!m_session || isScanning()) return false;
     const int clip = m_session->currentClip();
-    if (!m_session->hasCharacter() || clip < 0) {
+    if (!m_session->document()->hasCharacter() || clip < 0) {
         showStatus(tr("Open a character and a clip to scan."));
         return false;
     }
     const Comparison& c = *m_session->comparison();
     internal::CompareScanJob job;
-    job.character = m_session->character();
-    job.clip = m_session->clips()[static_cast<std::size_t>(clip)].animation;
+    job.character = m_session->document()->character();
+    job.clip = m_session->document()->clips()[static_cast<std::size_t>(clip)].animation;
     job.registry = m_session->backends();
     job.backendA = c.backendA().toStdString();
     job.backendB = c.backendB().toStdString();
@@ -186,7 +186,7 @@ void CompareDock::showFindings() {
         tr("Collapse in A (%1)").arg(m_hasScan ? m_scanned.a : tr("scan to find")));
     m_findingsTitleB->setText(
         tr("Collapse in B (%1)").arg(m_hasScan ? m_scanned.b : tr("scan to find")));
-    const auto character = m_session ? m_session->character() : nullptr;
+    const auto character = m_session ? m_session->document()->character() : nullptr;
     for (auto [list, findings] :
          {std::pair{m_findingsA, &m_scan.collapseA}, std::pair{m_findingsB, &m_scan.collapseB}}) {
         if (!complete || !character) {

@@ -133,7 +133,8 @@ void CurvesDock::showMessage(const QString& text) {
 }
 
 void CurvesDock::rebuild() {
-    if (!m_session || !m_session->character()) return showMessage(tr("No character loaded."));
+    if (!m_session || !m_session->document()->character())
+        return showMessage(tr("No character loaded."));
     const core::Animation* clip = m_session->currentAnimation();
     if (!clip)
         return showMessage(
@@ -156,7 +157,7 @@ void CurvesDock::rebuild() {
     const QString interpolation = interpolationName(*clip, curves.node);
     m_title->setText(
         tr("<b>%1</b> #%2 in <i>%3</i> · rotation %4, %5 · %6 · %7")
-            .arg(jointName(m_session->character()->skeleton, joint).toHtmlEscaped())
+            .arg(jointName(m_session->document()->character()->skeleton, joint).toHtmlEscaped())
             .arg(joint)
             .arg(QString::fromStdString(clip->name()).toHtmlEscaped(), interpolation,
                  countOf(int(curves.rotationKeys.size()), tr("key"), tr("keys")))

@@ -135,8 +135,8 @@ QString JointInspectorDock::fieldText(const QString& field) const {
 void JointInspectorDock::onCharacterChanged() {
     m_stats.clear();
     m_boneAxes.clear();
-    if (m_session && m_session->character()) {
-        const core::Character& c = *m_session->character();
+    if (m_session && m_session->document()->character()) {
+        const core::Character& c = *m_session->document()->character();
         m_stats = core::jointWeightStats(c.mesh, c.skeleton.jointCount());
         m_boneAxes = core::boneAxes(c);
     }
@@ -144,7 +144,8 @@ void JointInspectorDock::onCharacterChanged() {
 }
 
 void JointInspectorDock::refresh() {
-    if (!m_session || !m_session->character()) return clearFields(tr("No character loaded."));
+    if (!m_session || !m_session->document()->character())
+        return clearFields(tr("No character loaded."));
     const int joint = m_session->selectedJoint();
     if (joint < 0)
         return clearFields(tr("Select a joint in the skeleton tree or click one in the viewport."));
@@ -161,7 +162,7 @@ void JointInspectorDock::clearFields(const QString& why) {
 }
 
 void JointInspectorDock::showJoint(int joint) {
-    const core::Character& c = *m_session->character();
+    const core::Character& c = *m_session->document()->character();
     const core::Skeleton& s = c.skeleton;
     const core::Pose& pose = m_session->pose();
     const auto j = static_cast<size_t>(joint);
@@ -210,7 +211,7 @@ void JointInspectorDock::showJoint(int joint) {
 }
 
 void JointInspectorDock::showChain(int joint) {
-    const core::Character& c = *m_session->character();
+    const core::Character& c = *m_session->document()->character();
     const core::Animation* clip =
         m_session->isPoseOnBind() ? nullptr : m_session->currentAnimation();
     const core::SampleOptions options{m_session->isLooping(), m_session->interpolation(),

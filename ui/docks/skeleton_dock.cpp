@@ -92,8 +92,9 @@ void SkeletonDock::setSession(Session* session) {
 
 void SkeletonDock::onPoseEditsChanged() {
     std::vector<bool> edited;
-    if (m_session && m_session->character()) {
-        edited.resize(static_cast<size_t>(m_session->character()->skeleton.jointCount()));
+    if (m_session && m_session->document()->character()) {
+        edited.resize(
+            static_cast<size_t>(m_session->document()->character()->skeleton.jointCount()));
         for (size_t j = 0; j < edited.size(); ++j)
             edited[j] = !core::isNoEdit(m_session->jointEdit(static_cast<int>(j)));
     }
@@ -101,7 +102,7 @@ void SkeletonDock::onPoseEditsChanged() {
 }
 
 void SkeletonDock::onCharacterChanged() {
-    m_model->setCharacter(m_session ? m_session->character() : nullptr);
+    m_model->setCharacter(m_session ? m_session->document()->character() : nullptr);
     m_tree->expandAll();
     onPoseEditsChanged();
     updateSummary();

@@ -261,7 +261,7 @@ void TimelineDock::refreshBlendClips() {
     m_blendClip->clear();
     m_blendClip->addItem(tr("none"));
     if (m_session)
-        for (const Clip& clip : m_session->clips())
+        for (const Clip& clip : m_session->document()->clips())
             m_blendClip->addItem(QString::fromStdString(clip.animation->name()));
     m_updating = false;
     onBlendChanged();
@@ -372,7 +372,7 @@ void TimelineDock::onClipsChanged() {
     m_updating = true;
     m_clips->clear();
     if (m_session) {
-        for (const Clip& clip : m_session->clips()) {
+        for (const Clip& clip : m_session->document()->clips()) {
             const core::Animation& a = *clip.animation;
             m_clips->addItem(
                 tr("%1 · %2 keys").arg(QString::fromStdString(a.name())).arg(a.frameCount()));
@@ -444,15 +444,17 @@ void TimelineDock::refreshKeyTrack() {
     if (!a || joint < 0 || joint >= a->jointCount())
         return m_keyTrack->clearKeys(a ? tr("Select a joint to see its keys in this clip")
                                        : tr("No clip"));
-    m_keyTrack->setKeys(core::jointKeys(*a, joint), m_stepsPerSecond,
-                        QString::fromStdString(m_session->character()->skeleton.name(joint)));
+    m_keyTrack->setKeys(
+        core::jointKeys(*a, joint), m_stepsPerSecond,
+        QString::fromStdString(m_session->document()->character()->skeleton.name(joint)));
 }
 
 void TimelineDock::onTimeChanged() {
     const core::Animation* a = m_session ? m_session->currentAnimation() : nullptr;
     if (!a) {
         m_timeLabel->setText(tr("no clip"));
-        m_keyLabel->setText(m_session && m_session->hasCharacter() ? tr("bind pose") : QString());
+        m_keyLabel->setText(m_session && m_session->document()->hasCharacter() ? tr("bind pose")
+                                                                               : QString());
         m_keySpin->setVisible(false);
         return;
     }
@@ -500,7 +502,7 @@ void TimelineDock::updateEnabled() {
     for (QWidget* w :
          std::initializer_list<QWidget*>{m_speed, m_loop, m_interpolation, m_space, m_blendClip})
         w->setEnabled(hasClip);
-    m_clips->setEnabled(m_session && !m_session->clips().empty());
+    m_clips->setEnabled(m_session && !m_session->document()->clips().empty());
 }
 
 }  // namespace ui

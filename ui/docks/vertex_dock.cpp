@@ -177,7 +177,7 @@ void VertexDock::clear(const QString& why) {
 }
 
 void VertexDock::refresh() {
-    if (!m_session || !m_session->character()) return clear(tr("No character loaded."));
+    if (!m_session || !m_session->document()->character()) return clear(tr("No character loaded."));
     const int vertex = m_session->selectedVertex();
     if (vertex < 0) return clear(tr("Click the mesh in the viewport to pick a vertex."));
     const core::BackendInfo* backend = activeBackend(*m_session);
@@ -189,11 +189,11 @@ void VertexDock::refresh() {
 }
 
 void VertexDock::showCpu() {
-    const core::Character& c = *m_session->character();
+    const core::Character& c = *m_session->document()->character();
     const core::BackendInfo& backend = *activeBackend(*m_session);
     const core::VertexDerivation d =
         core::deriveVertex(c, m_session->pose(), *backend.module, m_session->selectedVertex());
-    m_model->setDerivation(m_session->character(), d);
+    m_model->setDerivation(m_session->document()->character(), d);
     showUsedColumns();
     m_title->setText(tr("<b>Vertex %1</b> · %2 · <i>%3</i> (%4) · %5 s")
                          .arg(d.vertex)
@@ -226,7 +226,7 @@ void VertexDock::showDualQuaternion() {
     for (const core::InfluenceTerm& t : d.terms)
         if (t.flipped)
             flipped << QStringLiteral("%1 #%2")
-                           .arg(jointName(m_session->character()->skeleton, t.joint))
+                           .arg(jointName(m_session->document()->character()->skeleton, t.joint))
                            .arg(t.joint);
     field("flipped")->setText(flipped.isEmpty()
                                   ? tr("none (every rotation on the dominant one's side)")
@@ -239,7 +239,8 @@ void VertexDock::scheduleGpu() {
     // One read-back per event-loop turn: a scrub emits poseChanged many times.
     QTimer::singleShot(0, this, [this] {
         m_gpuPending = false;
-        if (m_session && m_session->character() && m_session->selectedVertex() >= 0 && isVisible())
+        if (m_session && m_session->document()->character() && m_session->selectedVertex() >= 0 &&
+            isVisible())
             showGpu();
     });
 }
@@ -288,8 +289,8 @@ void VertexDock::showGpu() {
 
 QString VertexDock::derivationText() const {
     const core::VertexDerivation& d = m_model->derivation();
-    if (!m_session || !m_session->character() || d.vertex < 0) return {};
-    const core::Skeleton& s = m_session->character()->skeleton;
+    if (!m_session || !m_session->document()->character() || d.vertex < 0) return {};
+    const core::Skeleton& s = m_session->document()->character()->skeleton;
     const bool dq = d.family == core::SkinningMethod::DualQuaternion;
     auto vec = [](const glm::dvec3& v) {
         return QString::asprintf("(%.6f, %.6f, %.6f)", v.x, v.y, v.z);

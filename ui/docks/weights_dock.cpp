@@ -158,8 +158,8 @@ void WeightsDock::onCharacterChanged() {
         const QSignalBlocker block(m_joint);
         m_joint->clear();
         m_dominantCounts.clear();
-        if (m_session && m_session->character()) {
-            const core::Character& c = *m_session->character();
+        if (m_session && m_session->document()->character()) {
+            const core::Character& c = *m_session->document()->character();
             for (int j = 0; j < c.skeleton.jointCount(); ++j)
                 m_joint->addItem(QStringLiteral("%1 #%2").arg(jointName(c.skeleton, j)).arg(j));
             m_dominantCounts = dominantJointCounts(c);
@@ -177,7 +177,7 @@ void WeightsDock::onModeChanged() {
         m_mode->setCurrentIndex(m_mode->findData(int(mode)));
     }
     // The joint only matters to the heatmap: elsewhere its row would take the table's room.
-    m_joint->setEnabled(m_session && m_session->hasCharacter());
+    m_joint->setEnabled(m_session && m_session->document()->hasCharacter());
     m_displayForm->setRowVisible(m_joint, mode == Mode::WeightHeatmap);
     updateLegend();
 }
@@ -192,7 +192,7 @@ void WeightsDock::onHeatmapJointChanged() {
 
 void WeightsDock::updateLegend() {
     const Mode mode = m_session ? m_session->displayMode() : Mode::Shaded;
-    const core::Character* c = m_session ? m_session->character().get() : nullptr;
+    const core::Character* c = m_session ? m_session->document()->character().get() : nullptr;
     LegendContent content =
         legendContent(mode, c, m_session ? m_session->heatmapJoint() : 0, m_dominantCounts,
                       m_session ? m_session->comparison() : nullptr);
@@ -210,9 +210,10 @@ void WeightsDock::updateLegend() {
 
 void WeightsDock::onVertexChanged() {
     const int vertex = m_session ? m_session->selectedVertex() : -1;
-    if (m_session) m_influences->setVertex(m_session->character(), vertex, m_session->pose());
+    if (m_session)
+        m_influences->setVertex(m_session->document()->character(), vertex, m_session->pose());
     if (vertex < 0) {
-        m_vertexTitle->setText(m_session && m_session->hasCharacter()
+        m_vertexTitle->setText(m_session && m_session->document()->hasCharacter()
                                    ? tr("Click the mesh in the viewport to pick a vertex.")
                                    : tr("No character loaded."));
     } else {
@@ -232,13 +233,13 @@ void WeightsDock::onPoseChanged() {
 
 void WeightsDock::updateVertexPositions() {
     const int vertex = m_influences->vertex();
-    if (!m_session || vertex < 0 || !m_session->character()) {
+    if (!m_session || vertex < 0 || !m_session->document()->character()) {
         for (QLabel* label : {m_vertexBind, m_vertexDeformed, m_vertexBlend})
             label->setText(QStringLiteral("–"));
         return;
     }
     const auto v = static_cast<size_t>(vertex);
-    m_vertexBind->setText(formatVec(m_session->character()->mesh.positions()[v]));
+    m_vertexBind->setText(formatVec(m_session->document()->character()->mesh.positions()[v]));
     m_vertexDeformed->setText(formatVec(m_session->deformedVertex(vertex)));
     m_vertexBlend->setText(formatVec(m_influences->blendedPosition()));
 }

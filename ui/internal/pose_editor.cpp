@@ -129,7 +129,7 @@ QString PoseEditor::summaryText() const {
 
 void PoseEditor::refresh() {
     m_refreshing = true;
-    const bool hasCharacter = m_session && m_session->character();
+    const bool hasCharacter = m_session && m_session->document()->character();
     const int joint = hasCharacter ? m_session->selectedJoint() : -1;
     const glm::vec3 edit = hasCharacter ? m_session->jointEdit(joint) : glm::vec3(0.0f);
     for (size_t a = 0; a < 3; ++a) {
