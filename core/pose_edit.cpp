@@ -45,6 +45,12 @@ glm::vec3 editAfterWorldRotation(const glm::quat& orientation, const glm::vec3& 
 }
 
 void applyJointEdits(const Skeleton& skeleton, std::span<const glm::vec3> degrees, Pose& pose) {
+    JointEditScratch scratch;
+    applyJointEdits(skeleton, degrees, pose, scratch);
+}
+
+void applyJointEdits(const Skeleton& skeleton, std::span<const glm::vec3> degrees, Pose& pose,
+                     JointEditScratch& scratch) {
     const int count = skeleton.jointCount();
     SKIN_ASSERT(pose.jointCount() == count, "the pose has the skeleton's joint count");
     if (degrees.empty()) return;
@@ -53,9 +59,13 @@ void applyJointEdits(const Skeleton& skeleton, std::span<const glm::vec3> degree
     // Per moved joint, the rigid world motion it underwent: x -> position' + turn (x - pivot),
     // where pivot is its position before the edits. A child of a moved joint rides on its
     // parent's motion, then adds its own edit.
-    std::vector<glm::quat> turn(static_cast<size_t>(count), glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
-    std::vector<glm::vec3> pivot(static_cast<size_t>(count), glm::vec3(0.0f));
-    std::vector<unsigned char> moved(static_cast<size_t>(count), 0);
+    const auto n = static_cast<size_t>(count);
+    std::vector<glm::quat>& turn = scratch.turn;
+    std::vector<glm::vec3>& pivot = scratch.pivot;
+    std::vector<unsigned char>& moved = scratch.moved;
+    turn.assign(n, glm::quat(1.0f, 0.0f, 0.0f, 0.0f));  // no allocation once sized
+    pivot.assign(n, glm::vec3(0.0f));
+    moved.assign(n, 0);
     for (const int joint : skeleton.topologicalOrder()) {
         const auto j = static_cast<size_t>(joint);
         const int parent = skeleton.parent(joint);

@@ -45,8 +45,18 @@ inline bool isNoEdit(const glm::vec3& degrees) {
 // Applies one edit per joint to `pose` in place. `degrees` has skeleton.jointCount() entries
 // (asserted) or is empty (no edit); `pose` has skeleton.jointCount() joints (asserted).
 // Joints are visited parents first (Skeleton::topologicalOrder()); a joint without an edit
-// whose ancestors have none is left bit for bit as it was. Allocates two scratch arrays of
-// jointCount entries per call.
+// whose ancestors have none is left bit for bit as it was.
+//
+// `scratch` holds the per-joint working arrays; it is resized to jointCount entries on first
+// use and reused after, so a caller that keeps one (once per frame) does not allocate. The
+// overload without it allocates them per call.
+struct JointEditScratch {
+    std::vector<glm::quat> turn;
+    std::vector<glm::vec3> pivot;
+    std::vector<unsigned char> moved;
+};
+void applyJointEdits(const Skeleton& skeleton, std::span<const glm::vec3> degrees, Pose& pose,
+                     JointEditScratch& scratch);
 void applyJointEdits(const Skeleton& skeleton, std::span<const glm::vec3> degrees, Pose& pose);
 
 }  // namespace core

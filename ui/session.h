@@ -29,6 +29,7 @@
 #include "core/animation.h"
 #include "core/character.h"
 #include "core/pose.h"
+#include "core/pose_edit.h"
 #include "core/sampling.h"
 #include "core/skinning_backend.h"
 #include "render/render_options.h"
@@ -289,7 +290,8 @@ private:
     double m_crossfadeStart = 0.0;    // wall time
     double m_crossfadeFrom = 0.0;     // the weight the crossfade started from
     core::Pose m_pose;
-    std::vector<glm::vec3> m_jointEdits;  // pose mode, degrees; empty: no edit
+    std::vector<glm::vec3> m_jointEdits;   // pose mode, degrees; empty: no edit
+    core::JointEditScratch m_editScratch;  // applyJointEdits' arrays, kept across frames
     bool m_poseOnBind = false;
     core::Pose m_clipPose;   // the current clip's sample, while blending
     core::Pose m_blendPose;  // the blend clip's sample

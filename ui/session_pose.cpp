@@ -58,7 +58,7 @@ void Session::setPoseOnBind(bool onBind) {
 
 void Session::applyPoseEdits() {
     if (character() && !m_jointEdits.empty())
-        core::applyJointEdits(character()->skeleton, m_jointEdits, m_pose);
+        core::applyJointEdits(character()->skeleton, m_jointEdits, m_pose, m_editScratch);
 }
 
 std::shared_ptr<const core::Animation> Session::poseAsClip(const std::string& name) const {

@@ -58,6 +58,7 @@ private slots:
     void rootEditTurnsTheWholeChain();
     void middleEditMovesOnlyItsSubtree();
     void matchesLocalMatrixReference();
+    void reusedScratchGivesTheSamePose();
     void keepsScale();
     void eulerDegreesRoundTrip_data();
     void eulerDegreesRoundTrip();
@@ -157,6 +158,28 @@ void TestPoseEdit::matchesLocalMatrixReference() {
         QVERIFY2(sameRotation(pose.orientations[j], glm::quat_cast(glm::dmat3(edited[j])), 1e-6),
                  qPrintable(QString::number(j)));
     }
+}
+
+// A scratch kept across calls (the Session keeps one per frame) and across skeletons of
+// other sizes: the same pose as fresh arrays give, bit for bit, hand-checked on the chain.
+void TestPoseEdit::reusedScratchGivesTheSamePose() {
+    JointEditScratch scratch;
+    const Skeleton big = makeSkeleton({-1, 0, 1, 2, 3});
+    const std::vector<glm::vec3> bigEdits{{0, 0, 90}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    Pose first = straightChain(5);
+    applyJointEdits(big, bigEdits, first, scratch);  // every joint carried: all marked moved
+    QVERIFY(near(first.positions[4], {0, 4, 0}));    // the chain turned onto +y
+    // A smaller skeleton whose root is not edited: nothing of the last call may carry over.
+    const Skeleton small = makeSkeleton({-1, 0, 1});
+    const std::vector<glm::vec3> smallEdits{{0, 0, 0}, {0, 0, 90}, {0, 0, 0}};
+    Pose reused = straightChain(3);
+    Pose fresh = straightChain(3);
+    applyJointEdits(small, smallEdits, reused, scratch);
+    applyJointEdits(small, smallEdits, fresh);
+    QVERIFY(reused == fresh);
+    QCOMPARE(reused.positions[0], glm::vec3(0, 0, 0));  // the root stays bit for bit
+    QVERIFY(near(reused.positions[2], {1, 1, 0}));      // joint 1 turned its child about z
+    QCOMPARE(scratch.turn.size(), size_t(3));
 }
 
 void TestPoseEdit::keepsScale() {
