@@ -4,6 +4,7 @@
 #include <QLoggingCategory>
 #include <QMouseEvent>
 #include <QScreen>
+#include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "render/renderer.h"
 #include "ui/internal/format.h"
 #include "ui/internal/picking.h"
+#include "ui/internal/viewport_surface.h"
 #include "ui/session.h"
 #include "ui/viewport_widget.h"
 
@@ -50,7 +52,10 @@ void ViewportWidget::recordFrame(double frameMs) {
     render::FrameStats stats;
     const double n = m_statsFrames;
     stats.frames = m_statsFrames;
-    stats.fps = continuous && elapsed > 0 ? 1000.0 * n / static_cast<double>(elapsed) : 0.0;
+    // The clock started at the window's first frame: n frames span n - 1 periods (n / elapsed
+    // read 3-5 % high over a half-second window).
+    stats.fps =
+        continuous && elapsed > 0 && n > 1 ? 1000.0 * (n - 1) / static_cast<double>(elapsed) : 0.0;
     stats.skinMs = m_sumSkin / n;
     stats.uploadMs = m_sumUpload / n;
     stats.drawMs = m_sumDraw / n;
@@ -72,13 +77,19 @@ void ViewportWidget::scheduleNextFrame() {
     int intervalMs = 0;  // vsync off: draw again as soon as the event loop allows
     if (m_session->vsync()) {
         const double hz = screen() ? screen()->refreshRate() : 60.0;
-        // One refresh period from the start of this frame, not from its end: otherwise the
-        // frame's own time adds to every period (a 10 ms frame at 60 Hz gave 38 fps).
-        const auto period = static_cast<qint64>(std::floor(1000.0 / std::max(hz, 1.0)));
-        intervalMs = static_cast<int>(std::max<qint64>(0, period - m_frameStart.elapsed()));
+        const double period = 1000.0 / std::max(hz, 1.0);
+        if (!m_paceClock.isValid()) m_paceClock.start();
+        const double now = static_cast<double>(m_paceClock.nsecsElapsed()) * 1e-6;
+        // Frames on a cadence of deadlines one refresh period apart, not one period after
+        // each frame's start: the timer's whole milliseconds and the event loop's latency
+        // then no longer add up (16 ms from each start gave 59.5 fps at 60 Hz). A frame a
+        // period late or more restarts the cadence from now rather than rushing to catch up.
+        m_nextFrameMs += period;
+        if (m_nextFrameMs < now - period) m_nextFrameMs = now;
+        intervalMs = static_cast<int>(std::max(0.0, std::floor(m_nextFrameMs - now)));
     }
     if (intervalMs == 0)
-        update();  // late already: straight on, without a timer's round trip
+        requestFrame();  // late already: straight on, without a timer's round trip
     else
         m_frameTimer.start(intervalMs);
 }
@@ -175,7 +186,7 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
                        static_cast<float>(delta.y()) * kOrbitDegreesPerPixel);
     }
     m_needsFraming = false;
-    update();
+    requestFrame();
 }
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
@@ -191,13 +202,17 @@ void ViewportWidget::updateHover(const QPoint& position) {
     const int joint = jointAt(position);
     if (joint == m_hoveredJoint) return;
     m_hoveredJoint = joint;
-    setCursor(joint >= 0 ? Qt::PointingHandCursor : Qt::ArrowCursor);
+    // On the GL window, which is under the pointer (the widget beneath never sees it).
+    m_surface->setCursor(joint >= 0 ? Qt::PointingHandCursor : Qt::ArrowCursor);
+    // The window system's events reach the GL window, which has no tooltips of its own.
     if (joint >= 0 && m_session && m_session->document()->character())
-        setToolTip(QStringLiteral("%1 #%2")
-                       .arg(jointName(m_session->document()->character()->skeleton, joint))
-                       .arg(joint));
+        QToolTip::showText(mapToGlobal(position),
+                           QStringLiteral("%1 #%2")
+                               .arg(jointName(m_session->document()->character()->skeleton, joint))
+                               .arg(joint),
+                           this);
     else
-        setToolTip(QString());
+        QToolTip::hideText();
 }
 
 void ViewportWidget::wheelEvent(QWheelEvent* event) {
@@ -205,7 +220,7 @@ void ViewportWidget::wheelEvent(QWheelEvent* event) {
     if (steps == 0.0f) return;
     m_camera.zoom(std::pow(kZoomPerWheelStep, steps));
     m_needsFraming = false;
-    update();
+    requestFrame();
     event->accept();
 }
 
@@ -215,7 +230,13 @@ void ViewportWidget::keyPressEvent(QKeyEvent* event) {
         m_session->setSelectedJoint(-1);
         return;
     }
-    QOpenGLWidget::keyPressEvent(event);
+    QWidget::keyPressEvent(event);
+}
+
+void ViewportWidget::leaveEvent(QEvent* event) {
+    if (m_hoveredJoint >= 0) QToolTip::hideText();
+    m_hoveredJoint = -1;
+    QWidget::leaveEvent(event);
 }
 
 }  // namespace ui

@@ -8,6 +8,7 @@
 #include <QOpenGLContext>
 #include <QPainter>
 #include <QScreen>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -23,6 +24,7 @@
 #include "ui/comparison.h"
 #include "ui/internal/format.h"
 #include "ui/internal/picking.h"
+#include "ui/internal/viewport_surface.h"
 #include "ui/session.h"
 
 namespace ui {
@@ -78,7 +80,7 @@ QSurfaceFormat ViewportWidget::surfaceFormat() {
     return render::preferredFormat(format);  // 4.3 core where available, else 3.3 core
 }
 
-ViewportWidget::ViewportWidget(Session* session, QWidget* parent) : QOpenGLWidget(parent) {
+ViewportWidget::ViewportWidget(Session* session, QWidget* parent) : QWidget(parent) {
     setObjectName(QStringLiteral("viewport"));
     const QSurfaceFormat format = surfaceFormat();
     // A default format set before the application existed asked for 4.3 untested; on a
@@ -88,20 +90,28 @@ ViewportWidget::ViewportWidget(Session* session, QWidget* parent) : QOpenGLWidge
         lowered.setVersion(format.majorVersion(), format.minorVersion());
         QSurfaceFormat::setDefaultFormat(lowered);
     }
-    setFormat(format);
+    m_surface = new internal::ViewportSurface(this);
+    m_surface->setFormat(format);
+    QWidget* container = QWidget::createWindowContainer(m_surface, this);
+    container->setObjectName(QStringLiteral("viewportContainer"));
+    container->setFocusPolicy(Qt::StrongFocus);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(container);
     setFocusPolicy(Qt::StrongFocus);
-    setMouseTracking(true);  // hover feedback over joints and bones
+    setFocusProxy(container);  // keys typed into the GL window come back here (surface)
+    setMouseTracking(true);    // hover feedback over joints and bones
     setMinimumSize(320, 240);
     m_camera.yawDeg = kDefaultYaw;
     m_camera.pitchDeg = kDefaultPitch;
     m_frameTimer.setSingleShot(true);
     m_frameTimer.setTimerType(Qt::PreciseTimer);
-    connect(&m_frameTimer, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+    connect(&m_frameTimer, &QTimer::timeout, this, &ViewportWidget::requestFrame);
     // The next frame is planned once this one is on screen: composition and the swap come
     // after paintGL() and, on a software rasteriser, take longer than paintGL itself.
     // Planned from the end of paintGL, the timer fired while the swap still blocked, and
     // each frame waited for it on top (35 fps where back-to-back frames gave 45).
-    connect(this, &QOpenGLWidget::frameSwapped, this, &ViewportWidget::scheduleNextFrame);
+    connect(m_surface, &QOpenGLWindow::frameSwapped, this, &ViewportWidget::scheduleNextFrame);
     setSession(session);
     watchShaders();
 }
@@ -127,14 +137,14 @@ void ViewportWidget::watchShaders() {
 
 void ViewportWidget::reloadShaders() {
     if (!m_renderer) return;
-    makeCurrent();
+    m_surface->makeCurrent();
     QString error;
     if (m_renderer->reloadShaders(&error))
         m_error.clear();
     else
         m_error = tr("Shader reload failed (the previous shaders stay in use): %1").arg(error);
-    doneCurrent();
-    update();
+    m_surface->doneCurrent();
+    requestFrame();
 }
 
 ViewportWidget::~ViewportWidget() {
@@ -143,12 +153,12 @@ ViewportWidget::~ViewportWidget() {
 }
 
 void ViewportWidget::showEvent(QShowEvent* event) {
-    QOpenGLWidget::showEvent(event);
+    QWidget::showEvent(event);
     if (m_session) m_session->setFrameDriven(true);
 }
 
 void ViewportWidget::hideEvent(QHideEvent* event) {
-    QOpenGLWidget::hideEvent(event);
+    QWidget::hideEvent(event);
     if (m_session) m_session->setFrameDriven(false);
 }
 
@@ -165,7 +175,7 @@ void ViewportWidget::setSession(Session* session) {
         // changes is the frame being drawn, not a reason for another one straight after
         // (that bypassed the pacing: frames back to back, as fast as the CPU allowed).
         auto redraw = [this] {
-            if (!m_frameTimer.isActive() && !m_painting) update();
+            if (!m_frameTimer.isActive() && !m_painting) requestFrame();
         };
         connect(m_session, &Session::characterChanged, this, &ViewportWidget::onCharacterChanged);
         connect(m_session, &Session::backendNameChanged, this, [this, redraw] {
@@ -204,13 +214,27 @@ void ViewportWidget::onCharacterChanged() {
     const QString path = m_session ? m_session->document()->characterPath() : QString();
     if (path != m_framedPath) m_needsFraming = true;
     m_framedPath = path;
-    update();
+    requestFrame();
+}
+
+void ViewportWidget::requestFrame() {
+    m_surface->requestFrame();
+}
+
+QImage ViewportWidget::grabFramebuffer() {
+    if (!m_surface->isExposed()) return {};
+    m_surface->paintNow();
+    return m_surface->grabFramebuffer();
+}
+
+QWindow* ViewportWidget::surface() const {
+    return m_surface;
 }
 
 void ViewportWidget::setCamera(const render::OrbitCamera& camera) {
     m_camera = camera;
     m_needsFraming = false;
-    update();
+    requestFrame();
 }
 
 void ViewportWidget::frameAll() {
@@ -235,7 +259,7 @@ void ViewportWidget::frameAll() {
         m_camera.distance = framed.distance;
     }
     m_needsFraming = false;
-    update();
+    requestFrame();
 }
 
 void ViewportWidget::frameSelected() {
@@ -265,7 +289,7 @@ void ViewportWidget::frameSelected() {
     const float aspect =
         static_cast<float>(deviceWidth()) / static_cast<float>(std::max(deviceHeight(), 1));
     m_camera.frameAll(centre - half, centre + half, aspect);
-    update();
+    requestFrame();
 }
 
 int ViewportWidget::samples() const {
@@ -295,8 +319,8 @@ glm::vec2 ViewportWidget::toDevice(const QPointF& position) const {
 
 void ViewportWidget::initializeGL() {
     initializeOpenGLFunctions();
-    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewportWidget::cleanup,
-            Qt::DirectConnection);
+    connect(m_surface->context(), &QOpenGLContext::aboutToBeDestroyed, this,
+            &ViewportWidget::cleanup, Qt::DirectConnection);
     m_renderer = std::make_unique<render::Renderer>();
     m_error.clear();
     if (!m_renderer->initialize(&m_error)) m_renderer.reset();
@@ -304,7 +328,7 @@ void ViewportWidget::initializeGL() {
     m_backendDirty = true;
     m_glRenderer = QString::fromLatin1(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
     if (m_session) {
-        const QSurfaceFormat f = context()->format();
+        const QSurfaceFormat f = m_surface->context()->format();
         m_session->setRendererInfo(
             tr("%1 (OpenGL %2.%3)").arg(m_glRenderer).arg(f.majorVersion()).arg(f.minorVersion()));
     }
@@ -312,9 +336,9 @@ void ViewportWidget::initializeGL() {
 
 void ViewportWidget::cleanup() {
     if (!m_renderer) return;
-    makeCurrent();
+    m_surface->makeCurrent();
     m_renderer.reset();  // releases every GL resource while the context is current
-    doneCurrent();
+    m_surface->doneCurrent();
     m_characterDirty = true;
     m_backendDirty = true;
 }
@@ -394,10 +418,9 @@ void ViewportWidget::setCompareOptions(render::DrawOptions& options) const {
 void ViewportWidget::paintGL() {
     QElapsedTimer frame;
     frame.start();
-    m_frameStart.start();  // pacing counts from here
     // The renderer's GL calls go between begin/endNativePainting(), so that QPainter
-    // restores its own state afterwards for the overlay (Qt's QOpenGLWidget contract).
-    QPainter painter(this);
+    // restores its own state afterwards for the overlay (Qt's QOpenGLWindow contract).
+    QPainter painter(m_surface);
     painter.beginNativePainting();
     if (!m_renderer) {
         glClearColor(0.16f, 0.17f, 0.19f, 1.0f);

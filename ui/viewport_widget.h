@@ -1,10 +1,12 @@
 #pragma once
-// The 3D viewport, the main window's central widget (conventions item 13). It owns a
-// render::Renderer, created in initializeGL() and released in cleanup() (connected to the
-// context's aboutToBeDestroyed and called from the destructor, between makeCurrent() and
-// doneCurrent()), and draws the Session's pose with the Session's display options and
-// orientation aids (Session::overlays(): grid, axis gizmo and joint axes in GL, joint names
-// with QPainter over the GL image, only while they are on).
+// The 3D viewport, the main window's central widget (conventions item 13). It draws into a
+// GL window of its own (internal::ViewportSurface, a QOpenGLWindow in a window container:
+// no composition of the GL frame with the other widgets, see viewport_surface.h), whose GL
+// callbacks and input come here. It owns a render::Renderer, created in initializeGL() and
+// released in cleanup() (connected to the context's aboutToBeDestroyed and called from the
+// destructor, between makeCurrent() and doneCurrent()), and draws the Session's pose with the
+// Session's display options and orientation aids (Session::overlays(): grid, axis gizmo and joint
+// axes in GL, joint names with QPainter over the GL image, only while they are on).
 //
 // Mouse: left drag orbits, right/middle (or Shift+left) drag pans, the wheel zooms; a click
 // selects the joint or bone under the cursor (when the skeleton is shown), else the vertex
@@ -14,10 +16,12 @@
 
 #include <QElapsedTimer>
 #include <QFileSystemWatcher>
+#include <QImage>
 #include <QOpenGLFunctions>
-#include <QOpenGLWidget>
 #include <QPointer>
+#include <QSurfaceFormat>
 #include <QTimer>
+#include <QWidget>
 #include <memory>
 
 #include <glm/vec2.hpp>
@@ -36,8 +40,11 @@ class QPainter;
 namespace ui {
 
 class Session;
+namespace internal {
+class ViewportSurface;
+}
 
-class ViewportWidget : public QOpenGLWidget, protected QOpenGLFunctions {
+class ViewportWidget : public QWidget, protected QOpenGLFunctions {
     Q_OBJECT
 public:
     explicit ViewportWidget(Session* session, QWidget* parent = nullptr);
@@ -72,6 +79,11 @@ public:
     int framesDrawn() const { return m_framesDrawn; }
     // Empty while the renderer works; else why the viewport shows no character.
     QString errorString() const { return m_error; }
+    // Draws a frame of the current state and returns it (device pixels; null before the
+    // window was first shown), as QOpenGLWidget::grabFramebuffer() did.
+    QImage grabFramebuffer();
+    // The GL window the frames are drawn in (tests: events as the window system sends them).
+    QWindow* surface() const;
 
     // Picking in widget coordinates (logical pixels, y down). -1 when nothing is there.
     int jointAt(const QPoint& position) const;
@@ -81,9 +93,6 @@ public:
     QPointF vertexPosition(int vertex) const;
 
 protected:
-    void initializeGL() override;
-    void resizeGL(int width, int height) override;
-    void paintGL() override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
@@ -93,8 +102,14 @@ protected:
     // playing: Session::setFrameDriven); hidden, it hands the clock back.
     void showEvent(QShowEvent* event) override;
     void hideEvent(QHideEvent* event) override;
+    void leaveEvent(QEvent* event) override;
 
 private:
+    friend class internal::ViewportSurface;  // its GL callbacks and input come here
+    void initializeGL();
+    void resizeGL(int width, int height);
+    void paintGL();
+    void requestFrame();
     void cleanup();
     void watchShaders();
     void reloadShaders();
@@ -119,6 +134,7 @@ private:
     int deviceHeight() const;
 
     QPointer<Session> m_session;
+    internal::ViewportSurface* m_surface = nullptr;  // owned by its window container
     std::unique_ptr<render::Renderer> m_renderer;
     render::OrbitCamera m_camera;
     render::DrawOptions m_drawn;
@@ -140,7 +156,8 @@ private:
 
     QFileSystemWatcher* m_shaderWatcher = nullptr;  // debug builds with SKINSPECT_SHADER_DIR
     QTimer m_frameTimer;                            // paces continuous redraws
-    QElapsedTimer m_frameStart;                     // start of the last paintGL(), for pacing
+    QElapsedTimer m_paceClock;                      // the frame cadence's clock
+    double m_nextFrameMs = 0.0;                     // the next frame's deadline on it
     bool m_painting = false;                        // inside paintGL()'s clock tick
     int m_framesDrawn = 0;
     QElapsedTimer m_statsClock;  // averaging window for the frame stats
