@@ -7,26 +7,7 @@
 
 #include "test_config.h"
 #include "ui/document.h"
-
-namespace {
-
-QString data(const char* file) {
-    return QStringLiteral(SKIN_TEST_DATA_DIR "/") + QLatin1String(file);
-}
-#if SKIN_HAVE_IMPORT
-QString model(const QString& file) {
-    return QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/") + file;
-}
-#endif
-
-// Opens the arm with its bend clip and waits for the result.
-bool openArm(ui::Document& document) {
-    QSignalSpy ok(&document, &ui::Document::loadSucceeded);
-    document.openCharacter(data("arm.basemesh"), {data("arm_bend.animation")});
-    return document.waitForIdle() && ok.count() == 1;
-}
-
-}  // namespace
+#include "ui/document_files.h"
 
 class TestDocument : public QObject {
     Q_OBJECT

@@ -8,24 +8,13 @@
 #include "core/sampling.h"
 #include "core/skinning/reference_skinning.h"
 #include "test_config.h"
+#include "ui/document_files.h"
 #include "ui/session.h"
 
 namespace {
 
-QString data(const char* file) {
-    return QStringLiteral(SKIN_TEST_DATA_DIR "/") + QLatin1String(file);
-}
-#if SKIN_HAVE_IMPORT
-QString model(const QString& file) {
-    return QStringLiteral(SKIN_ASSIMP_MODELS_DIR "/") + file;
-}
-#endif
-
-// Opens the arm with its bend clip and waits for the result.
 bool openArm(ui::Session& session) {
-    QSignalSpy ok(session.document(), &ui::Document::loadSucceeded);
-    session.document()->openCharacter(data("arm.basemesh"), {data("arm_bend.animation")});
-    return session.document()->waitForIdle() && ok.count() == 1;
+    return openArm(*session.document());
 }
 
 }  // namespace
