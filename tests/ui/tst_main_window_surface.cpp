@@ -136,11 +136,24 @@ void TestMainWindowSurface::fileDroppedOnTheGlWindowIsOpened() {
     QDragEnterEvent enter(at.toPoint(), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
     QCoreApplication::sendEvent(surface(), &enter);
     QVERIFY(enter.isAccepted());  // the window takes the drag over its GL window
+    QDragMoveEvent move(at.toPoint() + QPoint(5, 5), Qt::CopyAction, &mime, Qt::LeftButton,
+                        Qt::NoModifier);
+    QCoreApplication::sendEvent(surface(), &move);
+    QVERIFY(move.isAccepted());  // and keeps it while it moves (else no drop would come)
     QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
     QCoreApplication::sendEvent(surface(), &drop);
     QVERIFY(document.waitForIdle());
     QVERIFY2(document.characterPath().endsWith(QStringLiteral("arm.basemesh")),
              qPrintable(document.characterPath()));
+    // A file the inspector cannot open is refused on entering and while moving.
+    QMimeData text;
+    text.setUrls({QUrl::fromLocalFile(QStringLiteral(SKIN_TEST_DATA_DIR "/no_such.txt"))});
+    QDragEnterEvent refused(at.toPoint(), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(surface(), &refused);
+    QVERIFY(!refused.isAccepted());
+    QDragMoveEvent still(at.toPoint(), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(surface(), &still);
+    QVERIFY(!still.isAccepted());
 }
 
 // The grab draws a frame first (as QOpenGLWidget's did): a change made just before shows.

@@ -1,6 +1,7 @@
 #include "ui/internal/viewport_surface.h"
 
 #include <QCoreApplication>
+#include <QDropEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QToolTip>
@@ -60,12 +61,23 @@ bool ViewportSurface::event(QEvent* event) {
         case QEvent::Leave:
             m_owner->leaveEvent(event);
             return true;
+        // The window takes dropped files (MainWindow); over this native child window Qt
+        // delivers the drag here, not to the widget beneath.
         case QEvent::DragEnter:
+            QCoreApplication::sendEvent(m_owner->window(), event);
+            m_dragAccepted = event->isAccepted();
+            return true;
         case QEvent::DragMove:
+            // As QWidgetWindow does for widgets: a drag the window took on entering stays
+            // taken while it moves (the window has no dragMoveEvent of its own to say so).
+            if (m_dragAccepted)
+                static_cast<QDragMoveEvent*>(event)->acceptProposedAction();
+            else
+                event->ignore();
+            return true;
         case QEvent::DragLeave:
         case QEvent::Drop:
-            // The window accepts dropped files (MainWindow); over this native child window
-            // Qt delivers the drag here, not to the widget beneath.
+            m_dragAccepted = false;
             return QCoreApplication::sendEvent(m_owner->window(), event);
         default:
             return QOpenGLWindow::event(event);

@@ -38,6 +38,7 @@ protected:
 
 private:
     ViewportWidget* m_owner;
+    bool m_dragAccepted = false;  // the window took the drag now over this window
 };
 
 }  // namespace ui::internal
