@@ -311,8 +311,8 @@ void MainWindow::restoreSettings() {
     m_session->overlays()->setAxisGizmoVisible(prefs::read(prefs::kShowAxisGizmo));
     m_session->overlays()->setJointAxesVisible(prefs::read(prefs::kShowJointAxes));
     m_session->overlays()->setJointNamesVisible(prefs::read(prefs::kShowJointNames));
-    m_session->setVsync(prefs::read(prefs::kVsync));
-    m_session->setAntialiasing(prefs::read(prefs::kAntialiasing));
+    m_session->viewportState()->setVsync(prefs::read(prefs::kVsync));
+    m_session->viewportState()->setAntialiasing(prefs::read(prefs::kAntialiasing));
     m_session->setBackendName(prefs::read(prefs::kBackend));
     m_session->setDisplayMode(displayModeFromInt(prefs::read(prefs::kDisplayMode)));
 }
@@ -325,8 +325,8 @@ void MainWindow::saveSettings() const {
     prefs::write(prefs::kShowAxisGizmo, m_session->overlays()->isAxisGizmoVisible());
     prefs::write(prefs::kShowJointAxes, m_session->overlays()->areJointAxesVisible());
     prefs::write(prefs::kShowJointNames, m_session->overlays()->areJointNamesVisible());
-    prefs::write(prefs::kVsync, m_session->vsync());
-    prefs::write(prefs::kAntialiasing, m_session->antialiasing());
+    prefs::write(prefs::kVsync, m_session->viewportState()->vsync());
+    prefs::write(prefs::kAntialiasing, m_session->viewportState()->antialiasing());
     prefs::write(prefs::kBackend, m_session->backendName());
     prefs::write(prefs::kDisplayMode, int(m_session->displayMode()));
 }

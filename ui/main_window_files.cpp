@@ -257,7 +257,7 @@ void MainWindow::showAbout() {
            "skin weights and skinning backends (CPU and GPU), frame by frame.</p>"
            "<p>Qt %2, OpenGL: %3</p>")
             .arg(QCoreApplication::applicationVersion(), QString::fromLatin1(qVersion()),
-                 m_session->rendererInfo().toHtmlEscaped()));
+                 m_session->viewportState()->rendererInfo().toHtmlEscaped()));
 }
 
 void MainWindow::showControls() {

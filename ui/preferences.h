@@ -53,7 +53,7 @@ inline const Key<bool> kShowJointAxes{"view/jointAxes", false};
 inline const Key<bool> kShowJointNames{"view/jointNames", false};
 inline const Key<int> kDisplayMode{"view/displayMode", 0};  // Session::DisplayMode
 inline const Key<bool> kVsync{"view/vsync", true};
-inline const Key<int> kAntialiasing{"view/antialiasing", -1};  // Session::kAutoAntialiasing
+inline const Key<int> kAntialiasing{"view/antialiasing", -1};  // ViewportState::kAutoAntialiasing
 inline const Key<QString> kBackend{"view/backend", QStringLiteral("gpu-lbs-seed")};
 
 }  // namespace ui::prefs

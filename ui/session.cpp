@@ -21,6 +21,7 @@ Session::Session(QObject* parent) : QObject(parent) {
     m_playTimer.setTimerType(Qt::PreciseTimer);
     connect(&m_playTimer, &QTimer::timeout, this, &Session::onPlayTimer);
     m_overlays = new ViewOverlays(this);
+    m_viewportState = new ViewportState(this);
     m_comparison = new Comparison(this);  // last: it reads the state above
 }
 
@@ -268,31 +269,6 @@ void Session::refuseBackend(const QString& name, const QString& reason, const QS
         emit backendNameChanged(next);
     }
     emit backendNoticeChanged(m_backendNotice);
-}
-
-void Session::setVsync(bool on) {
-    if (on == m_vsync) return;
-    m_vsync = on;
-    emit vsyncChanged(on);
-}
-
-void Session::setAntialiasing(int samples) {
-    samples = samples < 0 ? kAutoAntialiasing : (samples < 2 ? 0 : samples);
-    if (samples == m_antialiasing) return;
-    m_antialiasing = samples;
-    emit antialiasingChanged(samples);
-}
-
-void Session::setFrameStats(const render::FrameStats& stats) {
-    if (stats == m_frameStats) return;
-    m_frameStats = stats;
-    emit frameStatsChanged();
-}
-
-void Session::setRendererInfo(const QString& info) {
-    if (info == m_rendererInfo) return;
-    m_rendererInfo = info;
-    emit rendererInfoChanged(info);
 }
 
 }  // namespace ui

@@ -32,9 +32,9 @@
 #include "core/pose_edit.h"
 #include "core/sampling.h"
 #include "core/skinning_backend.h"
-#include "render/render_options.h"
 #include "ui/document.h"
 #include "ui/view_overlays.h"
+#include "ui/viewport_state.h"
 
 namespace ui {
 
@@ -156,15 +156,8 @@ public:
     // (else to the first backend not refused, preferring gpu-lbs-seed and cpu-lbs-palette)
     // and the backend notice says what happened.
     void refuseBackend(const QString& name, const QString& reason, const QString& running);
-    bool vsync() const { return m_vsync; }
-    // Viewport antialiasing: MSAA samples (0 off, 2, 4, 8), or kAutoAntialiasing for the
-    // renderer's default (none on software rasterisers such as llvmpipe, else 4).
-    static constexpr int kAutoAntialiasing = -1;
-    int antialiasing() const { return m_antialiasing; }
-    // The viewport's frame timings, averaged (render::FrameStats: one type from the renderer
-    // to the Backend dock).
-    const render::FrameStats& frameStats() const { return m_frameStats; }
-    QString rendererInfo() const { return m_rendererInfo; }
+    // How the viewport makes its frames and what it reports of them (never null).
+    ViewportState* viewportState() const { return m_viewportState; }
 
     bool isFrameDriven() const { return m_frameDriven; }
     static constexpr int kFrameStallMs = 250;
@@ -225,10 +218,6 @@ public slots:
     void setSkeletonVisible(bool visible);
     // Unknown names are ignored (returns without a change).
     void setBackendName(const QString& name);
-    void setVsync(bool on);
-    void setAntialiasing(int samples);
-    void setFrameStats(const render::FrameStats& stats);
-    void setRendererInfo(const QString& info);
 
 signals:
     // The document's character was replaced and the editor state reset for it (selection,
@@ -255,10 +244,6 @@ signals:
     void displayModeChanged(ui::Session::DisplayMode mode);
     void skeletonVisibleChanged(bool visible);
     void backendNameChanged(const QString& name);
-    void vsyncChanged(bool on);
-    void antialiasingChanged(int samples);
-    void frameStatsChanged();
-    void rendererInfoChanged(const QString& info);
 
 private:
     void onCharacterReplaced();
@@ -307,6 +292,7 @@ private:
     std::unique_ptr<internal::DeformationProbe> m_probe;  // made on first use
     Comparison* m_comparison = nullptr;                   // child QObject
     ViewOverlays* m_overlays = nullptr;                   // child QObject
+    ViewportState* m_viewportState = nullptr;             // child QObject
     std::vector<glm::vec3> m_deformedPositions;
     int m_wholeMeshSkins = 0;
     std::vector<glm::vec3> m_deformedNormals;
@@ -320,10 +306,6 @@ private:
     QString m_backendName;
     QString m_backendNotice;
     QHash<QString, QString> m_refusals;  // backend name -> why the renderer refused it
-    bool m_vsync = true;
-    int m_antialiasing = kAutoAntialiasing;
-    render::FrameStats m_frameStats;
-    QString m_rendererInfo;
 };
 
 }  // namespace ui

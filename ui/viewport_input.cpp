@@ -61,7 +61,7 @@ void ViewportWidget::recordFrame(double frameMs) {
     stats.drawMs = m_sumDraw / n;
     stats.gpuMs = m_sumGpuTimed ? m_sumGpu / n : -1.0;
     stats.frameMs = m_sumFrame / n;
-    m_session->setFrameStats(stats);
+    m_session->viewportState()->setFrameStats(stats);
     qCDebug(
         lcFrames,
         "%.1f fps, frame %.2f ms (skinning %.3f, upload %.3f, draw %.2f%s), %dx%d px, %s, MSAA %d",
@@ -75,7 +75,7 @@ void ViewportWidget::recordFrame(double frameMs) {
 void ViewportWidget::scheduleNextFrame() {
     if (!m_session || !m_session->isPlaying()) return;
     int intervalMs = 0;  // vsync off: draw again as soon as the event loop allows
-    if (m_session->vsync()) {
+    if (m_session->viewportState()->vsync()) {
         const double hz = screen() ? screen()->refreshRate() : 60.0;
         const double period = 1000.0 / std::max(hz, 1.0);
         if (!m_paceClock.isValid()) m_paceClock.start();

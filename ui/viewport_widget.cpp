@@ -75,7 +75,7 @@ QSurfaceFormat ViewportWidget::surfaceFormat() {
     QSurfaceFormat format;
     format.setDepthBufferSize(24);
     format.setStencilBufferSize(8);
-    format.setSamples(0);  // antialiasing is the renderer's (Session::antialiasing())
+    format.setSamples(0);  // antialiasing is the renderer's (ViewportState::antialiasing())
     format.setSwapInterval(0);
     return render::preferredFormat(format);  // 4.3 core where available, else 3.3 core
 }
@@ -168,6 +168,7 @@ void ViewportWidget::setSession(Session* session) {
     if (m_session) disconnect(m_session, nullptr, this, nullptr);
     if (m_session) disconnect(m_session->comparison(), nullptr, this, nullptr);
     if (m_session) disconnect(m_session->overlays(), nullptr, this, nullptr);
+    if (m_session) disconnect(m_session->viewportState(), nullptr, this, nullptr);
     m_session = session;
     if (m_session && isVisible()) m_session->setFrameDriven(true);
     if (m_session) {
@@ -189,8 +190,8 @@ void ViewportWidget::setSession(Session* session) {
         connect(m_session, &Session::heatmapJointChanged, this, redraw);
         connect(m_session, &Session::displayModeChanged, this, redraw);
         connect(m_session, &Session::skeletonVisibleChanged, this, redraw);
-        connect(m_session, &Session::vsyncChanged, this, redraw);
-        connect(m_session, &Session::antialiasingChanged, this, redraw);
+        connect(m_session->viewportState(), &ViewportState::vsyncChanged, this, redraw);
+        connect(m_session->viewportState(), &ViewportState::antialiasingChanged, this, redraw);
         // The Compare heatmaps and the ghost (their values are read in paintGL).
         const Comparison* comparison = m_session->comparison();
         connect(comparison, &Comparison::resultsChanged, this, redraw);
@@ -293,8 +294,9 @@ void ViewportWidget::frameSelected() {
 }
 
 int ViewportWidget::samples() const {
-    const int chosen = m_session ? m_session->antialiasing() : Session::kAutoAntialiasing;
-    return chosen == Session::kAutoAntialiasing
+    const int chosen =
+        m_session ? m_session->viewportState()->antialiasing() : ViewportState::kAutoAntialiasing;
+    return chosen == ViewportState::kAutoAntialiasing
                ? render::defaultSamplesFor(m_glRenderer.toStdString())
                : chosen;
 }
@@ -329,7 +331,7 @@ void ViewportWidget::initializeGL() {
     m_glRenderer = QString::fromLatin1(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
     if (m_session) {
         const QSurfaceFormat f = m_surface->context()->format();
-        m_session->setRendererInfo(
+        m_session->viewportState()->setRendererInfo(
             tr("%1 (OpenGL %2.%3)").arg(m_glRenderer).arg(f.majorVersion()).arg(f.minorVersion()));
     }
 }

@@ -11,8 +11,8 @@
 // Mouse: left drag orbits, right/middle (or Shift+left) drag pans, the wheel zooms; a click
 // selects the joint or bone under the cursor (when the skeleton is shown), else the vertex
 // of the mesh under it. Esc clears the selection. While playing it redraws continuously,
-// paced to the display refresh when the Session's vsync is on, flat out when off, and
-// reports frame times to the Session.
+// paced to the display refresh when the Session's viewportState()->vsync() is on, flat out when
+// off, and reports frame times to the Session.
 
 #include <QElapsedTimer>
 #include <QFileSystemWatcher>
@@ -72,7 +72,7 @@ public:
     // What the last frame drew (for tests and the status line).
     const render::DrawOptions& drawnOptions() const { return m_drawn; }
     std::string drawnBackend() const;
-    // The MSAA samples frames are drawn with: the Session's antialiasing, its automatic
+    // The MSAA samples frames are drawn with: the ViewportState's antialiasing, its automatic
     // value resolved for this GL_RENDERER (render::defaultSamplesFor()).
     int samples() const;
     // Frames drawn with a character since construction (tests: one clock tick per frame).

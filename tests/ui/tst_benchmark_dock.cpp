@@ -427,7 +427,7 @@ void TestBenchmarkDock::gpuBackendRunsWithContext() {
     QVERIFY(window);
     ui::BenchmarkDock& dock = *window->benchmarkDock();
     QTRY_VERIFY(dock.isVisible());
-    QVERIFY(!window->session()->rendererInfo().isEmpty());
+    QVERIFY(!window->session()->viewportState()->rendererInfo().isEmpty());
     QStringList gpu;
     for (const core::BackendInfo& info : window->session()->backends().list())
         if (info.device == core::SkinningDevice::Gpu) gpu << QString::fromStdString(info.name);

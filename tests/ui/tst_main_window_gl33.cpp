@@ -58,7 +58,7 @@ void TestMainWindowGl33::refusedBackendIsRevertedDisabledAndSaid() {
     ui::Session& session = *window.session();
     QVERIFY(session.document()->waitForIdle());
     QVERIFY(session.document()->hasCharacter());
-    QTRY_VERIFY(session.rendererInfo().contains(QStringLiteral("OpenGL 3.3")));
+    QTRY_VERIFY(session.viewportState()->rendererInfo().contains(QStringLiteral("OpenGL 3.3")));
     QCOMPARE(session.backendName(), QStringLiteral("gpu-lbs-seed"));
     auto* combo = window.backendDock()->findChild<QComboBox*>(QStringLiteral("backendCombo"));
     auto* notice = window.backendDock()->findChild<QLabel*>(QStringLiteral("backendNotice"));

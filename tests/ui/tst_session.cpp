@@ -82,10 +82,28 @@ void TestSession::settersEmitOnlyOnChange() {
     QCOMPARE(backend.count(), 0);
     session.setBackendName(QStringLiteral("cpu-rigid"));
     QCOMPARE(backend.count(), 1);
-    QSignalSpy vsync(&session, &ui::Session::vsyncChanged);
-    session.setVsync(false);
-    session.setVsync(false);
+    ui::ViewportState& view = *session.viewportState();
+    QSignalSpy vsync(&view, &ui::ViewportState::vsyncChanged);
+    view.setVsync(false);
+    view.setVsync(false);
     QCOMPARE(vsync.count(), 1);
+    QSignalSpy samples(&view, &ui::ViewportState::antialiasingChanged);
+    view.setAntialiasing(-5);  // any negative: automatic, the default
+    QCOMPARE(samples.count(), 0);
+    view.setAntialiasing(1);  // one sample is no antialiasing
+    QCOMPARE(view.antialiasing(), 0);
+    view.setAntialiasing(0);
+    QCOMPARE(samples.count(), 1);
+    QSignalSpy stats(&view, &ui::ViewportState::frameStatsChanged);
+    render::FrameStats measured;
+    measured.fps = 60.0;
+    view.setFrameStats(measured);
+    view.setFrameStats(measured);
+    QCOMPARE(stats.count(), 1);
+    QSignalSpy renderer(&view, &ui::ViewportState::rendererInfoChanged);
+    view.setRendererInfo(QStringLiteral("llvmpipe (OpenGL 4.5)"));
+    view.setRendererInfo(QStringLiteral("llvmpipe (OpenGL 4.5)"));
+    QCOMPARE(renderer.count(), 1);
     QSignalSpy interpolation(&session, &ui::Session::interpolationChanged);
     session.setInterpolation(core::Interpolation::Slerp);
     QCOMPARE(interpolation.count(), 0);

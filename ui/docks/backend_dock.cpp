@@ -66,7 +66,7 @@ BackendDock::BackendDock(QWidget* parent)
         tr("Multisample antialiasing of the viewport. Every sample costs time on a "
            "software renderer (llvmpipe): automatic turns it off there"));
     for (const auto& [label, samples] :
-         {std::pair{tr("Automatic"), int(Session::kAutoAntialiasing)},
+         {std::pair{tr("Automatic"), int(ViewportState::kAutoAntialiasing)},
           {tr("Off"), 0},
           {tr("2× MSAA"), 2},
           {tr("4× MSAA"), 4},
@@ -84,11 +84,11 @@ BackendDock::BackendDock(QWidget* parent)
             m_session->setBackendName(m_backends->itemData(index, kNameRole).toString());
     });
     connect(m_vsync, &QCheckBox::toggled, this, [this](bool on) {
-        if (m_session) m_session->setVsync(on);
+        if (m_session) m_session->viewportState()->setVsync(on);
     });
     connect(m_antialiasing, &QComboBox::currentIndexChanged, this, [this](int index) {
         if (m_session && index >= 0)
-            m_session->setAntialiasing(m_antialiasing->itemData(index).toInt());
+            m_session->viewportState()->setAntialiasing(m_antialiasing->itemData(index).toInt());
     });
     m_statsTimer.setInterval(kStatsRefreshMs);
     connect(&m_statsTimer, &QTimer::timeout, this, &BackendDock::refreshStats);
@@ -135,18 +135,24 @@ QLabel* BackendDock::statLabel(const QString& name) {
 
 void BackendDock::setSession(Session* session) {
     if (m_session == session) return;
-    if (m_session) disconnect(m_session, nullptr, this, nullptr);
+    if (m_session) {
+        disconnect(m_session, nullptr, this, nullptr);
+        disconnect(m_session->viewportState(), nullptr, this, nullptr);
+        disconnect(m_session->viewportState(), nullptr, m_vsync, nullptr);
+    }
     m_session = session;
     if (m_session) {
         connect(m_session, &Session::backendNameChanged, this, &BackendDock::onBackendChanged);
         connect(m_session, &Session::backendNoticeChanged, this, &BackendDock::onNoticeChanged);
         connect(m_session, &Session::backendRefusalsChanged, this, &BackendDock::onRefusalsChanged);
-        connect(m_session, &Session::vsyncChanged, m_vsync, &QCheckBox::setChecked);
-        connect(m_session, &Session::rendererInfoChanged, this, &BackendDock::onRendererChanged);
-        m_vsync->setChecked(m_session->vsync());
-        connect(m_session, &Session::antialiasingChanged, this,
+        connect(m_session->viewportState(), &ViewportState::vsyncChanged, m_vsync,
+                &QCheckBox::setChecked);
+        connect(m_session->viewportState(), &ViewportState::rendererInfoChanged, this,
+                &BackendDock::onRendererChanged);
+        m_vsync->setChecked(m_session->viewportState()->vsync());
+        connect(m_session->viewportState(), &ViewportState::antialiasingChanged, this,
                 &BackendDock::onAntialiasingChanged);
-        onAntialiasingChanged(m_session->antialiasing());
+        onAntialiasingChanged(m_session->viewportState()->antialiasing());
     }
     refreshBackends();
     onRendererChanged();
@@ -221,7 +227,7 @@ void BackendDock::onAntialiasingChanged(int samples) {
 
 void BackendDock::onRendererChanged() {
     // The numbers only mean something with the device they were measured on.
-    const QString info = m_session ? m_session->rendererInfo() : QString();
+    const QString info = m_session ? m_session->viewportState()->rendererInfo() : QString();
     const QString title = info.isEmpty() ? tr("Per frame, while playing")
                                          : tr("Per frame on %1").arg(shortRendererName(info));
     m_stats->setTitle(fontMetrics().elidedText(title, Qt::ElideRight, 300));
@@ -235,7 +241,7 @@ void BackendDock::onRendererChanged() {
 
 void BackendDock::refreshStats() {
     if (!m_session || !isVisible()) return;
-    const render::FrameStats& s = m_session->frameStats();
+    const render::FrameStats& s = m_session->viewportState()->frameStats();
     m_fps->setText(s.fps > 0.0 ? QString::number(s.fps, 'f', 1) : QStringLiteral("–"));
     m_frame->setText(ms(s.frameMs));
     m_skinning->setText(ms(s.skinMs));

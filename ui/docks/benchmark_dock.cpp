@@ -250,11 +250,12 @@ QWidget* BenchmarkDock::createResults() {
 void BenchmarkDock::setSession(Session* session) {
     if (m_session == session) return;
     if (m_session) disconnect(m_session, nullptr, this, nullptr);
+    if (m_session) disconnect(m_session->viewportState(), nullptr, this, nullptr);
     cancel();
     m_session = session;
     if (m_session) {
         connect(m_session, &Session::characterChanged, this, &BenchmarkDock::onCharacterChanged);
-        connect(m_session, &Session::rendererInfoChanged, this,
+        connect(m_session->viewportState(), &ViewportState::rendererInfoChanged, this,
                 &BenchmarkDock::updateGpuAvailability);
     }
     refreshBackends();
@@ -289,9 +290,9 @@ void BenchmarkDock::refreshBackends() {
 
 void BenchmarkDock::updateGpuAvailability() {
     // The viewport reports its renderer once it has a context: then the driver has OpenGL.
-    m_gpuAvailable = m_session && !m_session->rendererInfo().isEmpty() &&
+    m_gpuAvailable = m_session && !m_session->viewportState()->rendererInfo().isEmpty() &&
                      internal::BenchmarkWorker::threadedOpenGl();
-    const QString why = !m_session || m_session->rendererInfo().isEmpty()
+    const QString why = !m_session || m_session->viewportState()->rendererInfo().isEmpty()
                             ? tr("Needs OpenGL: available once the viewport has a context.")
                             : tr("This OpenGL driver cannot run contexts off the GUI thread.");
     const QSignalBlocker block(m_backends);
