@@ -42,11 +42,18 @@ const core::Animation* Document::animation(int index) const {
 }
 
 void Document::openCharacter(const QString& meshPath, const QStringList& animations) {
-    ++m_characterRequests;
-    startLoad(tr("Loading %1…").arg(fileNameOf(meshPath)),
-              [meshPath, animations](internal::LoadControl* control) {
-                  return internal::loadCharacterFiles(meshPath, animations, control);
-              });
+    loadCharacter(tr("Loading %1…").arg(fileNameOf(meshPath)), meshPath, animations, {});
+}
+
+void Document::loadCharacter(const QString& description, const QString& meshPath,
+                             const QStringList& animations, std::function<void()> afterSuccess) {
+    ++m_characterRequests;  // a request still running for the old one is dropped on arrival
+    startLoad(
+        description,
+        [meshPath, animations](internal::LoadControl* control) {
+            return internal::loadCharacterFiles(meshPath, animations, control);
+        },
+        std::move(afterSuccess));
 }
 
 void Document::openAnimations(const QStringList& paths) {
@@ -71,14 +78,8 @@ void Document::reload(std::function<void()> afterReload) {
     if (!m_character) return;
     QStringList clipPaths;
     for (const Clip& clip : m_clips) clipPaths << clip.path;
-    ++m_characterRequests;
-    const QString mesh = m_characterPath;
-    startLoad(
-        tr("Reloading %1…").arg(fileNameOf(mesh)),
-        [mesh, clipPaths](internal::LoadControl* control) {
-            return internal::loadCharacterFiles(mesh, clipPaths, control);
-        },
-        std::move(afterReload));
+    loadCharacter(tr("Reloading %1…").arg(fileNameOf(m_characterPath)), m_characterPath, clipPaths,
+                  std::move(afterReload));
 }
 
 void Document::startLoad(const QString& description, LoadWork work,

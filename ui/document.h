@@ -110,6 +110,9 @@ signals:
 
 private:
     using LoadWork = std::function<LoadOutcome(internal::LoadControl*)>;
+    // A character request (open or reload): the mesh with `animations`, replacing all.
+    void loadCharacter(const QString& description, const QString& meshPath,
+                       const QStringList& animations, std::function<void()> afterSuccess);
     void startLoad(const QString& description, LoadWork work,
                    std::function<void()> afterSuccess = {});
     bool applyOutcome(LoadOutcome outcome, int characterRequest, bool cancelled);

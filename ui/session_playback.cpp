@@ -168,8 +168,7 @@ void Session::goToLastKey() {
 // --- Blending ---------------------------------------------------------------------------
 
 const core::Animation* Session::blendAnimation() const {
-    if (m_blendClip < 0 || m_blendClip >= static_cast<int>(clips().size())) return nullptr;
-    return clips()[static_cast<size_t>(m_blendClip)].animation.get();
+    return m_document->animation(m_blendClip);
 }
 
 void Session::setBlendClip(int index) {

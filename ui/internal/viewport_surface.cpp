@@ -4,7 +4,6 @@
 #include <QDropEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
-#include <QToolTip>
 #include <QWheelEvent>
 
 #include "ui/session.h"
