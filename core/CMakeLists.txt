@@ -1,7 +1,7 @@
-# skinspect_core: std + GLM, plus Highway (SIMD with run-time dispatch) and TBB (threads)
+# skinspect_core: std + GLM, plus Highway (SIMD with run-time dispatch) and std::thread
 # for the fast CPU skinning kernels. No Qt, no OpenGL (checked by .ci/check-layering).
 find_package(hwy REQUIRED)
-find_package(TBB REQUIRED COMPONENTS tbb)
+find_package(Threads REQUIRED)
 
 # The SIMD kernels pick their instruction set at run time (Highway compiles AVX-512, AVX2,
 # SSE4, SSSE3 and a scalar fallback), so the binary stays portable x86-64. -march=native
@@ -19,7 +19,7 @@ add_library(skinspect_core STATIC ${SKIN_CORE_SOURCES})
 set_target_properties(skinspect_core PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF
                                                 POSITION_INDEPENDENT_CODE ON)
 target_include_directories(skinspect_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(skinspect_core PUBLIC glm::glm PRIVATE hwy::hwy TBB::tbb)
+target_link_libraries(skinspect_core PUBLIC glm::glm PRIVATE hwy::hwy Threads::Threads)
 if(SKIN_MARCH_NATIVE)
   target_compile_options(skinspect_core PRIVATE -march=native)
 endif()

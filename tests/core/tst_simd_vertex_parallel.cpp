@@ -4,6 +4,7 @@
 #include <QtTest>
 
 #include <atomic>
+#include <chrono>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -39,6 +40,10 @@ private slots:
     void coversEveryVertexOnce_data();
     void coversEveryVertexOnce();
     void oneThreadRunsInlineAsOneRange();
+    void callingThreadRunsTheFirstRange();
+    void backToBackJobsNeverOverlap();
+    void jobsAfterTheWorkersSleptStillRun();
+    void threadCountChangesBetweenJobs();
 };
 
 void TestSimdVertexParallel::threadCountResolves() {
@@ -85,6 +90,83 @@ void TestSimdVertexParallel::oneThreadRunsInlineAsOneRange() {
     QCOMPARE(c.ranges.size(), size_t(1));
     QCOMPARE(c.threads.front(), std::this_thread::get_id());
 }
+
+// The caller takes range 0 and the workers the others, each range on its own thread.
+void TestSimdVertexParallel::callingThreadRunsTheFirstRange() {
+    VertexParallel p;
+    p.setThreadCount(2);
+    Coverage c(100000);
+    p.run(100000, &record, &c);
+    QCOMPARE(c.ranges.size(), size_t(2));
+    for (std::size_t i = 0; i < c.ranges.size(); ++i) {
+        const bool first = c.ranges[i].first == 0;
+        QCOMPARE(c.threads[i] == std::this_thread::get_id(), first);
+    }
+    QVERIFY(c.threads[0] != c.threads[1]);
+}
+
+namespace {
+
+// Every vertex's counter must equal the job number before the job adds one: a range run
+// late (after run() returned) or twice, or a job reading the next one's size, breaks it.
+struct Sequenced {
+    std::vector<std::atomic<int>> done;
+    std::atomic<int> job{0};
+    std::atomic<int> wrong{0};
+    explicit Sequenced(std::size_t n) : done(n) {}
+};
+
+void advance(const void* context, std::size_t begin, std::size_t end) {
+    auto* s = static_cast<Sequenced*>(const_cast<void*>(context));
+    const int job = s->job.load();
+    for (std::size_t v = begin; v < end; ++v)
+        if (s->done[v].fetch_add(1) != job) s->wrong.fetch_add(1);
+}
+
+}  // namespace
+
+void TestSimdVertexParallel::backToBackJobsNeverOverlap() {
+    for (int threads : {2, 3, 8}) {
+        VertexParallel p;
+        p.setThreadCount(threads);
+        Sequenced s(40000);
+        // Sizes from one range to one per thread, so that some jobs leave workers idle.
+        const std::size_t sizes[] = {40000, 9000, 100, 40000, 20000, 4096 * 3, 1};
+        for (int job = 0; job < 700; ++job) {
+            const std::size_t n = sizes[job % 7];
+            p.run(n, &advance, &s);
+            // Vertices past n were not in this job: bring them level for the next one.
+            for (std::size_t v = n; v < s.done.size(); ++v) s.done[v].fetch_add(1);
+            s.job.fetch_add(1);
+        }
+        QCOMPARE(s.wrong.load(), 0);
+        for (const std::atomic<int>& d : s.done) QCOMPARE(d.load(), 700);
+    }
+}
+
+void TestSimdVertexParallel::jobsAfterTheWorkersSleptStillRun() {
+    VertexParallel p;
+    p.setThreadCount(2);
+    for (int i = 0; i < 3; ++i) {
+        // Well past the workers' polling time, so they wait asleep for this job.
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        Coverage c(30000);
+        p.run(30000, &record, &c);
+        QCOMPARE(c.ranges.size(), size_t(2));
+        for (int v = 0; v < 30000; ++v) QCOMPARE(c.hits[size_t(v)].load(), 1);
+    }
+}
+
+void TestSimdVertexParallel::threadCountChangesBetweenJobs() {
+    VertexParallel p;
+    for (int threads : {2, 4, 1, 3, 2, 0}) {
+        p.setThreadCount(threads);
+        Coverage c(100000);
+        p.run(100000, &record, &c);
+        QCOMPARE(int(c.ranges.size()), p.threadCount());
+        for (int v = 0; v < 100000; ++v) QCOMPARE(c.hits[size_t(v)].load(), 1);
+    }
+}  // the last count's workers are joined here, some of them asleep
 
 QTEST_APPLESS_MAIN(TestSimdVertexParallel)
 #include "tst_simd_vertex_parallel.moc"
