@@ -131,14 +131,13 @@ HWY_INLINE void storeFour(V v, float* HWY_RESTRICT out, const Dst& dst, std::siz
 }
 
 // Runs products(i, pp, np) (vertex i of the run: its point and normal products) for every
-// vertex of the run and writes the results to their mesh vertices dst(i). `normals`: the
-// run's first bind normal. Four at a time on 16 lanes.
-template <bool kNormals, bool kUnit, class Dst, class Products>
+// vertex of the run and writes the results to their mesh vertices dst(i), normals as they
+// come (forOwnedBlocks() normalises them after the block). Four at a time on 16 lanes.
+template <bool kNormals, class Dst, class Products>
 HWY_INLINE void forEachInRun(OutputPrefetch& prefetch, std::size_t count, const Dst& dst,
-                             const float* HWY_RESTRICT normals, float* HWY_RESTRICT outP,
-                             float* HWY_RESTRICT outN, const Products& products) {
+                             float* HWY_RESTRICT outP, float* HWY_RESTRICT outN,
+                             const Products& products) {
     const DF d;
-    const D4 d4;
     std::size_t i = 0;
     if constexpr (kBatch == 4) {
         for (; i + 4 <= count; i += 4) {
@@ -150,15 +149,7 @@ HWY_INLINE void forEachInRun(OutputPrefetch& prefetch, std::size_t count, const 
             products(i + 2, pp[2], np[2]);
             products(i + 3, pp[3], np[3]);
             storeFour(sumFour(d, pp), outP, dst, i);
-            if constexpr (kNormals) {
-                V n = sumFour(d, np);
-                if constexpr (kUnit) {
-                    const V bind = hn::TableLookupLanes(hn::LoadU(d, normals + 3 * i),
-                                                        hn::SetTableIndices(d, kUnpackIndex));
-                    n = normalizeBlocks(d, n, bind);
-                }
-                storeFour(n, outN, dst, i);
-            }
+            if constexpr (kNormals) storeFour(sumFour(d, np), outN, dst, i);
         }
     }
     for (; i < count; ++i) {
@@ -167,19 +158,17 @@ HWY_INLINE void forEachInRun(OutputPrefetch& prefetch, std::size_t count, const 
         products(i, pp, np);
         const std::size_t to = 3 * std::size_t(dst(i));
         storeVec3Exact(sumBlocks(d, pp), outP + to);
-        if constexpr (kNormals) {
-            hn::Vec<D4> n = sumBlocks(d, np);
-            if constexpr (kUnit) n = normalizeBlocks(d4, n, hn::LoadU(d4, normals + 3 * i));
-            storeVec3Exact(n, outN + to);
-        } else {
-            (void)d4, (void)normals, (void)outN;
-        }
+        if constexpr (kNormals)
+            storeVec3Exact(sumBlocks(d, np), outN + to);
+        else
+            (void)outN;
     }
 }
 
-// For every block owned by [begin, end): each run through RunKernel<K, kNormals, kUnit> (K
+// For every block owned by [begin, end): each run through RunKernel<K, kNormals, false> (K
 // the run's count for 1..4, 0 for "read it at run time"), prefetching the next block's
-// output lines as it goes (OutputPrefetch).
+// output lines as it goes (OutputPrefetch); with kUnit the block's normals are then
+// normalised together (normalizePacked(), while they are still in the first-level cache).
 template <template <std::size_t, bool, bool> class RunKernel, bool kNormals, bool kUnit, class Args>
 void forOwnedBlocks(const Args& a, std::size_t begin, std::size_t end) {
     const InfluencePartition& p = a.form->partition;
@@ -197,21 +186,26 @@ void forOwnedBlocks(const Args& a, std::size_t begin, std::size_t end) {
             const InfluenceRun& run = p.runs[r];
             switch (run.influences) {
                 case 1:
-                    RunKernel<1, kNormals, kUnit>::run(a, run, prefetch);
+                    RunKernel<1, kNormals, false>::run(a, run, prefetch);
                     break;
                 case 2:
-                    RunKernel<2, kNormals, kUnit>::run(a, run, prefetch);
+                    RunKernel<2, kNormals, false>::run(a, run, prefetch);
                     break;
                 case 3:
-                    RunKernel<3, kNormals, kUnit>::run(a, run, prefetch);
+                    RunKernel<3, kNormals, false>::run(a, run, prefetch);
                     break;
                 case 4:
-                    RunKernel<4, kNormals, kUnit>::run(a, run, prefetch);
+                    RunKernel<4, kNormals, false>::run(a, run, prefetch);
                     break;
                 default:
-                    RunKernel<0, kNormals, kUnit>::run(a, run, prefetch);
+                    RunKernel<0, kNormals, false>::run(a, run, prefetch);
                     break;
             }
+        }
+        if constexpr (kUnit) {
+            const std::size_t first = b * p.blockVertices;
+            const std::size_t count = std::min(p.blockVertices, p.vertexCount - first);
+            normalizePacked(a.outNormals + 3 * first, a.meshNormals + 3 * first, count);
         }
     }
 }
@@ -233,17 +227,18 @@ struct PaletteRun {
             std::memcpy(&index, points + 4 * i + 3, sizeof index);
             return index;
         };
-        forEachInRun<kNormals, kUnit>(prefetch, run.count, meshIndex, normals, a.outPositions,
-                                      a.outNormals, [&](std::size_t i, V& pp, V& np) HWY_ATTR {
-                                          const GroupedSlot* s = slots + k * i;
-                                          Blend b;
-                                          blendFirst(d, b, mats + s[0].matrix, s[0].weight);
-                                          for (std::size_t j = 1; j < k; ++j)
-                                              blendAdd(d, b, mats + s[j].matrix, s[j].weight);
-                                          pp = columnProducts(d, b, points + 4 * i, 1.0f);
-                                          if constexpr (kNormals)
-                                              np = columnProducts(d, b, normals + 3 * i, 0.0f);
-                                      });
+        static_assert(!kUnit, "unit normals are normalised per block (forOwnedBlocks)");
+        forEachInRun<kNormals>(prefetch, run.count, meshIndex, a.outPositions, a.outNormals,
+                               [&](std::size_t i, V& pp, V& np) HWY_ATTR {
+                                   const GroupedSlot* s = slots + k * i;
+                                   Blend b;
+                                   blendFirst(d, b, mats + s[0].matrix, s[0].weight);
+                                   for (std::size_t j = 1; j < k; ++j)
+                                       blendAdd(d, b, mats + s[j].matrix, s[j].weight);
+                                   pp = columnProducts(d, b, points + 4 * i, 1.0f);
+                                   if constexpr (kNormals)
+                                       np = columnProducts(d, b, normals + 3 * i, 0.0f);
+                               });
     }
 };
 
@@ -258,8 +253,9 @@ struct SeedRun {
         const float* HWY_RESTRICT mats = a.jointMatrices;
         const float* HWY_RESTRICT normalMats = a.normalMatrices;
         const std::uint32_t* HWY_RESTRICT order = f.partition.order.data() + run.first;
-        forEachInRun<kNormals, kUnit>(
-            prefetch, run.count, [order](std::size_t i) HWY_ATTR { return order[i]; }, normals,
+        static_assert(!kUnit, "unit normals are normalised per block (forOwnedBlocks)");
+        forEachInRun<kNormals>(
+            prefetch, run.count, [order](std::size_t i) HWY_ATTR { return order[i]; },
             a.outPositions, a.outNormals,
             [&](std::size_t i, V& pp, V& np) HWY_ATTR {
                 const Influence* s = slots + k * i;

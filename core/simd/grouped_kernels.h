@@ -15,11 +15,13 @@ namespace core::simd {
 
 struct GroupedPaletteArgs {
     const GroupedPaletteForm* form = nullptr;
-    const float* matrices = nullptr;  // jointCount skinning matrices (palette_mesh.h layout)
-    bool normals = false;             // deform the form's bind normals too
-    bool renormalise = true;          // false: normals keep the blend's length
-    float* outPositions = nullptr;    // 3 floats per mesh vertex, mesh order
-    float* outNormals = nullptr;      // with normals
+    const float* matrices = nullptr;     // jointCount skinning matrices (palette_mesh.h layout)
+    bool normals = false;                // deform the form's bind normals too
+    bool renormalise = true;             // false: normals keep the blend's length
+    const float* meshNormals = nullptr;  // with renormalise: the bind normals in mesh order,
+                                         // 3 per vertex (a zero-length result's fallback)
+    float* outPositions = nullptr;       // 3 floats per mesh vertex, mesh order
+    float* outNormals = nullptr;         // with normals
 };
 
 // y = (sum_k w_k S_jk) b and n = L(sum_k w_k S_jk) n_bind (normalised with renormalise, the
@@ -32,6 +34,7 @@ struct GroupedSeedArgs {
     const float* normalMatrices = nullptr;  // per joint [R(q_j conj(q_bind,j)) | 0], with normals
     bool normals = false;
     bool renormalise = true;
+    const float* meshNormals = nullptr;  // with renormalise, as GroupedPaletteArgs
     float* outPositions = nullptr;
     float* outNormals = nullptr;
 };

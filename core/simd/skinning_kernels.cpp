@@ -19,6 +19,7 @@
 
 #include <hwy/highway.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -125,14 +126,18 @@ HWY_INLINE void storeTwelve(DF d, V blocks, float* HWY_RESTRICT out, bool exact)
         hn::StoreU(packed, d, out);
 }
 
+// Vertices per pass of normalizePacked() over the unit normals just written: 6 KB of
+// outputs, still in the first-level cache when the pass reads them.
+constexpr size_t kNormalChunk = 512;
+
 // Runs `products(v, pp, np)` (the vertex's point and normal products) for every vertex of
 // [begin, end) and stores the results, four at a time where the target has 16 lanes.
 // (Non-temporal stores of whole output lines were measured slower here, even at 4M
 // vertices, so outputs go through the caches.)
 template <bool kNormals, bool kUnit, class Products>
-HWY_INLINE void forEachVertex(size_t begin, size_t end, const float* HWY_RESTRICT normals,
-                              float* HWY_RESTRICT outP, float* HWY_RESTRICT outN,
-                              const Products& products) {
+HWY_INLINE void forEachVertexInChunk(size_t begin, size_t end, const float* HWY_RESTRICT normals,
+                                     float* HWY_RESTRICT outP, float* HWY_RESTRICT outN,
+                                     const Products& products) {
     const DF d;
     size_t v = begin;
     if constexpr (kBatch == 4) {
@@ -150,6 +155,26 @@ HWY_INLINE void forEachVertex(size_t begin, size_t end, const float* HWY_RESTRIC
         products(v, pp, np);
         finishOne<kNormals, kUnit>(d, pp, np, kNormals ? normals + 3 * v : nullptr, outP + 3 * v,
                                    kNormals ? outN + 3 * v : nullptr, v + 1 == end);
+    }
+}
+
+// forEachVertexInChunk() over [begin, end). Where vertices are finished one at a time (fewer
+// than 16 lanes), unit normals are written unnormalised chunk by chunk and normalised
+// together after each chunk (measured on AVX2: 1.3-1.45x the speed of one 128-bit
+// normalisation per vertex); with 16 lanes four vertices already share one normalisation,
+// which measured as fast as the separate pass.
+template <bool kNormals, bool kUnit, class Products>
+HWY_INLINE void forEachVertex(size_t begin, size_t end, const float* HWY_RESTRICT normals,
+                              float* HWY_RESTRICT outP, float* HWY_RESTRICT outN,
+                              const Products& products) {
+    if constexpr (kNormals && kUnit && kBatch == 1) {
+        for (size_t c = begin; c < end; c += kNormalChunk) {
+            const size_t chunkEnd = std::min(end, c + kNormalChunk);
+            forEachVertexInChunk<true, false>(c, chunkEnd, normals, outP, outN, products);
+            normalizePacked(outN + 3 * c, normals + 3 * c, chunkEnd - c);
+        }
+    } else {
+        forEachVertexInChunk<kNormals, kUnit>(begin, end, normals, outP, outN, products);
     }
 }
 

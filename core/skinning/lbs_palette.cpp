@@ -134,6 +134,7 @@ private:
             args.matrices = m_jointData.data();
             args.normals = !normals.empty();
             args.renormalise = length == NormalLength::Unit;
+            args.meshNormals = m_mesh.normals.data();
             args.outPositions = &positions.data()->x;
             args.outNormals = normals.empty() ? nullptr : &normals.data()->x;
             runSplit<simd::GroupedPaletteArgs, simd::skinGroupedPaletteRange>(m_parallel, args,

@@ -272,6 +272,7 @@ public:
             args.normalMatrices = m_normalMatrices.data();
             args.normals = !normals.empty();
             args.renormalise = length == NormalLength::Unit;
+            args.meshNormals = m_paddedNormals.data();
             args.outPositions = &positions.data()->x;
             args.outNormals = normals.empty() ? nullptr : &normals.data()->x;
             runOver<simd::GroupedSeedArgs, simd::skinGroupedSeedRange>(args, positions.size());

@@ -118,6 +118,8 @@ private slots:
     void unnormalisedRefusesBadSizes();
     void normalLengths_data();
     void normalLengths();
+    void cancellingBlendsKeepTheBindNormal_data();
+    void cancellingBlendsKeepTheBindNormal();
 };
 
 // The Unnormalised mode keeps skin()'s contract: wrong sizes give false and no writes.
@@ -180,6 +182,86 @@ void TestInfluencePathsNormals::normalLengths() {
         }
         return QString();
     });
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+}
+
+void TestInfluencePathsNormals::cancellingBlendsKeepTheBindNormal_data() {
+    QTest::addColumn<int>("backend");
+    QTest::addColumn<int>("slotCount");
+    for (size_t b = 0; b < influence::backends().size(); ++b)
+        for (int slotCount : {4, 6})  // Packed4 and Wide
+            QTest::addRow("%s/%d-slots", influence::backends()[b].label, slotCount)
+                << int(b) << slotCount;
+}
+
+// 9000 isolated vertices (normal +Y, skinned_mesh.h; enough for two threads), in a repeating
+// pattern of three kinds: half on joint 0 (unmoved) and half on joint 1 (turned 180 degrees
+// about X, +Y -> -Y exactly), whose blended normal is exactly 0, so the unit normal is the
+// bind normal; all on joint 2 (turned 30 degrees about Z); half on joints 0 and 2. The period
+// of 7 puts the zero-length normals at every lane and every block and chunk position.
+void TestInfluencePathsNormals::cancellingBlendsKeepTheBindNormal() {
+    QFETCH(int, backend);
+    QFETCH(int, slotCount);
+    constexpr int kVertices = 9000;
+    const auto kindOf = [](int v) { return v % 7 == 0 || v % 7 == 3 ? 0 : v % 7 < 3 ? 1 : 2; };
+    const glm::vec3 joints[3] = {glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f),
+                                 glm::vec3(1.0f, 0.0f, 0.0f)};
+    RawMesh raw;
+    raw.influencesPerVertex = slotCount;
+    for (int v = 0; v < kVertices; ++v) {
+        const glm::vec3 p(0.001f * float(v % 100), 0.5f + 0.001f * float(v / 100), -0.5f);
+        raw.positions.push_back(p);
+        raw.uvs.push_back({0.0f, 0.0f});
+        const int kind = kindOf(v);
+        const std::vector<std::pair<std::uint32_t, float>> used =
+            kind == 0   ? std::vector<std::pair<std::uint32_t, float>>{{0, 0.5f}, {1, 0.5f}}
+            : kind == 1 ? std::vector<std::pair<std::uint32_t, float>>{{2, 1.0f}}
+                        : std::vector<std::pair<std::uint32_t, float>>{{0, 0.5f}, {2, 0.5f}};
+        for (int k = 0; k < slotCount; ++k) {
+            const auto [joint, weight] =
+                k < int(used.size()) ? used[size_t(k)] : std::pair<std::uint32_t, float>{0, 0.0f};
+            raw.influences.push_back({joint, weight, p - joints[joint]});
+        }
+    }
+    Report report;
+    std::optional<SkinnedMesh> mesh = buildMesh(std::move(raw), 3, report);
+    QVERIFY2(mesh, report.text().c_str());
+    Pose bind(3);
+    bind.positions = {joints[0], joints[1], joints[2]};
+    std::optional<Character> c =
+        buildCharacter("cancelling", fixtures::chainSkeleton(3), std::move(*mesh), bind, report);
+    QVERIFY2(c, report.text().c_str());
+    const glm::dvec3 up(0.0, 1.0, 0.0);
+    QCOMPARE(glm::dvec3(c->mesh.normals()[0]), up);
+    Pose pose = bind;
+    pose.orientations[1] = glm::quat(0.0f, 1.0f, 0.0f, 0.0f);  // w x y z: 180 degrees about X
+    const double angle = std::numbers::pi / 6.0;
+    pose.orientations[2] = glm::angleAxis(float(angle), glm::vec3(0.0f, 0.0f, 1.0f));
+    const glm::dvec3 turned(-std::sin(angle), std::cos(angle), 0.0);  // R_z(30) +Y
+    const glm::dvec3 expected[3] = {up, turned, glm::normalize(up + turned)};
+    const QString error = influence::forEachConfiguration(
+        influence::backends()[size_t(backend)], *c, [&](SkinningBackend& b) {
+            std::vector<glm::vec3> positions(kVertices, glm::vec3(kNaN)), normals = positions;
+            if (!b.skin(pose, positions, normals, NormalLength::Unit))
+                return QString("skin() returned false");
+            for (int v = 0; v < kVertices; ++v) {
+                const glm::dvec3 n(normals[size_t(v)]);
+                if (!(glm::length(n - expected[kindOf(v)]) <= 1e-6))
+                    return QString("vertex %1 (kind %2): unit normal %3, expected %4")
+                        .arg(v)
+                        .arg(kindOf(v))
+                        .arg(influence::vec(n))
+                        .arg(influence::vec(expected[kindOf(v)]));
+            }
+            if (!b.skin(pose, positions, normals, NormalLength::Unnormalised))
+                return QString("skin() returned false");
+            for (int v = 0; v < kVertices; v += 7)
+                if (!(glm::length(glm::dvec3(normals[size_t(v)])) <= 1e-6))
+                    return QString("vertex %1: unnormalised %2, expected 0")
+                        .arg(v)
+                        .arg(influence::vec(glm::dvec3(normals[size_t(v)])));
+            return QString();
+        });
     QVERIFY2(error.isEmpty(), qPrintable(error));
 }
 

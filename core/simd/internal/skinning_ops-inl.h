@@ -197,6 +197,47 @@ HWY_INLINE hn::Vec<D> normalizeBlocks(D d, hn::Vec<D> n, hn::Vec<D> fallback) {
     return hn::IfThenElse(hn::Gt(len2, hn::Set(d, 1e-30f)), hn::Mul(n, inv), fallback);
 }
 
+// Normalises `count` packed xyz normals n in place, each one of ~zero length replaced by
+// the same vertex's `fallback` (packed xyz too). The same arithmetic as normalizeBlocks()
+// (rsqrt estimate plus one Newton step), but on kLanes vertices at once: the kernels write
+// a block of unnormalised normals and then pass over it here while it is still in the
+// first-level cache, which costs less than one 128-bit normalisation per vertex.
+HWY_INLINE void normalizePacked(float* HWY_RESTRICT n, const float* HWY_RESTRICT fallback,
+                                size_t count) {
+    const DF d;
+    const V tiny = hn::Set(d, 1e-30f), half = hn::Set(d, 0.5f), threeHalves = hn::Set(d, 1.5f);
+    size_t i = 0;
+    for (; i + kLanes <= count; i += kLanes) {
+        V x, y, z;
+        hn::LoadInterleaved3(d, n + 3 * i, x, y, z);
+        const V len2 = hn::MulAdd(z, z, hn::MulAdd(y, y, hn::Mul(x, x)));
+        const V r = hn::ApproximateReciprocalSqrt(len2);
+        const V inv = hn::Mul(r, hn::NegMulAdd(hn::Mul(half, len2), hn::Mul(r, r), threeHalves));
+        x = hn::Mul(x, inv);
+        y = hn::Mul(y, inv);
+        z = hn::Mul(z, inv);
+        const auto usable = hn::Gt(len2, tiny);
+        if (!hn::AllTrue(d, usable)) {
+            V fx, fy, fz;
+            hn::LoadInterleaved3(d, fallback + 3 * i, fx, fy, fz);
+            x = hn::IfThenElse(usable, x, fx);
+            y = hn::IfThenElse(usable, y, fy);
+            z = hn::IfThenElse(usable, z, fz);
+        }
+        hn::StoreInterleaved3(x, y, z, d, n + 3 * i);
+    }
+    for (; i < count; ++i) {
+        float* v = n + 3 * i;
+        const float len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        if (len2 > 1e-30f) {
+            const float inv = 1.0f / std::sqrt(len2);
+            for (int c = 0; c < 3; ++c) v[c] *= inv;
+        } else {
+            std::memcpy(v, fallback + 3 * i, 3 * sizeof(float));
+        }
+    }
+}
+
 // Writes lanes 0..2 of r to out[0..2]; `last`: without touching out[3].
 HWY_INLINE void storeVec3(hn::Vec<D4> r, float* HWY_RESTRICT out, bool last) {
     const D4 d4;
