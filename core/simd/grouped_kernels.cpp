@@ -112,18 +112,29 @@ struct OutputPrefetch {
     }
 };
 
+// Lanes 0..2 of r written to out[0..2]; with kSpill as one 16-byte store whose fourth float
+// lands on the next vertex's x, which the run's partition guarantees is written later.
+template <bool kSpill>
+HWY_INLINE void storeVertex(hn::Vec<D4> r, float* HWY_RESTRICT out) {
+    if constexpr (kSpill)
+        hn::StoreU(r, D4(), out);
+    else
+        storeVec3Exact(r, out);
+}
+
 // The four [x y z _] blocks of v (16 lanes) written to the outputs of vertices dst(i + 0..3).
-template <class Dst>
+template <bool kSpill, class Dst>
 HWY_INLINE void storeFour(V v, float* HWY_RESTRICT out, const Dst& dst, std::size_t i) {
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
     if constexpr (kLanes == 16) {
-        storeVec3Exact(hn::Vec<D4>{_mm512_castps512_ps128(v.raw)}, out + 3 * std::size_t(dst(i)));
-        storeVec3Exact(hn::Vec<D4>{_mm512_extractf32x4_ps(v.raw, 1)},
-                       out + 3 * std::size_t(dst(i + 1)));
-        storeVec3Exact(hn::Vec<D4>{_mm512_extractf32x4_ps(v.raw, 2)},
-                       out + 3 * std::size_t(dst(i + 2)));
-        storeVec3Exact(hn::Vec<D4>{_mm512_extractf32x4_ps(v.raw, 3)},
-                       out + 3 * std::size_t(dst(i + 3)));
+        storeVertex<kSpill>(hn::Vec<D4>{_mm512_castps512_ps128(v.raw)},
+                            out + 3 * std::size_t(dst(i)));
+        storeVertex<kSpill>(hn::Vec<D4>{_mm512_extractf32x4_ps(v.raw, 1)},
+                            out + 3 * std::size_t(dst(i + 1)));
+        storeVertex<kSpill>(hn::Vec<D4>{_mm512_extractf32x4_ps(v.raw, 2)},
+                            out + 3 * std::size_t(dst(i + 2)));
+        storeVertex<kSpill>(hn::Vec<D4>{_mm512_extractf32x4_ps(v.raw, 3)},
+                            out + 3 * std::size_t(dst(i + 3)));
     }
 #else
     (void)v, (void)out, (void)dst, (void)i;
@@ -133,10 +144,10 @@ HWY_INLINE void storeFour(V v, float* HWY_RESTRICT out, const Dst& dst, std::siz
 // Runs products(i, pp, np) (vertex i of the run: its point and normal products) for every
 // vertex of the run and writes the results to their mesh vertices dst(i), normals as they
 // come (forOwnedBlocks() normalises them after the block). Four at a time on 16 lanes.
-template <bool kNormals, class Dst, class Products>
-HWY_INLINE void forEachInRun(OutputPrefetch& prefetch, std::size_t count, const Dst& dst,
-                             float* HWY_RESTRICT outP, float* HWY_RESTRICT outN,
-                             const Products& products) {
+template <bool kNormals, bool kSpill, class Dst, class Products>
+HWY_INLINE void forEachInRunStoring(OutputPrefetch& prefetch, std::size_t count, const Dst& dst,
+                                    float* HWY_RESTRICT outP, float* HWY_RESTRICT outN,
+                                    const Products& products) {
     const DF d;
     std::size_t i = 0;
     if constexpr (kBatch == 4) {
@@ -148,8 +159,8 @@ HWY_INLINE void forEachInRun(OutputPrefetch& prefetch, std::size_t count, const 
             products(i + 1, pp[1], np[1]);
             products(i + 2, pp[2], np[2]);
             products(i + 3, pp[3], np[3]);
-            storeFour(sumFour(d, pp), outP, dst, i);
-            if constexpr (kNormals) storeFour(sumFour(d, np), outN, dst, i);
+            storeFour<kSpill>(sumFour(d, pp), outP, dst, i);
+            if constexpr (kNormals) storeFour<kSpill>(sumFour(d, np), outN, dst, i);
         }
     }
     for (; i < count; ++i) {
@@ -157,12 +168,23 @@ HWY_INLINE void forEachInRun(OutputPrefetch& prefetch, std::size_t count, const 
         V pp, np = hn::Zero(d);
         products(i, pp, np);
         const std::size_t to = 3 * std::size_t(dst(i));
-        storeVec3Exact(sumBlocks(d, pp), outP + to);
+        storeVertex<kSpill>(sumBlocks(d, pp), outP + to);
         if constexpr (kNormals)
-            storeVec3Exact(sumBlocks(d, np), outN + to);
+            storeVertex<kSpill>(sumBlocks(d, np), outN + to);
         else
             (void)outN;
     }
+}
+
+// forEachInRunStoring() for `run`, with 16-byte stores where its partition allows them.
+template <bool kNormals, class Dst, class Products>
+HWY_INLINE void forEachInRun(OutputPrefetch& prefetch, const InfluenceRun& run, const Dst& dst,
+                             float* HWY_RESTRICT outP, float* HWY_RESTRICT outN,
+                             const Products& products) {
+    if (run.spill)
+        forEachInRunStoring<kNormals, true>(prefetch, run.count, dst, outP, outN, products);
+    else
+        forEachInRunStoring<kNormals, false>(prefetch, run.count, dst, outP, outN, products);
 }
 
 // For every block owned by [begin, end): each run through RunKernel<K, kNormals, false> (K
@@ -228,7 +250,7 @@ struct PaletteRun {
             return index;
         };
         static_assert(!kUnit, "unit normals are normalised per block (forOwnedBlocks)");
-        forEachInRun<kNormals>(prefetch, run.count, meshIndex, a.outPositions, a.outNormals,
+        forEachInRun<kNormals>(prefetch, run, meshIndex, a.outPositions, a.outNormals,
                                [&](std::size_t i, V& pp, V& np) HWY_ATTR {
                                    const GroupedSlot* s = slots + k * i;
                                    Blend b;
@@ -255,8 +277,8 @@ struct SeedRun {
         const std::uint32_t* HWY_RESTRICT order = f.partition.order.data() + run.first;
         static_assert(!kUnit, "unit normals are normalised per block (forOwnedBlocks)");
         forEachInRun<kNormals>(
-            prefetch, run.count, [order](std::size_t i) HWY_ATTR { return order[i]; },
-            a.outPositions, a.outNormals,
+            prefetch, run, [order](std::size_t i) HWY_ATTR { return order[i]; }, a.outPositions,
+            a.outNormals,
             [&](std::size_t i, V& pp, V& np) HWY_ATTR {
                 const Influence* s = slots + k * i;
                 pp = seedProducts(d, mats, s, k);

@@ -43,23 +43,30 @@ InfluencePartition partitionByInfluenceCount(std::span<const std::uint8_t> count
     p.blockVertices = blockVertices;
     p.order.reserve(counts.size());
     p.blockRuns.push_back(0);
-    std::array<std::vector<std::uint32_t>, 256> byCount;
+    // [count][0]: vertices that may spill into their successor, [count][1]: the others.
+    std::array<std::array<std::vector<std::uint32_t>, 2>, 256> byCount;
+    const auto countOf = [&](std::size_t v) { return std::max<std::uint8_t>(counts[v], 1); };
     for (std::size_t begin = 0; begin < counts.size(); begin += blockVertices) {
         const std::size_t end = std::min(begin + blockVertices, counts.size());
-        for (std::size_t v = begin; v < end; ++v)
-            byCount[std::max<std::uint8_t>(counts[v], 1)].push_back(static_cast<std::uint32_t>(v));
+        for (std::size_t v = begin; v < end; ++v) {
+            const bool spill = v + 1 < end && countOf(v + 1) >= countOf(v);
+            byCount[countOf(v)][spill ? 0 : 1].push_back(static_cast<std::uint32_t>(v));
+        }
         for (std::size_t c = 1; c < byCount.size(); ++c) {
-            std::vector<std::uint32_t>& group = byCount[c];
-            if (group.empty()) continue;
-            InfluenceRun run;
-            run.first = static_cast<std::uint32_t>(p.order.size());
-            run.count = static_cast<std::uint32_t>(group.size());
-            run.influences = static_cast<std::uint32_t>(c);
-            run.firstSlot = static_cast<std::uint32_t>(p.slotCount);
-            p.runs.push_back(run);
-            p.order.insert(p.order.end(), group.begin(), group.end());
-            p.slotCount += c * group.size();
-            group.clear();
+            for (int kind = 0; kind < 2; ++kind) {
+                std::vector<std::uint32_t>& group = byCount[c][static_cast<std::size_t>(kind)];
+                if (group.empty()) continue;
+                InfluenceRun run;
+                run.first = static_cast<std::uint32_t>(p.order.size());
+                run.count = static_cast<std::uint32_t>(group.size());
+                run.influences = static_cast<std::uint32_t>(c);
+                run.firstSlot = static_cast<std::uint32_t>(p.slotCount);
+                run.spill = kind == 0;
+                p.runs.push_back(run);
+                p.order.insert(p.order.end(), group.begin(), group.end());
+                p.slotCount += c * group.size();
+                group.clear();
+            }
         }
         p.blockRuns.push_back(static_cast<std::uint32_t>(p.runs.size()));
     }

@@ -46,6 +46,8 @@ struct InfluenceRun {
     std::uint32_t count = 0;       // vertices (>= 1)
     std::uint32_t influences = 0;  // non-zero influences of each vertex (>= 1)
     std::uint32_t firstSlot = 0;   // its first slot in the grouped slot stream
+    bool spill = false;            // every vertex's mesh successor lies in the same block and
+                                   // is written later (see partitionByInfluenceCount())
 };
 
 struct InfluencePartition {
@@ -62,6 +64,14 @@ struct InfluencePartition {
 
 // The partition of counts.size() vertices whose non-zero influence counts are `counts`
 // (0 is taken as 1). blockVertices >= 1.
+//
+// Each count's vertices in a block form up to two runs, both in mesh order: first those
+// whose mesh successor is in the same block with at least their count (so written later:
+// by a later run, or later in this one), which kernels may store with one 16-byte store
+// that spills into that successor's x; then the others, stored exactly (3 floats). Moving
+// the exact ones behind the others keeps both properties true: a successor only moves
+// later. (Measured on AVX2: an exact 3-float store is 3 instructions, where the padded
+// loops in mesh order store 16 bytes.)
 InfluencePartition partitionByInfluenceCount(std::span<const std::uint8_t> counts,
                                              std::size_t blockVertices = kInfluenceBlock);
 

@@ -36,27 +36,38 @@ void TestInfluenceGroups::emptyMeshHasNoBlocks() {
 }
 
 void TestInfluenceGroups::zeroCountsAsOne() {
+    // Vertex 0 (count 1) may spill into vertex 1 (count 2, a later run); vertex 2 is last.
     const std::vector<std::uint8_t> counts = {0, 2, 0};
     const InfluencePartition p = partitionByInfluenceCount(counts, 8);
-    QCOMPARE(p.runs.size(), size_t(2));
+    QCOMPARE(p.runs.size(), size_t(3));
     QCOMPARE(p.runs[0].influences, 1u);
-    QCOMPARE(p.runs[0].count, 2u);
+    QCOMPARE(p.runs[0].count, 1u);
+    QVERIFY(p.runs[0].spill);
+    QCOMPARE(p.runs[1].influences, 1u);
+    QCOMPARE(p.runs[1].count, 1u);
+    QVERIFY(!p.runs[1].spill);
+    QCOMPARE(p.runs[2].influences, 2u);
     QCOMPARE(p.slotCount, size_t(1 + 2 + 1));
 }
 
 void TestInfluenceGroups::runsAreSortedByCountInsideEachBlock() {
-    // Block size 4: {3 1 1 2 | 4 4 1} -> block 0 runs 1x2, 2x1, 3x1; block 1 runs 1x1, 4x2.
+    // Block size 4: {3 1 1 2 | 4 4 1} -> block 0 runs 1x2 (spilling: each successor has a
+    // count >= 1), 2x1 (vertex 3 ends the block), 3x1 (vertex 0's successor has count 1);
+    // block 1 runs 1x1 (last), 4x1 spilling (vertex 4 into 5), 4x1 exact (5's successor
+    // has count 1).
     const std::vector<std::uint8_t> counts = {3, 1, 1, 2, 4, 4, 1};
     const InfluencePartition p = partitionByInfluenceCount(counts, 4);
     QCOMPARE(p.blockCount(), size_t(2));
-    QCOMPARE(p.blockRuns, (std::vector<std::uint32_t>{0, 3, 5}));
-    const std::vector<std::uint32_t> influences = {1, 2, 3, 1, 4}, sizes = {2, 1, 1, 1, 2};
-    const std::vector<std::uint32_t> firsts = {0, 2, 3, 4, 5}, firstSlots = {0, 2, 4, 7, 8};
+    QCOMPARE(p.blockRuns, (std::vector<std::uint32_t>{0, 3, 6}));
+    const std::vector<std::uint32_t> influences = {1, 2, 3, 1, 4, 4}, sizes = {2, 1, 1, 1, 1, 1};
+    const std::vector<std::uint32_t> firsts = {0, 2, 3, 4, 5, 6}, firstSlots = {0, 2, 4, 7, 8, 12};
+    const std::vector<bool> spills = {true, false, false, false, true, false};
     for (size_t r = 0; r < p.runs.size(); ++r) {
         QCOMPARE(p.runs[r].influences, influences[r]);
         QCOMPARE(p.runs[r].count, sizes[r]);
         QCOMPARE(p.runs[r].first, firsts[r]);
         QCOMPARE(p.runs[r].firstSlot, firstSlots[r]);
+        QCOMPARE(p.runs[r].spill, spills[r]);
     }
     // Mesh order within a count: vertices 1 then 2.
     QCOMPARE(std::vector<std::uint32_t>(p.order.begin(), p.order.end()),
@@ -80,6 +91,21 @@ void TestInfluenceGroups::orderIsAPermutationWithinBlocks() {
         for (const InfluenceRun& run : p.runs)
             for (size_t i = 0; i < run.count; ++i)
                 QCOMPARE(std::uint32_t(counts[p.order[run.first + i]]), run.influences);
+        // A spilling vertex's 16-byte store reaches its mesh successor's x: that successor
+        // must be in the same block and come later in grouped order.
+        std::vector<size_t> position(counts.size());
+        for (size_t g = 0; g < counts.size(); ++g) position[p.order[g]] = g;
+        size_t spilling = 0;
+        for (const InfluenceRun& run : p.runs) {
+            if (!run.spill) continue;
+            for (size_t g = run.first; g < run.first + run.count; ++g, ++spilling) {
+                const size_t v = p.order[g];
+                QVERIFY(v + 1 < counts.size());
+                QCOMPARE((v + 1) / block, v / block);
+                QVERIFY(position[v + 1] > g);
+            }
+        }
+        if (block >= 64) QVERIFY(spilling > counts.size() / 4);  // the property is not vacuous
     }
 }
 
@@ -119,7 +145,9 @@ void TestInfluenceGroups::paletteSlotsKeepTinyWeightsAndDropExactZeros() {
     mesh.packed[1] = {{4, 5, 6}, {1, 2, 0, 0}, {1.0f - 1e-30f, 1e-30f, 0.0f, 0.0f}};
     mesh.normals = {0, 0, 1, 0, 1, 0, 0, 0, 0, 0};
     const GroupedPaletteForm f = groupPaletteMesh(mesh, 16);
-    QCOMPARE(f.partition.runs.size(), size_t(1));  // both have 2 non-zero slots
+    // Both have 2 non-zero slots: vertex 0 spills into vertex 1, which ends the mesh.
+    QCOMPARE(f.partition.runs.size(), size_t(2));
+    QCOMPARE(f.partition.order[0], 0u);
     QCOMPARE(f.influences.size(), size_t(4));
     QCOMPARE(f.influences[0].matrix, std::uint32_t(2 * kMatrixFloats));
     QCOMPARE(f.influences[1].weight, 0.25f);
