@@ -11,7 +11,7 @@
 // count present is one run. Kernels read the grouped streams in that order and write each
 // vertex's result straight to its own mesh index (`order`; the palette form also carries it
 // in each point's fourth float, one stream fewer to read). Blocks keep those writes
-// local: a block's outputs (12 KB of positions for 1024 vertices) stay in the first-level
+// local: a block's outputs (6 KB of positions for 512 vertices) stay in the first-level
 // cache while its runs fill them, and the kernels prefetch the next block's output lines,
 // which the hardware prefetchers cannot guess from the scattered stores. (Deforming each
 // block into a staging buffer in grouped order and copying it out in mesh order was

@@ -17,7 +17,7 @@ namespace {
 
 // How long a worker keeps polling for the next job after finishing one, and how long the
 // calling thread polls for the workers to finish, before each falls back to sleeping on a
-// futex (std::atomic::wait). A sleeping worker costs a wake-up of 5-15 us on a virtual
+// futex (std::atomic::wait). Waking a sleeping worker cost about 10 us on a 2-vCPU virtual
 // machine, which at 100k vertices (80 us of work per thread) is a tenth of the frame;
 // back-to-back frames (a benchmark, a scrub, a playing clip on a large mesh) find it still
 // polling. Polling 200 us after each frame costs a 60 Hz viewport about 1 % of a core.
