@@ -127,18 +127,18 @@ void VertexParallel::setThreadCount(int threads) {
     resolved = std::max(1, resolved);
     if (resolved == m_threads) return;
     m_threads = resolved;
-    m_arena.reset();
-    if (resolved > 1) m_arena = std::make_unique<Arena>(resolved);
+    m_arena.reset();  // the next run() starts the new count's workers
 }
 
 void VertexParallel::run(std::size_t count, RangeFunction function, const void* context) {
     if (count == 0) return;
     const std::size_t useful = std::max<std::size_t>(1, count / kMinVerticesPerThread);
     const std::size_t parts = std::min<std::size_t>(static_cast<std::size_t>(m_threads), useful);
-    if (parts <= 1 || !m_arena) {
+    if (parts <= 1) {
         function(context, 0, count);
         return;
     }
+    if (!m_arena) m_arena = std::make_unique<Arena>(m_threads);
     // Equal ranges rounded to kRangeAlignment; the last takes the remainder.
     const std::size_t step =
         (count / parts + kRangeAlignment - 1) / kRangeAlignment * kRangeAlignment;

@@ -1,13 +1,13 @@
 #pragma once
 // Splits a per-vertex kernel over worker threads: one contiguous vertex range per thread
 // (static partition, boundaries on multiples of kRangeAlignment vertices). The calling thread
-// runs the first range itself; threadCount() - 1 persistent workers, started by
-// setThreadCount(), run the others. After a job the workers poll for the next one for a
-// short while before they sleep, so back-to-back frames skip the wake-up (measured on a
-// 2-vCPU VM: 2 threads went from 1.74-1.78x to 1.87-1.91x one thread at 100k vertices, and
-// from 1.1x to 1.6-1.7x at 10k, against a TBB task arena); with more threads than hardware
-// threads they sleep at once. One thread runs the kernel inline without any worker. Nothing
-// is allocated per run. run() is not reentrant: one job at a time per VertexParallel.
+// runs the first range itself; threadCount() - 1 persistent workers, started by the first
+// run() that splits (setThreadCount() itself starts nothing), run the others. After a job the
+// workers poll for the next one for a short while before they sleep, so back-to-back frames skip
+// the wake-up (measured on a 2-vCPU VM: 2 threads went from 1.74-1.78x to 1.87-1.91x one thread at
+// 100k vertices, and from 1.1x to 1.6-1.7x at 10k, against a TBB task arena); with more threads
+// than hardware threads they sleep at once. One thread runs the kernel inline without any worker.
+// Nothing is allocated per run. run() is not reentrant: one job at a time per VertexParallel.
 
 #include <cstddef>
 #include <memory>
@@ -44,7 +44,7 @@ public:
 private:
     struct Arena;
     int m_threads = 1;
-    std::unique_ptr<Arena> m_arena;  // only with more than one thread
+    std::unique_ptr<Arena> m_arena;  // started by the first run() that splits
 };
 
 }  // namespace core::simd

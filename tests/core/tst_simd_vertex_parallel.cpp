@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -44,6 +45,7 @@ private slots:
     void backToBackJobsNeverOverlap();
     void jobsAfterTheWorkersSleptStillRun();
     void threadCountChangesBetweenJobs();
+    void workersStartWithTheFirstSplitJob();
 };
 
 void TestSimdVertexParallel::threadCountResolves() {
@@ -167,6 +169,52 @@ void TestSimdVertexParallel::threadCountChangesBetweenJobs() {
         for (int v = 0; v < 100000; ++v) QCOMPARE(c.hits[size_t(v)].load(), 1);
     }
 }  // the last count's workers are joined here, some of them asleep
+
+namespace {
+
+// Threads of this process (Linux: one /proc/self/task entry each).
+int processThreads() {
+    int n = 0;
+    for ([[maybe_unused]] const auto& entry :
+         std::filesystem::directory_iterator("/proc/self/task"))
+        ++n;
+    return n;
+}
+
+// processThreads() once it equals `expected`, or after 2 s: a joined thread's task entry
+// can outlive the join by a moment (the kernel wakes the joiner before it reaps the task).
+int settledThreads(int expected) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    int n = processThreads();
+    while (n != expected && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        n = processThreads();
+    }
+    return n;
+}
+
+}  // namespace
+
+// setThreadCount() is cheap (the benchmark runner probes unprepared backends with it): the
+// workers start with the first job that is split, and end with the VertexParallel.
+void TestSimdVertexParallel::workersStartWithTheFirstSplitJob() {
+    if (!std::filesystem::exists("/proc/self/task")) QSKIP("needs Linux's /proc/self/task");
+    const int before = processThreads();
+    {
+        VertexParallel p;
+        p.setThreadCount(4);
+        QCOMPARE(processThreads(), before);
+        Coverage small(100);
+        p.run(100, &record, &small);  // one range: runs inline
+        QCOMPARE(processThreads(), before);
+        Coverage c(100000);
+        p.run(100000, &record, &c);
+        QCOMPARE(settledThreads(before + 3), before + 3);
+        p.setThreadCount(2);
+        QCOMPARE(settledThreads(before), before);
+    }
+    QCOMPARE(settledThreads(before), before);
+}
 
 QTEST_APPLESS_MAIN(TestSimdVertexParallel)
 #include "tst_simd_vertex_parallel.moc"
