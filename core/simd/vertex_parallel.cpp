@@ -55,25 +55,32 @@ T awaitChange(const std::atomic<T>& value, T old, bool poll) {
 
 }  // namespace
 
-// One persistent thread per extra part. A job is published by bumping `generation` after
-// writing its fields (release); worker i runs part i + 1 (if the job has it) and then counts
-// `remaining` down, every worker for every job, so that no worker is still reading a job
-// when the next one is written; the calling thread runs part 0 and then waits for
-// `remaining` to reach 0. Nothing is allocated per job.
+// Persistent workers that claim parts of the current job. The job's parts are handed out
+// by one atomic ticket, [generation : 32 | parts : 16 | next part : 16]: run() writes the
+// job's fields, then publishes the ticket with part 0 already taken (release) and runs it;
+// every thread, the caller included, then claims the next part with a compare-exchange
+// until none is left, and the caller waits only for the parts that workers claimed. A worker
+// that is not running when the job comes (descheduled on a loaded machine) simply finds no
+// part left: the caller does not wait for it, which a fixed part per worker did (measured in
+// the app, whose render thread competes for the cores: 2 threads ran at a third of 1).
+// A worker reads the job's fields only after its claim succeeded, while the job is still
+// running, so run() never rewrites them under it. Nothing is allocated per job.
 struct VertexParallel::Arena {
     explicit Arena(int threads)
         : poll(static_cast<unsigned>(threads) <=
                std::max(1u, std::thread::hardware_concurrency())) {
         workers.reserve(static_cast<std::size_t>(threads - 1));
-        for (int i = 0; i + 1 < threads; ++i)
-            workers.emplace_back([this, i] { workerLoop(static_cast<std::size_t>(i) + 1); });
+        for (int i = 0; i + 1 < threads; ++i) workers.emplace_back([this] { workerLoop(); });
     }
     ~Arena() {
         stop.store(true, std::memory_order_relaxed);
-        generation.fetch_add(1, std::memory_order_release);
-        generation.notify_all();
+        ticket.fetch_add(std::uint64_t(1) << 32, std::memory_order_release);  // wakes them
+        ticket.notify_all();
         for (std::thread& w : workers) w.join();
     }
+
+    static std::uint64_t partsOf(std::uint64_t t) { return (t >> 16) & 0xFFFF; }
+    static std::uint64_t nextOf(std::uint64_t t) { return t & 0xFFFF; }
 
     void runPart(std::size_t part) const {
         const std::size_t begin = std::min(count, part * step);
@@ -81,13 +88,29 @@ struct VertexParallel::Arena {
         if (begin < end) function(context, begin, end);
     }
 
-    void workerLoop(std::size_t part) {
+    // Claims and runs parts of the current job until none is left; returns the last ticket
+    // seen.
+    std::uint64_t claimParts() {
+        std::uint64_t t = ticket.load(std::memory_order_acquire);
+        while (nextOf(t) < partsOf(t)) {
+            if (!ticket.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel,
+                                              std::memory_order_acquire))
+                continue;  // t reloaded: another thread claimed, or a new job came
+            runPart(static_cast<std::size_t>(nextOf(t)));
+            if (done.fetch_add(1, std::memory_order_acq_rel) + 1 == partsOf(t)) done.notify_one();
+            t = ticket.load(std::memory_order_acquire);
+        }
+        return t;
+    }
+
+    void workerLoop() {
+        // The ticket's value when the arena was built, not when this thread got to run: a
+        // job or the stop published before that must still wake it.
         std::uint64_t seen = 0;
         for (;;) {
-            seen = awaitChange(generation, seen, poll);
+            seen = awaitChange(ticket, seen, poll);
             if (stop.load(std::memory_order_relaxed)) return;
-            if (part < parts) runPart(part);  // a small job may have fewer parts than threads
-            if (remaining.fetch_sub(1, std::memory_order_acq_rel) == 1) remaining.notify_one();
+            seen = claimParts();
         }
     }
 
@@ -98,20 +121,23 @@ struct VertexParallel::Arena {
         step = partStep;
         function = f;
         context = c;
-        remaining.store(static_cast<int>(workers.size()), std::memory_order_relaxed);
-        generation.fetch_add(1, std::memory_order_release);
-        generation.notify_all();
+        done.store(1, std::memory_order_relaxed);  // part 0, run below
+        const std::uint64_t generation = (ticket.load(std::memory_order_relaxed) >> 32) + 1;
+        ticket.store(generation << 32 | std::uint64_t(partCount) << 16 | 1,
+                     std::memory_order_release);
+        ticket.notify_all();
         runPart(0);
-        for (int left = remaining.load(std::memory_order_acquire); left != 0;)
-            left = awaitChange(remaining, left, poll);
+        claimParts();
+        for (std::uint64_t finished = done.load(std::memory_order_acquire); finished != partCount;)
+            finished = awaitChange(done, finished, true);
     }
 
     const bool poll;
     std::vector<std::thread> workers;
-    std::atomic<std::uint64_t> generation{0};
-    std::atomic<int> remaining{0};
+    std::atomic<std::uint64_t> ticket{0};
+    std::atomic<std::uint64_t> done{0};  // parts of the current job finished
     std::atomic<bool> stop{false};
-    // The job, written by run() before `generation` moves.
+    // The job, written by run() while no part of any job is claimable.
     std::size_t count = 0, parts = 0, step = 0;
     RangeFunction function = nullptr;
     const void* context = nullptr;
@@ -124,7 +150,7 @@ void VertexParallel::setThreadCount(int threads) {
     int resolved = threads;
     if (threads == 0)
         resolved = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    resolved = std::max(1, resolved);
+    resolved = std::clamp(resolved, 1, kMaxThreads);
     if (resolved == m_threads) return;
     m_threads = resolved;
     m_arena.reset();  // the next run() starts the new count's workers

@@ -1,8 +1,9 @@
 #pragma once
 // Splits a per-vertex kernel over worker threads: one contiguous vertex range per thread
 // (static partition, boundaries on multiples of kRangeAlignment vertices). The calling thread
-// runs the first range itself; threadCount() - 1 persistent workers, started by the first
-// run() that splits (setThreadCount() itself starts nothing), run the others. After a job the
+// runs the first range itself; the others are claimed by threadCount() - 1 persistent
+// workers, started by the first run() that splits (setThreadCount() itself starts nothing),
+// or by the calling thread when no worker is free to take them. After a job the
 // workers poll for the next one for a short while before they sleep, so back-to-back frames skip
 // the wake-up (measured on a 2-vCPU VM: 2 threads went from 1.74-1.78x to 1.87-1.91x one thread at
 // 100k vertices, and from 1.1x to 1.6-1.7x at 10k, against a TBB task arena); with more threads
@@ -20,6 +21,8 @@ inline constexpr std::size_t kRangeAlignment = 64;
 // Below this many vertices per extra thread, fewer threads are used (the handoff would
 // cost more than it saves).
 inline constexpr std::size_t kMinVerticesPerThread = 4096;
+// The most threads one VertexParallel runs (larger counts are reduced to it).
+inline constexpr int kMaxThreads = 1024;
 
 class VertexParallel {
 public:
@@ -31,7 +34,7 @@ public:
     VertexParallel& operator=(const VertexParallel&) = delete;
 
     // 1 = the calling thread only, 0 = every hardware thread, n = n threads (the calling
-    // thread included). Negative counts are treated as 1.
+    // thread included; at most kMaxThreads). Negative counts are treated as 1.
     void setThreadCount(int threads);
     // The resolved count (0 already replaced by the hardware thread count).
     int threadCount() const { return m_threads; }

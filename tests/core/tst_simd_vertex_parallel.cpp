@@ -93,18 +93,24 @@ void TestSimdVertexParallel::oneThreadRunsInlineAsOneRange() {
     QCOMPARE(c.threads.front(), std::this_thread::get_id());
 }
 
-// The caller takes range 0 and the workers the others, each range on its own thread.
+// The caller takes range 0; the other range is claimed by the worker, or by the caller when
+// the worker is not running yet. Over many jobs the worker takes part (on a loaded machine
+// it may miss some).
 void TestSimdVertexParallel::callingThreadRunsTheFirstRange() {
     VertexParallel p;
     p.setThreadCount(2);
-    Coverage c(100000);
-    p.run(100000, &record, &c);
-    QCOMPARE(c.ranges.size(), size_t(2));
-    for (std::size_t i = 0; i < c.ranges.size(); ++i) {
-        const bool first = c.ranges[i].first == 0;
-        QCOMPARE(c.threads[i] == std::this_thread::get_id(), first);
+    int byWorker = 0;
+    for (int job = 0; job < 200; ++job) {
+        Coverage c(100000);
+        p.run(100000, &record, &c);
+        QCOMPARE(c.ranges.size(), size_t(2));
+        for (std::size_t i = 0; i < c.ranges.size(); ++i) {
+            if (c.ranges[i].first == 0) QCOMPARE(c.threads[i], std::this_thread::get_id());
+            if (c.threads[i] != std::this_thread::get_id()) ++byWorker;
+        }
+        for (int v = 0; v < 100000; v += 997) QCOMPARE(c.hits[size_t(v)].load(), 1);
     }
-    QVERIFY(c.threads[0] != c.threads[1]);
+    QVERIFY(byWorker > 0);
 }
 
 namespace {
