@@ -82,9 +82,10 @@ struct VertexParallel::Arena {
     static std::uint64_t partsOf(std::uint64_t t) { return (t >> 16) & 0xFFFF; }
     static std::uint64_t nextOf(std::uint64_t t) { return t & 0xFFFF; }
 
-    void runPart(std::size_t part) const {
+    // Part `part` of a job of partCount parts (the count travels in the ticket).
+    void runPart(std::size_t part, std::size_t partCount) const {
         const std::size_t begin = std::min(count, part * step);
-        const std::size_t end = part + 1 == parts ? count : std::min(count, begin + step);
+        const std::size_t end = part + 1 == partCount ? count : std::min(count, begin + step);
         if (begin < end) function(context, begin, end);
     }
 
@@ -96,7 +97,7 @@ struct VertexParallel::Arena {
             if (!ticket.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel,
                                               std::memory_order_acquire))
                 continue;  // t reloaded: another thread claimed, or a new job came
-            runPart(static_cast<std::size_t>(nextOf(t)));
+            runPart(static_cast<std::size_t>(nextOf(t)), static_cast<std::size_t>(partsOf(t)));
             if (done.fetch_add(1, std::memory_order_acq_rel) + 1 == partsOf(t)) done.notify_one();
             t = ticket.load(std::memory_order_acquire);
         }
@@ -117,7 +118,6 @@ struct VertexParallel::Arena {
     void run(std::size_t n, std::size_t partCount, std::size_t partStep, RangeFunction f,
              const void* c) {
         count = n;
-        parts = partCount;
         step = partStep;
         function = f;
         context = c;
@@ -126,7 +126,7 @@ struct VertexParallel::Arena {
         ticket.store(generation << 32 | std::uint64_t(partCount) << 16 | 1,
                      std::memory_order_release);
         ticket.notify_all();
-        runPart(0);
+        runPart(0, partCount);
         claimParts();
         for (std::uint64_t finished = done.load(std::memory_order_acquire); finished != partCount;)
             finished = awaitChange(done, finished, true);
@@ -138,7 +138,7 @@ struct VertexParallel::Arena {
     std::atomic<std::uint64_t> done{0};  // parts of the current job finished
     std::atomic<bool> stop{false};
     // The job, written by run() while no part of any job is claimable.
-    std::size_t count = 0, parts = 0, step = 0;
+    std::size_t count = 0, step = 0;
     RangeFunction function = nullptr;
     const void* context = nullptr;
 };
